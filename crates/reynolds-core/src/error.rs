@@ -19,4 +19,7 @@ pub enum ReynoldsError {
     /// The sparse Cholesky factorization failed (operator not positive definite).
     #[error("sparse Cholesky factorization failed: {0}")]
     Factorization(String),
+    /// Orifices and ports that do not fit the grid or are inconsistent.
+    #[error("injection: {0}")]
+    Injection(String),
 }

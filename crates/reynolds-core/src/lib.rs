@@ -29,9 +29,11 @@
 pub mod assembly;
 pub mod error;
 pub mod grid;
+pub mod inject;
 pub mod integrate;
 mod solve;
 
 pub use assembly::{Edges, Reynolds};
 pub use error::ReynoldsError;
+pub use inject::{Injection, Orifice, Port};
 pub use solve::{Cavitation, LcpOptions, Perturbation, StaticSolution};

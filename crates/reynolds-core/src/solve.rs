@@ -12,6 +12,7 @@
 use crate::assembly::{Edges, Entry, Pattern, Reynolds};
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
+use crate::inject::{Injection, Lumped, Woodbury};
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::Llt;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
@@ -79,6 +80,12 @@ pub struct StaticSolution {
     /// Gumbel and unless [`LcpOptions::return_unsettled`] was asked for).
     pub settled: bool,
     llt: Llt<usize, f64>,
+    /// Orifices and ports, with the Woodbury factors of the factored set.
+    woodbury: Option<Woodbury>,
+    /// Static port pressures (solver units), one per port of the injection.
+    pub port_pressures: Vec<f64>,
+    /// Static orifice flows into the film (solver flow units, whole film), one per orifice.
+    pub orifice_flows: Vec<f64>,
 }
 
 /// Response of the film to one generalized coordinate `q` of the film thickness: pressure
@@ -113,7 +120,28 @@ impl Reynolds {
         warm: Option<&[bool]>,
         opts: &LcpOptions,
     ) -> Result<StaticSolution, ReynoldsError> {
+        self.solve_injected(h, cavitation, edges, None, warm, opts)
+    }
+
+    /// [`Reynolds::solve_with`] with injection through orifices fed by ports at lumped
+    /// pressures (see [`crate::inject`]): the port pressures are eliminated by the Woodbury
+    /// identity on the same sparse factorization.
+    pub fn solve_injected(
+        &self,
+        h: &Field,
+        cavitation: Cavitation,
+        edges: &Edges,
+        injection: Option<&Injection>,
+        warm: Option<&[bool]>,
+        opts: &LcpOptions,
+    ) -> Result<StaticSolution, ReynoldsError> {
         let pat = &*self.pattern;
+        let lumped = match injection {
+            Some(inj) if !inj.orifices.is_empty() || !inj.ports.is_empty() => {
+                Some(Lumped::new(self, inj)?)
+            }
+            _ => None,
+        };
         pat.check_field(h, "film thickness")?;
         check_positive(&pat.grid, h)?;
         let n = pat.node.len();
@@ -137,6 +165,16 @@ impl Reynolds {
                         .sum::<f64>()
             })
             .collect();
+        let src = lumped
+            .as_ref()
+            .map(|l| l.static_source(n))
+            .unwrap_or_default();
+        let c_static = lumped.as_ref().map(|l| l.c_static()).unwrap_or_default();
+        let b: Vec<f64> = if src.is_empty() {
+            b
+        } else {
+            b.iter().zip(&src).map(|(x, y)| x + y).collect()
+        };
         let bscale = b.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
 
         // Cold start: the set of the same problem on the next coarser grid (recursively),
@@ -160,6 +198,20 @@ impl Reynolds {
                 x[(u, 0)] = if active[u] { 0.0 } else { b[u] };
             }
             llt.solve_in_place(x.as_mut());
+            let woodbury = match &lumped {
+                Some(l) => {
+                    let wb = Woodbury::build(l.clone(), n, &active, &|cols| {
+                        solve_columns(&llt, cols)
+                    });
+                    let mut y: Vec<f64> = (0..n).map(|u| x[(u, 0)]).collect();
+                    wb.correct(&c_static, &mut y)?;
+                    for u in 0..n {
+                        x[(u, 0)] = y[u];
+                    }
+                    Some(wb)
+                }
+                None => None,
+            };
             for u in 0..n {
                 p[pat.node[u]] = x[(u, 0)];
             }
@@ -172,7 +224,7 @@ impl Reynolds {
                         cavitated[m] = true;
                     }
                 }
-                return Ok(self.finish(
+                let mut sol = self.finish(
                     h,
                     cavitation,
                     p,
@@ -182,7 +234,9 @@ impl Reynolds {
                     factorizations,
                     llt,
                     true,
-                ));
+                );
+                sol.set_injection(woodbury);
+                return Ok(sol);
             }
             iterations += 1;
             let pscale = pat
@@ -190,7 +244,21 @@ impl Reynolds {
                 .iter()
                 .fold(0.0f64, |s, &m| s.max(p[m].abs()))
                 .max(1e-300);
-            let ap = pat.apply(&gt, &gz, &p);
+            let mut ap = pat.apply(&gt, &gz, &p);
+            if let Some(l) = &lumped {
+                // The rank-n_o term and the injection source belong to the operator and the
+                // right-hand side of the complementarity problem.
+                let pu: Vec<f64> = pat.node.iter().map(|&m| p[m]).collect();
+                let a = l.means(&pu);
+                let no = l.n();
+                let ca: Vec<f64> = (0..no)
+                    .map(|o| (0..no).map(|q| c_static[o * no + q] * a[q]).sum())
+                    .collect();
+                let extra = l.spread(&ca, n, &vec![false; n]);
+                for u in 0..n {
+                    ap[u] += extra[u] - src[u];
+                }
+            }
             let mut changed = 0;
             let mut next = active.clone();
             for u in 0..n {
@@ -240,6 +308,7 @@ impl Reynolds {
                 if !settled {
                     sol.active = next;
                 }
+                sol.set_injection(woodbury);
                 sol.coarse_factorizations = coarse_factorizations;
                 return Ok(sol);
             }
@@ -283,6 +352,9 @@ impl Reynolds {
             coarse_factorizations: 0,
             settled,
             llt,
+            woodbury: None,
+            port_pressures: Vec::new(),
+            orifice_flows: Vec::new(),
         }
     }
 
@@ -364,6 +436,26 @@ impl Reynolds {
         let mat = SparseColMatRef::new(sym, &values);
         Llt::try_new_with_symbolic(pat.symbolic.clone(), mat, Side::Lower)
             .map_err(|e| ReynoldsError::Factorization(format!("{e:?}")))
+    }
+}
+
+/// Solve each column (one value per unknown) in place with a factorization.
+fn solve_columns(llt: &Llt<usize, f64>, cols: &mut [Vec<f64>]) {
+    if cols.is_empty() {
+        return;
+    }
+    let n = cols[0].len();
+    let mut m = Mat::<f64>::zeros(n, cols.len());
+    for (c, col) in cols.iter().enumerate() {
+        for (u, v) in col.iter().enumerate() {
+            m[(u, c)] = *v;
+        }
+    }
+    llt.solve_in_place(m.as_mut());
+    for (c, col) in cols.iter_mut().enumerate() {
+        for (u, v) in col.iter_mut().enumerate() {
+            *v = m[(u, c)];
+        }
     }
 }
 
@@ -456,6 +548,16 @@ impl StaticSolution {
             }
         }
         self.llt.solve_in_place(rhs.as_mut());
+        if let Some(wb) = &self.woodbury {
+            let c_held = wb.lumped.c_held();
+            for c in 0..2 * k {
+                let mut y: Vec<f64> = (0..n).map(|u| rhs[(u, c)]).collect();
+                wb.correct(&c_held, &mut y)?;
+                for u in 0..n {
+                    rhs[(u, c)] = y[u];
+                }
+            }
+        }
         let out = (0..k)
             .map(|c| {
                 let mut disp = vec![0.0; g.len()];
@@ -474,5 +576,70 @@ impl StaticSolution {
             })
             .collect();
         Ok(out)
+    }
+}
+
+impl StaticSolution {
+    fn set_injection(&mut self, woodbury: Option<Woodbury>) {
+        let Some(wb) = woodbury else {
+            return;
+        };
+        let pat = &*self.pattern;
+        let pu: Vec<f64> = pat.node.iter().map(|&m| self.p[m]).collect();
+        let a = wb.lumped.means(&pu);
+        self.port_pressures = wb.lumped.port_pressures(&a);
+        self.orifice_flows = (0..wb.lumped.n())
+            .map(|o| wb.lumped.g_full[o] * (self.port_pressures[wb.lumped.port[o]] - a[o]))
+            .collect();
+        self.woodbury = Some(wb);
+    }
+
+    /// Number of orifices of the injection (0 without).
+    pub fn n_orifices(&self) -> usize {
+        self.woodbury.as_ref().map_or(0, |w| w.lumped.n())
+    }
+
+    /// Flow-weighted mean `w_o^T f` of a node field over each orifice's footprint.
+    pub fn orifice_means(&self, f: &[f64]) -> Vec<f64> {
+        let Some(wb) = &self.woodbury else {
+            return Vec::new();
+        };
+        let pat = &*self.pattern;
+        let fu: Vec<f64> = pat.node.iter().map(|&m| f[m]).collect();
+        wb.lumped.means(&fu)
+    }
+
+    /// Film response to a unit pressure at each port (the others held at zero), with the
+    /// factorization of the converged operator: one field per port (zero on the edges and
+    /// in the cavitated zone). Together with [`StaticSolution::perturb`] (port pressures
+    /// held) these are the responses that the port balances combine.
+    pub fn port_responses(&self) -> Result<Vec<Vec<f64>>, ReynoldsError> {
+        let Some(wb) = &self.woodbury else {
+            return Ok(Vec::new());
+        };
+        let pat = &*self.pattern;
+        let n = pat.node.len();
+        let l = &wb.lumped;
+        let c_held = l.c_held();
+        (0..l.d.len())
+            .map(|k| {
+                let mut y = vec![0.0; n];
+                for o in (0..l.n()).filter(|&o| l.port[o] == k) {
+                    let s = 12.0 * l.g[o];
+                    for (yi, zi) in y.iter_mut().zip(&wb.z[o]) {
+                        *yi += s * zi;
+                    }
+                }
+                wb.correct(&c_held, &mut y)?;
+                let mut f = vec![0.0; pat.grid.len()];
+                for u in 0..n {
+                    let m = pat.node[u];
+                    if !self.cavitated[m] {
+                        f[m] = y[u];
+                    }
+                }
+                Ok(f)
+            })
+            .collect()
     }
 }
