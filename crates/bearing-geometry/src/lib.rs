@@ -16,6 +16,7 @@
 //! assert!((table_row.sommerfeld - 0.121).abs() < 0.01);
 //! ```
 
+pub mod active;
 pub mod bearing;
 pub mod equilibrium;
 pub mod error;
@@ -24,6 +25,7 @@ pub mod model;
 pub mod stability;
 pub mod tilting;
 
+pub use active::{ActiveLubrication, Gains, Mode, OrificeSite, ValveLine};
 pub use bearing::{JournalBearing, Land, Layout};
 pub use equilibrium::NewtonOptions;
 pub use error::GeometryError;

@@ -41,19 +41,47 @@ impl GridSpec {
 
     /// The axial nodes of a domain: over [-1, 1], or over [0, 1] with mid-plane symmetry.
     fn axial_nodes(&self) -> Result<Nodes, GeometryError> {
+        self.axial_nodes_refined(&[], 1.0)
+    }
+
+    /// [`GridSpec::axial_nodes`] refined around features `(zbar centre, zbar radius)` (see
+    /// [`Nodes::refined`]); with mid-plane symmetry the features are mirrored and the full
+    /// list is refined before it is halved.
+    pub(crate) fn axial_nodes_refined(
+        &self,
+        features: &[(f64, f64)],
+        cells_across: f64,
+    ) -> Result<Nodes, GeometryError> {
         if !self.mid_plane_symmetry {
-            return Ok(Nodes::clustered(
-                -1.0,
-                1.0,
-                self.axial,
-                self.axial_clustering,
-            )?);
+            let z = Nodes::clustered(-1.0, 1.0, self.axial, self.axial_clustering)?;
+            return Ok(z.refined(features, cells_across, false)?);
         }
         let half = self.axial / 2 + 1;
         let full = Nodes::clustered(-1.0, 1.0, 2 * half - 1, self.axial_clustering)?;
-        let mut z: Vec<f64> = full.as_slice()[half - 1..].to_vec();
+        let mirrored: Vec<(f64, f64)> = features
+            .iter()
+            .flat_map(|&(c, r)| [(c, r), (-c, r)])
+            .collect();
+        let full = full.refined(&mirrored, cells_across, true)?;
+        let mid = full.len() / 2;
+        let mut z: Vec<f64> = full.as_slice()[mid..].to_vec();
         z[0] = 0.0;
         Ok(Nodes::from_vec(z)?)
+    }
+
+    /// A pad grid over axial nodes refined around features (orifices).
+    pub(crate) fn grid_refined(
+        &self,
+        theta: Nodes,
+        z_features: &[(f64, f64)],
+        cells_across: f64,
+    ) -> Result<Grid, GeometryError> {
+        let z = self.axial_nodes_refined(z_features, cells_across)?;
+        Ok(if self.mid_plane_symmetry {
+            Grid::half(theta, z, false)?
+        } else {
+            Grid::pad(theta, z)?
+        })
     }
 
     /// A pad grid or a periodic grid over these axial nodes.

@@ -45,12 +45,16 @@
 //! `B = Im Z_red / w`. The pad blocks are independent, so the inverse is block diagonal:
 //! small dense algebra per frequency, no Reynolds solve.
 
+use crate::active::{ActiveLubrication, PortLinearization};
 use crate::bearing::Land;
 use crate::error::GeometryError;
 use crate::model::GridSpec;
 use nalgebra::{Complex, DMatrix};
 use reynolds_core::grid::Nodes;
-use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, Reynolds, StaticSolution};
+use reynolds_core::inject::orifice_conductance;
+use reynolds_core::{
+    integrate, Cavitation, Edges, Injection, LcpOptions, Orifice, Port, Reynolds, StaticSolution,
+};
 use std::f64::consts::PI;
 
 /// How a pad is supported.
@@ -143,6 +147,8 @@ pub struct TiltingPadBearing {
     pub physical: Option<Physical>,
     /// Hold every pad at zero tilt (a fixed-geometry lobed bearing built from the pads).
     pub lock_tilt: bool,
+    /// Orifices and servo valves (active lubrication); needs `physical`.
+    pub active: Option<ActiveLubrication>,
 }
 
 /// Pad mass and support in solver units (see [`TiltingPadModel`]).
@@ -202,6 +208,7 @@ impl TiltingPadBearing {
             pads,
             physical: None,
             lock_tilt: false,
+            active: None,
         };
         b.validate_geometry()?;
         Ok(b)
@@ -211,6 +218,14 @@ impl TiltingPadBearing {
     /// physical bearing.
     pub fn validate(&self) -> Result<(), GeometryError> {
         self.validate_geometry()?;
+        if let Some(a) = &self.active {
+            if self.physical.is_none() {
+                return Err(GeometryError::Invalid(
+                    "active lubrication needs the physical bearing (radius, length, clearance, viscosity, speed)".into(),
+                ));
+            }
+            a.validate(self.pads.len())?;
+        }
         for (i, p) in self.pads.iter().enumerate() {
             let needs_physical = p.mass_kg > 0.0 || p.inertia_kg_m2 > 0.0 || p.moves_radially();
             if needs_physical && self.physical.is_none() {
@@ -354,9 +369,18 @@ impl TiltingPadBearing {
 pub struct TiltingPadModel {
     bearing: TiltingPadBearing,
     solvers: Vec<Reynolds>,
+    /// Per pad: its orifices on its grid (footprint, conductance) and its global port.
+    injection: Vec<Option<PadInjection>>,
     cavitation: Cavitation,
     dynamics: Vec<PadDynamics>,
     dofs: Vec<Dof>,
+}
+
+/// The orifices of one pad on its grid.
+#[derive(Debug, Clone)]
+struct PadInjection {
+    orifices: Vec<Orifice>,
+    port: usize,
 }
 
 /// What a generalized coordinate is.
@@ -400,6 +424,9 @@ pub struct TiltingPadSolution {
     pub pad_blocks: Vec<(usize, usize)>,
     /// Whether every pad's cavitation set satisfied the complementarity conditions.
     pub settled: bool,
+    /// The lumped port responses (active lubrication with injection), for
+    /// [`crate::active::ActiveDynamics`].
+    pub ports: Option<PortLinearization>,
 }
 
 /// Largest change of any coordinate (units of C) in one Newton step.
@@ -469,6 +496,10 @@ fn root_1d(
 
 /// One pad's film solution and linearization (see `TiltingPadModel::pad_block`).
 struct PadBlock {
+    /// Global port, generalized force per unit port pressure (per local coordinate),
+    /// film-side port flow per coordinate displacement and velocity, port flow per unit port
+    /// pressure, static port pressure and flow.
+    port: Option<PadPort>,
     dofs: Vec<usize>,
     q: Vec<f64>,
     k: DMatrix<f64>,
@@ -480,6 +511,17 @@ struct PadBlock {
     factorizations: usize,
     settled: bool,
     active: Vec<bool>,
+}
+
+#[derive(Debug, Clone)]
+struct PadPort {
+    port: usize,
+    e: Vec<f64>,
+    n_disp: Vec<f64>,
+    n_vel: Vec<f64>,
+    f: f64,
+    pressure: f64,
+    flow: f64,
 }
 
 /// Regularizing tilt stiffness, relative to the load (see the module docs).
@@ -494,19 +536,68 @@ impl TiltingPadModel {
     ) -> Result<TiltingPadModel, GeometryError> {
         bearing.validate()?;
         let a = bearing.length_to_diameter.powi(-2);
-        let solvers = bearing
-            .pads
-            .iter()
-            .map(|p| {
-                let theta = Nodes::clustered(
-                    p.start,
-                    p.end,
-                    grid.circumferential,
-                    grid.circumferential_clustering,
-                )?;
-                Ok(Reynolds::new(grid.grid(theta, false)?, a)?)
-            })
-            .collect::<Result<Vec<_>, GeometryError>>()?;
+        let mut solvers = Vec::with_capacity(bearing.pads.len());
+        let mut injection = Vec::with_capacity(bearing.pads.len());
+        for (i, p) in bearing.pads.iter().enumerate() {
+            let theta = Nodes::clustered(
+                p.start,
+                p.end,
+                grid.circumferential,
+                grid.circumferential_clustering,
+            )?;
+            // Pads with orifices get refined grids in every mode (so that modes compare on
+            // the same grids); the orifices carry flow only when the mode injects.
+            let sites: Vec<_> = match (&bearing.active, &bearing.physical) {
+                (Some(act), Some(_)) => {
+                    act.orifices.iter().filter(|o| o.pad == i).copied().collect()
+                }
+                _ => Vec::new(),
+            };
+            if sites.is_empty() {
+                solvers.push(Reynolds::new(grid.grid(theta, false)?, a)?);
+                injection.push(None);
+                continue;
+            }
+            let (act, ph) = match (&bearing.active, &bearing.physical) {
+                (Some(a), Some(p)) => (a, p),
+                _ => unreachable!("sites need both"),
+            };
+            let arc = p.end - p.start;
+            let centre = |o: &crate::active::OrificeSite| p.start + o.position * arc;
+            let tf: Vec<(f64, f64)> = sites
+                .iter()
+                .map(|o| (centre(o), 0.5 * o.diameter_m / ph.radius_m))
+                .collect();
+            let zf: Vec<(f64, f64)> = sites
+                .iter()
+                .map(|o| (o.zbar, o.diameter_m / ph.length_m))
+                .collect();
+            let theta = theta.refined(&tf, act.cells_across, false)?;
+            let solver = Reynolds::new(grid.grid_refined(theta, &zf, act.cells_across)?, a)?;
+            let port = act.port_of_pad(i).expect("validated: pad has a port");
+            let orifices = sites
+                .iter()
+                .zip(tf.iter().zip(&zf))
+                .map(|(o, (&(tc, rt), &(zc, rz)))| {
+                    // On a half grid an orifice off the mid-plane stands for itself and its
+                    // mirror image; its footprint is searched on the grid's side.
+                    let zc = if solver.grid().is_half() { zc.abs() } else { zc };
+                    Ok(Orifice {
+                        weights: solver.orifice_footprint(tc, zc, rt, rz)?,
+                        conductance: orifice_conductance(
+                            o.diameter_m,
+                            o.length_m,
+                            ph.radius_m,
+                            ph.clearance_m,
+                            ph.length_m,
+                        ),
+                        port: 0,
+                    })
+                })
+                .collect::<Result<Vec<_>, GeometryError>>()?;
+            solvers.push(solver);
+            injection.push(act.mode.injects().then_some(PadInjection { orifices, port }));
+        }
         let mut dofs = vec![Dof::X, Dof::Y];
         for (i, p) in bearing.pads.iter().enumerate() {
             if !bearing.lock_tilt {
@@ -520,6 +611,7 @@ impl TiltingPadModel {
             dynamics: bearing.dynamics(),
             bearing: bearing.clone(),
             solvers,
+            injection,
             cavitation,
             dofs,
         })
@@ -609,8 +701,15 @@ impl TiltingPadModel {
         let land = pad.land();
         let grid = solver.grid();
         let h = grid.sample_theta(&|t| land.film(t, xe, ye));
-        let sol: StaticSolution =
-            solver.solve_with(&h, self.cavitation, &Edges::ambient(), warm, lcp)?;
+        let inj = self.pad_injection(i);
+        let sol: StaticSolution = solver.solve_injected(
+            &h,
+            self.cavitation,
+            &Edges::ambient(),
+            inj.as_ref(),
+            warm,
+            lcp,
+        )?;
         // The coordinates this pad's film depends on, with dh/dq as functions of theta.
         let tp = pad.pivot_angle;
         let mut dofs = Vec::new();
@@ -641,7 +740,37 @@ impl TiltingPadModel {
             }
         }
         let [lo, hi] = integrate::side_flow(grid, sol.film(), &sol.p, solver.axial_coeff());
+        let port = match (&self.injection[i], &inj) {
+            (Some(pi), Some(inj)) => {
+                let resp = sol.port_responses()?;
+                let r = &resp[0];
+                let g: Vec<f64> = inj.orifices.iter().map(|o| o.conductance).collect();
+                // Film-side port flow of a field with the port pressure held:
+                // -sum_o G_o w_o^T f.
+                let flow_of = |f: &[f64]| -> f64 {
+                    sol.orifice_means(f)
+                        .iter()
+                        .zip(&g)
+                        .map(|(m, g)| -g * m)
+                        .sum()
+                };
+                Some(PadPort {
+                    port: pi.port,
+                    e: fields
+                        .iter()
+                        .map(|f| integrate::weighted_field(grid, r, f))
+                        .collect(),
+                    n_disp: pert.iter().map(|p| flow_of(&p.displacement)).collect(),
+                    n_vel: pert.iter().map(|p| flow_of(&p.velocity)).collect(),
+                    f: g.iter().sum::<f64>() + flow_of(r),
+                    pressure: sol.port_pressures[0],
+                    flow: sol.orifice_flows.iter().sum(),
+                })
+            }
+            _ => None,
+        };
         Ok(PadBlock {
+            port,
             dofs,
             q,
             k,
@@ -654,6 +783,31 @@ impl TiltingPadModel {
             settled: sol.settled,
             active: sol.active_set().to_vec(),
         })
+    }
+
+    /// The injection of pad `i` for its solve: its orifices and its port's static supply.
+    fn pad_injection(&self, i: usize) -> Option<Injection> {
+        let pi = self.injection[i].as_ref()?;
+        let act = self.bearing.active.as_ref()?;
+        let ph = self.bearing.physical.as_ref()?;
+        let (flow, conductance) = act.static_supply(pi.port, ph);
+        Some(Injection {
+            orifices: pi.orifices.clone(),
+            ports: vec![Port {
+                supply_flow: flow,
+                supply_conductance: conductance,
+            }],
+        })
+    }
+
+    /// The same model with every under-lapped valve supplied at `supply_pressure_pa` (the
+    /// grids and their symbolic analyses are shared).
+    pub fn with_supply_pressure(&self, supply_pressure_pa: f64) -> Result<Self, GeometryError> {
+        let mut out = self.clone();
+        if let Some(a) = &self.bearing.active {
+            out.bearing.active = Some(a.with_supply_pressure(supply_pressure_pa)?);
+        }
+        Ok(out)
     }
 
     /// Bring every pad into equilibrium with the journal held at `(x, y)` (the pads are
@@ -775,6 +929,16 @@ impl TiltingPadModel {
         let mut fact = 0;
         let mut settled = true;
         let mut active = Vec::with_capacity(self.solvers.len());
+        let np = self.bearing.active.as_ref().map_or(0, |a| a.n_ports());
+        let any_port = self.injection.iter().any(|p| p.is_some());
+        let mut pl = PortLinearization {
+            force_per_pressure: DMatrix::zeros(nd, np),
+            flow_per_displacement: DMatrix::zeros(np, nd),
+            flow_per_velocity: DMatrix::zeros(np, nd),
+            flow_per_pressure: DMatrix::zeros(np, np),
+            pressures: vec![0.0; np],
+            flows: vec![0.0; np],
+        };
         for i in 0..self.bearing.pads.len() {
             let w = warm.and_then(|w| w.get(i)).map(|v| v.as_slice());
             let blk = self.pad_block(i, u[0], u[1], tilts[i], radial[i], w, lcp)?;
@@ -784,6 +948,17 @@ impl TiltingPadModel {
                     k[(ka, kb)] += blk.k[(a, bb)];
                     b[(ka, kb)] += blk.b[(a, bb)];
                 }
+            }
+            if let Some(pp) = &blk.port {
+                let k = pp.port;
+                for (a, &ka) in blk.dofs.iter().enumerate() {
+                    pl.force_per_pressure[(ka, k)] += pp.e[a];
+                    pl.flow_per_displacement[(k, ka)] += pp.n_disp[a];
+                    pl.flow_per_velocity[(k, ka)] += pp.n_vel[a];
+                }
+                pl.flow_per_pressure[(k, k)] += pp.f;
+                pl.pressures[k] = pp.pressure;
+                pl.flows[k] += pp.flow;
             }
             friction += blk.friction;
             peak = f64::max(peak, blk.peak);
@@ -829,6 +1004,7 @@ impl TiltingPadModel {
                 factorizations: fact,
                 pad_blocks: self.pad_blocks(),
                 settled,
+                ports: any_port.then_some(pl),
             },
             active,
         ))

@@ -79,6 +79,76 @@ impl Nodes {
         Ok(Nodes(v))
     }
 
+    /// These nodes refined around features (orifices): each feature `(centre, radius)` gets a
+    /// band `|x - centre| <= 1.5 radius` of spacing `2 radius / cells_across`, from which the
+    /// spacing grows by at most 15 % per cell until it meets this list's own spacing, which it
+    /// keeps elsewhere. Nodes are placed by equidistributing the node density
+    /// `max(base density, feature densities)`; the count follows from it (rounded up to an odd
+    /// count when `odd`, so that a list symmetric about 0 keeps a node at 0). Features outside
+    /// `[first, last]` are ignored. Without features the nodes are returned unchanged.
+    pub fn refined(
+        &self,
+        features: &[(f64, f64)],
+        cells_across: f64,
+        odd: bool,
+    ) -> Result<Nodes, ReynoldsError> {
+        let (a, b) = (self.0[0], self.0[self.0.len() - 1]);
+        let feats: Vec<(f64, f64)> = features
+            .iter()
+            .copied()
+            .filter(|&(c, r)| c >= a && c <= b && r > 0.0)
+            .collect();
+        if feats.is_empty() {
+            return Ok(self.clone());
+        }
+        if !(cells_across >= 1.0) {
+            return Err(ReynoldsError::Grid(format!(
+                "cells across a feature must be >= 1, got {cells_across}"
+            )));
+        }
+        // Density (nodes per unit length) on a fine sampling.
+        let samples = 20_000;
+        let dx = (b - a) / samples as f64;
+        let base = |x: f64| -> f64 {
+            let k = self.0.partition_point(|&v| v <= x).clamp(1, self.0.len() - 1);
+            1.0 / (self.0[k] - self.0[k - 1])
+        };
+        let density = |x: f64| -> f64 {
+            let mut d = base(x);
+            for &(c, r) in &feats {
+                let s0 = 2.0 * r / cells_across;
+                let dist = ((x - c).abs() - 1.5 * r).max(0.0);
+                d = d.max(1.0 / (s0 + 0.15 * dist));
+            }
+            d
+        };
+        let mut cum = Vec::with_capacity(samples + 1);
+        cum.push(0.0);
+        for k in 0..samples {
+            let x = a + (k as f64 + 0.5) * dx;
+            cum.push(cum[k] + density(x) * dx);
+        }
+        let total = cum[samples];
+        let mut n = total.ceil() as usize + 1;
+        if odd && n % 2 == 0 {
+            n += 1;
+        }
+        let mut v = Vec::with_capacity(n);
+        for k in 0..n {
+            let target = total * k as f64 / (n - 1) as f64;
+            let i = cum.partition_point(|&c| c < target).clamp(1, samples);
+            let (c0, c1) = (cum[i - 1], cum[i]);
+            let f = if c1 > c0 { (target - c0) / (c1 - c0) } else { 0.0 };
+            v.push(a + (i as f64 - 1.0 + f) * dx);
+        }
+        v[0] = a;
+        v[n - 1] = b;
+        if odd && a < 0.0 && b > 0.0 && (a + b).abs() < 1e-12 {
+            v[n / 2] = 0.0;
+        }
+        Nodes::from_vec(v)
+    }
+
     /// The coordinates.
     pub fn as_slice(&self) -> &[f64] {
         &self.0
@@ -439,4 +509,31 @@ pub struct Field {
     pub node: Vec<f64>,
     pub face_t: Vec<f64>,
     pub face_z: Vec<f64>,
+}
+
+#[cfg(test)]
+mod refine_tests {
+    use super::Nodes;
+
+    /// An orifice of radius 0.01 on [0, 1] with 21 base nodes (spacing 0.05, wider than the
+    /// orifice): after refinement at least 4 cells lie across it, spacing grows by at most
+    /// ~15 % per cell, and far from it the base spacing is kept.
+    #[test]
+    fn refinement_resolves_a_small_feature() {
+        let base = Nodes::uniform(0.0, 1.0, 21).unwrap();
+        let r = base.refined(&[(0.5, 0.01)], 4.0, true).unwrap();
+        let v = r.as_slice();
+        assert!(v.len() % 2 == 1);
+        let inside = v.iter().filter(|&&x| (x - 0.5).abs() < 0.01).count();
+        assert!(inside >= 3, "{inside} nodes inside the orifice");
+        for w in v.windows(3) {
+            let ratio = (w[2] - w[1]) / (w[1] - w[0]);
+            assert!(ratio < 1.2 && ratio > 1.0 / 1.2, "ratio {ratio}");
+        }
+        assert!((v[1] - v[0] - 0.05).abs() < 0.005, "first cell {}", v[1] - v[0]);
+        // Symmetric base and feature keep a node at the centre of a symmetric list.
+        let zb = Nodes::uniform(-1.0, 1.0, 11).unwrap();
+        let zr = zb.refined(&[(0.0, 0.05)], 4.0, true).unwrap();
+        assert_eq!(zr.as_slice()[zr.len() / 2], 0.0);
+    }
 }

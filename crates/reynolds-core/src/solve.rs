@@ -411,6 +411,7 @@ impl Reynolds {
         gz: &[f64],
         active: &[bool],
     ) -> Result<Llt<usize, f64>, ReynoldsError> {
+        FACTORIZATIONS.with(|c| c.set(c.get() + 1));
         let pat = &*self.pattern;
         let n = pat.node.len();
         let mut diag = vec![0.0; n];
@@ -437,6 +438,16 @@ impl Reynolds {
         Llt::try_new_with_symbolic(pat.symbolic.clone(), mat, Side::Lower)
             .map_err(|e| ReynoldsError::Factorization(format!("{e:?}")))
     }
+}
+
+thread_local! {
+    static FACTORIZATIONS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// Sparse factorizations performed on the calling thread so far (every grid, coarse levels
+/// included): lets a test show that some work needs none.
+pub fn factorizations_on_this_thread() -> u64 {
+    FACTORIZATIONS.with(|c| c.get())
 }
 
 /// Solve each column (one value per unknown) in place with a factorization.

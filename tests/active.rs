@@ -1,0 +1,230 @@
+//! Active lubrication (issue 4): injection through servo-valve-controlled orifices on a
+//! four-pad tilting-pad bearing modelled on the thesis's rig, and the thesis's findings
+//! (section 4.1.1) as tests.
+
+use bearing_geometry::active::{ActiveDynamics, FrequencyTerms};
+use bearing_geometry::{
+    ActiveLubrication, Gains, GridSpec, Mode, NewtonOptions, OrificeSite, Physical, Pivot,
+    TiltingPadBearing, TiltingPadModel, TiltingPadSolution, ValveLine,
+};
+use reynolds_core::Cavitation;
+use servo::{Lap, LinearRange, ServoValve};
+use std::f64::consts::PI;
+
+/// The rig: D = 100 mm, L = 50 mm, C = 55.6 um (the clearance that the thesis's region I of
+/// +-1.5e4 V/m implies with eq. 4.1.1), 2400 rpm, 0.03 Pa s; four 80-degree pads, load
+/// between pads, preload 0.25, one orifice (2 mm, 20 mm long) in the middle of each pad;
+/// two valves on the 45 and 135 degree axes (pads 1/3 and 2/4).
+fn physical() -> Physical {
+    Physical {
+        radius_m: 0.05,
+        length_m: 0.05,
+        clearance_m: 5.556e-5,
+        pad_thickness_m: 0.015,
+        viscosity_pa_s: 0.03,
+        speed_rad_s: 2400.0 / 60.0 * 2.0 * PI,
+    }
+}
+
+fn valve(supply_pa: f64) -> ServoValve {
+    ServoValve::new(
+        4.0e-5,
+        2.0 * PI * 150.0,
+        0.7,
+        2.0e-12,
+        Lap::UnderLapped {
+            leakage_m3_per_s_per_pa: 3.0e-13,
+            supply_pressure_pa: supply_pa,
+        },
+    )
+    .unwrap()
+}
+
+fn rig(mode: Mode, supply_pa: f64) -> TiltingPadBearing {
+    let mut b =
+        TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 45.0, Pivot::Rigid, 0.0, 0.0)
+            .unwrap();
+    b.physical = Some(physical());
+    let orifices = (0..4)
+        .map(|pad| OrificeSite {
+            pad,
+            position: 0.5,
+            zbar: 0.0,
+            diameter_m: 2.0e-3,
+            length_m: 2.0e-2,
+        })
+        .collect();
+    let line = |axis_deg: f64, pad_a: usize, pad_b: usize| ValveLine {
+        valve: valve(supply_pa),
+        axis_deg,
+        pad_a,
+        pad_b,
+        line_capacitance_m3_per_pa: 0.0,
+        gain_scale: 1.0,
+    };
+    b.active = Some(ActiveLubrication {
+        orifices,
+        valves: vec![line(45.0, 0, 2), line(135.0, 1, 3)],
+        mode,
+        cells_across: 4.0,
+        range: LinearRange::thesis(5.556e-5).unwrap(),
+    });
+    b
+}
+
+fn grid() -> GridSpec {
+    GridSpec::uniform(20, 11)
+}
+
+fn opts() -> NewtonOptions {
+    NewtonOptions {
+        tolerance: 1e-9,
+        max_iterations: 100,
+        ..Default::default()
+    }
+}
+
+fn solve(b: &TiltingPadBearing, s: f64) -> (TiltingPadModel, TiltingPadSolution) {
+    let m = TiltingPadModel::new(b, &grid(), Cavitation::SwiftStieber).unwrap();
+    let sol = m.at_sommerfeld(s, &opts()).unwrap();
+    (m, sol)
+}
+
+fn terms(b: &TiltingPadBearing, sol: &TiltingPadSolution, w: f64) -> FrequencyTerms {
+    let act = b.active.as_ref().unwrap();
+    ActiveDynamics::new(sol, act, b.physical.as_ref().unwrap())
+        .unwrap()
+        .at_frequency(w)
+        .unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+/// Injection closed: zero-lapped valves (no leakage), no load-pressure flow, stiff lines.
+/// Each port is a dead end, so no oil flows through any orifice, statically or dynamically,
+/// and the bearing is the passive one — equilibrium and coefficients at any gains-zero
+/// frequency — to solver tolerance.
+#[test]
+fn closed_injection_equals_the_passive_bearing() {
+    let mut b = rig(Mode::Hybrid, 5.0e6);
+    for l in &mut b.active.as_mut().unwrap().valves {
+        l.valve = ServoValve::new(4.0e-5, 2.0 * PI * 150.0, 0.7, 0.0, Lap::ZeroLapped).unwrap();
+    }
+    let (_, sol) = solve(&b, 1.0);
+    let (_, passive) = solve(&rig(Mode::Passive, 5.0e6), 1.0);
+    assert!(sol.ports.is_some() && passive.ports.is_none());
+    let flows = &sol.ports.as_ref().unwrap().flows;
+    assert!(flows.iter().all(|q| q.abs() < 1e-9), "orifice flows {flows:?}");
+    assert!(rel(sol.x, passive.x) < 1e-7 && (sol.y - passive.y).abs() < 1e-7);
+    let w = sol.load();
+    for f in [0.5, 1.0, 3.0] {
+        let t = terms(&b, &sol, f);
+        let (a, sat) = t.coefficients(Gains { p_v_per_m: 0.0, d_v_s_per_m: 0.0 });
+        assert!(!sat);
+        let p = passive.reduced(f);
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((a.k[i][j] - p.k[i][j]).abs() < 1e-6 * w * 2.0, "k{i}{j} at {f}");
+                assert!((a.b[i][j] - p.b[i][j]).abs() < 1e-6 * w * 2.0, "c{i}{j} at {f}");
+            }
+        }
+    }
+}
+
+/// Mass conservation at every port: the flow that enters the film through a pad's orifice
+/// is the valve's static flow at the port pressure, `c_l (P_s - 2 P)`, and the flow that
+/// enters the films leaves them (checked per pad in reynolds-core); here to 1e-9 of the
+/// largest flow.
+#[test]
+fn port_flows_balance_the_valve() {
+    let b = rig(Mode::Hybrid, 5.0e6);
+    let (_, sol) = solve(&b, 1.0);
+    let ph = physical();
+    let pu = ph.viscosity_pa_s * ph.speed_rad_s * ph.radius_m.powi(2) / ph.clearance_m.powi(2);
+    let qu = ph.speed_rad_s * ph.radius_m * ph.clearance_m * ph.length_m / 2.0;
+    let pl = sol.ports.as_ref().unwrap();
+    let big = pl.flows.iter().fold(0.0f64, |s, q| s.max(q.abs()));
+    for k in 0..4 {
+        let p = pl.pressures[k] * pu;
+        let valve = 3.0e-13 * (5.0e6 - 2.0 * p) / qu;
+        assert!((pl.flows[k] - valve).abs() < 1e-9 * big, "port {k}: {} vs {valve}", pl.flows[k]);
+    }
+}
+
+/// Superposition is exact: the affine gain form `Z_0 + sum g_v R_v` equals the lumped system
+/// solved with the controller inside it, at random frequencies and complex gains, to 1e-8;
+/// and evaluating frequencies and gains performs no factorization.
+#[test]
+fn superposition_equals_the_controller_inside_the_system() {
+    let b = rig(Mode::Active, 5.0e6);
+    let (_, sol) = solve(&b, 1.0);
+    let act = b.active.as_ref().unwrap();
+    let dynm = ActiveDynamics::new(&sol, act, b.physical.as_ref().unwrap()).unwrap();
+    let before = reynolds_core::factorizations_on_this_thread();
+    let mut seed = 12345u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..20 {
+        let w = 0.2 + 10.0 * rnd();
+        let gp = 2.0e4 * (rnd() - 0.5);
+        let gd = 40.0 * (rnd() - 0.5);
+        let t = dynm.at_frequency(w).unwrap();
+        let (fast, sat) = t.coefficients(Gains { p_v_per_m: gp, d_v_s_per_m: gd });
+        if sat {
+            continue;
+        }
+        let g = nalgebra::Complex::new(gp, w * physical().speed_rad_s * gd);
+        let z = dynm.impedance_with_gains(w, &[g, g]).unwrap();
+        let direct = bearing_geometry::active::reduce_dense(&z, w).unwrap();
+        let scale = direct.k.iter().flatten().chain(direct.b.iter().flatten()).fold(0.0f64, |s, v| s.max(v.abs()));
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((fast.k[i][j] - direct.k[i][j]).abs() < 1e-8 * scale, "k{i}{j} w {w} gp {gp} gd {gd}");
+                assert!((fast.b[i][j] - direct.b[i][j]).abs() < 1e-8 * scale, "c{i}{j} w {w}");
+            }
+        }
+    }
+    // 30 frequencies x 21 x 21 gains: no factorization.
+    for f in 1..=30 {
+        let t = dynm.at_frequency(0.25 * f as f64).unwrap();
+        for a in 0..21 {
+            for d in 0..21 {
+                let _ = t.coefficients(Gains {
+                    p_v_per_m: -1.5e4 + 1.5e3 * a as f64,
+                    d_v_s_per_m: -20.0 + 2.0 * d as f64,
+                });
+            }
+        }
+    }
+    assert_eq!(reynolds_core::factorizations_on_this_thread(), before);
+}
+
+#[test]
+#[ignore]
+fn explore() {
+    let b = rig(Mode::Active, 5.0e6);
+    let (_m, sol) = solve(&b, 1.0);
+    println!("x {} y {} tilts {:?} fact {}", sol.x, sol.y, sol.tilts, sol.factorizations);
+    println!("ports {:?}", sol.ports.as_ref().unwrap().pressures);
+    println!("flows {:?}", sol.ports.as_ref().unwrap().flows);
+    let w = sol.load();
+    let t = terms(&b, &sol, 1.0);
+    for gp in [-3e4, -1.5e4, -1e4, 0.0, 1e4, 1.5e4, 3e4] {
+        let (r, sat) = t.coefficients(Gains { p_v_per_m: gp, d_v_s_per_m: 0.0 });
+        println!(
+            "gp {gp:9.0} kxx {:8.4} kyy {:8.4} kxy {:8.4} cxx {:8.4} cyy {:8.4} sat {sat}",
+            r.k[0][0] / w, r.k[1][1] / w, r.k[0][1] / w, r.b[0][0] / w, r.b[1][1] / w
+        );
+    }
+    let p = sol.reduced(1.0);
+    println!("no ports: kxx {:8.4} kyy {:8.4} cxx {:8.4}", p.k[0][0] / w, p.k[1][1] / w, p.b[0][0] / w);
+    let bp = rig(Mode::Passive, 5.0e6);
+    let (_m, sp) = solve(&bp, 1.0);
+    let wp = sp.load();
+    let p = sp.reduced(1.0);
+    println!("passive: x {} y {} kxx {:8.4} kyy {:8.4} cxx {:8.4}", sp.x, sp.y, p.k[0][0] / wp, p.k[1][1] / wp, p.b[0][0] / wp);
+}
