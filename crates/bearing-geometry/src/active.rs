@@ -218,7 +218,11 @@ impl ActiveLubrication {
                 leakage_m3_per_s_per_pa: c,
                 supply_pressure_pa: ps,
             } => {
-                let ps = if self.mode == Mode::SupplyLost { 0.0 } else { ps };
+                let ps = if self.mode == Mode::SupplyLost {
+                    0.0
+                } else {
+                    ps
+                };
                 (c * ps / units.flow, 2.0 * c * units.pressure / units.flow)
             }
         }
@@ -381,7 +385,9 @@ impl<'a> ActiveDynamics<'a> {
         let np = self.lub.n_ports();
         let u = &self.units;
         let w_rad = w * u.speed;
-        let mut m = DMatrix::from_fn(np, np, |r, c| Complex::new(pl.flow_per_pressure[(r, c)], 0.0));
+        let mut m = DMatrix::from_fn(np, np, |r, c| {
+            Complex::new(pl.flow_per_pressure[(r, c)], 0.0)
+        });
         let mut gammas = Vec::with_capacity(self.lub.valves.len());
         for (v, l) in self.lub.valves.iter().enumerate() {
             let (a, b) = (2 * v, 2 * v + 1);
@@ -425,7 +431,10 @@ impl<'a> ActiveDynamics<'a> {
         let n = z.nrows();
         let np = m.nrows();
         let mut rhs = DMatrix::from_fn(np, n, |r, c| {
-            -Complex::new(pl.flow_per_displacement[(r, c)], w * pl.flow_per_velocity[(r, c)])
+            -Complex::new(
+                pl.flow_per_displacement[(r, c)],
+                w * pl.flow_per_velocity[(r, c)],
+            )
         });
         for (g, gv) in gammas.iter().zip(gains) {
             for r in 0..np {
@@ -438,7 +447,9 @@ impl<'a> ActiveDynamics<'a> {
             .lu()
             .solve(&rhs)
             .ok_or_else(|| GeometryError::Invalid("singular port system".into()))?;
-        let e = DMatrix::from_fn(n, np, |r, c| Complex::new(pl.force_per_pressure[(r, c)], 0.0));
+        let e = DMatrix::from_fn(n, np, |r, c| {
+            Complex::new(pl.force_per_pressure[(r, c)], 0.0)
+        });
         Ok(z - e * dp)
     }
 
@@ -454,9 +465,14 @@ impl<'a> ActiveDynamics<'a> {
         let z = self.sol.impedance(w);
         let n = z.nrows();
         let np = m.nrows();
-        let e = DMatrix::from_fn(n, np, |r, c| Complex::new(pl.force_per_pressure[(r, c)], 0.0));
+        let e = DMatrix::from_fn(n, np, |r, c| {
+            Complex::new(pl.force_per_pressure[(r, c)], 0.0)
+        });
         let nw = DMatrix::from_fn(np, n, |r, c| {
-            Complex::new(pl.flow_per_displacement[(r, c)], w * pl.flow_per_velocity[(r, c)])
+            Complex::new(
+                pl.flow_per_displacement[(r, c)],
+                w * pl.flow_per_velocity[(r, c)],
+            )
         });
         let lu = m.lu();
         let minv_n = lu

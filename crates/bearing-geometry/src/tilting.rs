@@ -548,9 +548,12 @@ impl TiltingPadModel {
             // Pads with orifices get refined grids in every mode (so that modes compare on
             // the same grids); the orifices carry flow only when the mode injects.
             let sites: Vec<_> = match (&bearing.active, &bearing.physical) {
-                (Some(act), Some(_)) => {
-                    act.orifices.iter().filter(|o| o.pad == i).copied().collect()
-                }
+                (Some(act), Some(_)) => act
+                    .orifices
+                    .iter()
+                    .filter(|o| o.pad == i)
+                    .copied()
+                    .collect(),
                 _ => Vec::new(),
             };
             if sites.is_empty() {
@@ -581,7 +584,11 @@ impl TiltingPadModel {
                 .map(|(o, (&(tc, rt), &(zc, rz)))| {
                     // On a half grid an orifice off the mid-plane stands for itself and its
                     // mirror image; its footprint is searched on the grid's side.
-                    let zc = if solver.grid().is_half() { zc.abs() } else { zc };
+                    let zc = if solver.grid().is_half() {
+                        zc.abs()
+                    } else {
+                        zc
+                    };
                     Ok(Orifice {
                         weights: solver.orifice_footprint(tc, zc, rt, rz)?,
                         conductance: orifice_conductance(
@@ -596,7 +603,11 @@ impl TiltingPadModel {
                 })
                 .collect::<Result<Vec<_>, GeometryError>>()?;
             solvers.push(solver);
-            injection.push(act.mode.injects().then_some(PadInjection { orifices, port }));
+            injection.push(
+                act.mode
+                    .injects()
+                    .then_some(PadInjection { orifices, port }),
+            );
         }
         let mut dofs = vec![Dof::X, Dof::Y];
         for (i, p) in bearing.pads.iter().enumerate() {

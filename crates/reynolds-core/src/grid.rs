@@ -110,7 +110,10 @@ impl Nodes {
         let samples = 20_000;
         let dx = (b - a) / samples as f64;
         let base = |x: f64| -> f64 {
-            let k = self.0.partition_point(|&v| v <= x).clamp(1, self.0.len() - 1);
+            let k = self
+                .0
+                .partition_point(|&v| v <= x)
+                .clamp(1, self.0.len() - 1);
             1.0 / (self.0[k] - self.0[k - 1])
         };
         let density = |x: f64| -> f64 {
@@ -138,7 +141,11 @@ impl Nodes {
             let target = total * k as f64 / (n - 1) as f64;
             let i = cum.partition_point(|&c| c < target).clamp(1, samples);
             let (c0, c1) = (cum[i - 1], cum[i]);
-            let f = if c1 > c0 { (target - c0) / (c1 - c0) } else { 0.0 };
+            let f = if c1 > c0 {
+                (target - c0) / (c1 - c0)
+            } else {
+                0.0
+            };
             v.push(a + (i as f64 - 1.0 + f) * dx);
         }
         v[0] = a;
@@ -530,7 +537,11 @@ mod refine_tests {
             let ratio = (w[2] - w[1]) / (w[1] - w[0]);
             assert!(ratio < 1.2 && ratio > 1.0 / 1.2, "ratio {ratio}");
         }
-        assert!((v[1] - v[0] - 0.05).abs() < 0.005, "first cell {}", v[1] - v[0]);
+        assert!(
+            (v[1] - v[0] - 0.05).abs() < 0.005,
+            "first cell {}",
+            v[1] - v[0]
+        );
         // Symmetric base and feature keep a node at the centre of a symmetric list.
         let zb = Nodes::uniform(-1.0, 1.0, 11).unwrap();
         let zr = zb.refined(&[(0.0, 0.05)], 4.0, true).unwrap();

@@ -227,9 +227,18 @@ impl Lumped {
         let rows = inj
             .orifices
             .iter()
-            .map(|o| o.weights.iter().map(|&(m, w)| (pat.unknown[m], w)).collect())
+            .map(|o| {
+                o.weights
+                    .iter()
+                    .map(|&(m, w)| (pat.unknown[m], w))
+                    .collect()
+            })
             .collect();
-        let g: Vec<f64> = inj.orifices.iter().map(|o| o.conductance / mirror).collect();
+        let g: Vec<f64> = inj
+            .orifices
+            .iter()
+            .map(|o| o.conductance / mirror)
+            .collect();
         let port: Vec<usize> = inj.orifices.iter().map(|o| o.port).collect();
         let supply = inj.ports.iter().map(|p| p.supply_flow / mirror).collect();
         let d = (0..inj.ports.len())
@@ -471,7 +480,9 @@ mod tests {
     }
 
     fn injection(s: &Reynolds, tc: f64, f: f64, y: f64) -> Injection {
-        let w = s.orifice_footprint(tc, 0.0, 5f64.to_radians(), 0.3).unwrap();
+        let w = s
+            .orifice_footprint(tc, 0.0, 5f64.to_radians(), 0.3)
+            .unwrap();
         Injection {
             orifices: vec![Orifice {
                 weights: w,
@@ -494,7 +505,14 @@ mod tests {
         let inj = injection(&s, tc, 0.3, 0.5);
         let h = s.grid().sample_theta(&|t| 1.0 - 0.4 * (t - tc - 0.3).cos());
         let sol = s
-            .solve_injected(&h, Cavitation::Gumbel, &Edges::ambient(), Some(&inj), None, &Default::default())
+            .solve_injected(
+                &h,
+                Cavitation::Gumbel,
+                &Edges::ambient(),
+                Some(&inj),
+                None,
+                &Default::default(),
+            )
             .unwrap();
         assert!(sol.cavitated.iter().all(|c| !c), "test wants a full film");
         let pat = &*s.pattern;
@@ -531,7 +549,12 @@ mod tests {
         let scale = rhs[0].iter().fold(0.0f64, |s, v| s.max(v.abs()));
         for u in 0..n {
             let d = (sol.p[pat.node[u]] - rhs[0][u]).abs();
-            assert!(d < 1e-10 * scale, "node {u}: {} vs {}", sol.p[pat.node[u]], rhs[0][u]);
+            assert!(
+                d < 1e-10 * scale,
+                "node {u}: {} vs {}",
+                sol.p[pat.node[u]],
+                rhs[0][u]
+            );
         }
         assert!((sol.port_pressures[0] - rhs[0][n]).abs() < 1e-10 * scale);
         // The orifice flow is the valve's flow at that port pressure.
@@ -567,7 +590,11 @@ mod tests {
             let q = sol.orifice_flows[0];
             assert!(q > 0.1, "injection flows: {q}");
             let err = (out + lo + hi - q).abs() / q;
-            assert!(err < 1e-9, "half {half}: out {} vs injected {q}", out + lo + hi);
+            assert!(
+                err < 1e-9,
+                "half {half}: out {} vs injected {q}",
+                out + lo + hi
+            );
         }
     }
 
@@ -584,7 +611,9 @@ mod tests {
         let with = s
             .solve_injected(&h, Cavitation::SwiftStieber, &e, Some(&inj), None, &opts)
             .unwrap();
-        let without = s.solve_with(&h, Cavitation::SwiftStieber, &e, None, &opts).unwrap();
+        let without = s
+            .solve_with(&h, Cavitation::SwiftStieber, &e, None, &opts)
+            .unwrap();
         let scale = without.p.iter().fold(0.0f64, |s, v| s.max(v.abs()));
         for (x, y) in with.p.iter().zip(&without.p) {
             assert!((x - y).abs() < 1e-11 * scale);
@@ -603,20 +632,38 @@ mod tests {
         let y = 1e9;
         let solve = |p0: f64| {
             let inj = injection(&s, tc, y * p0, y);
-            s.solve_injected(&h, Cavitation::Gumbel, &Edges::ambient(), Some(&inj), None, &Default::default())
-                .unwrap()
+            s.solve_injected(
+                &h,
+                Cavitation::Gumbel,
+                &Edges::ambient(),
+                Some(&inj),
+                None,
+                &Default::default(),
+            )
+            .unwrap()
         };
         let (s1, s2) = (solve(1.0), solve(1.5));
         let held = injection(&s, tc, 0.0, 0.0);
         let base = s
-            .solve_injected(&h, Cavitation::Gumbel, &Edges::ambient(), Some(&held), None, &Default::default())
+            .solve_injected(
+                &h,
+                Cavitation::Gumbel,
+                &Edges::ambient(),
+                Some(&held),
+                None,
+                &Default::default(),
+            )
             .unwrap();
         let r = &base.port_responses().unwrap()[0];
         let dp = s2.port_pressures[0] - s1.port_pressures[0];
         let scale = r.iter().fold(0.0f64, |s, v| s.max(v.abs()));
         for m in 0..r.len() {
             let fd = (s2.p[m] - s1.p[m]) / dp;
-            assert!((fd - r[m]).abs() < 1e-6 * scale, "node {m}: {fd} vs {}", r[m]);
+            assert!(
+                (fd - r[m]).abs() < 1e-6 * scale,
+                "node {m}: {fd} vs {}",
+                r[m]
+            );
         }
     }
 }

@@ -36,4 +36,6 @@ mod solve;
 pub use assembly::{Edges, Reynolds};
 pub use error::ReynoldsError;
 pub use inject::{Injection, Orifice, Port};
-pub use solve::{factorizations_on_this_thread, Cavitation, LcpOptions, Perturbation, StaticSolution};
+pub use solve::{
+    factorizations_on_this_thread, Cavitation, LcpOptions, Perturbation, StaticSolution,
+};

@@ -200,9 +200,8 @@ impl Reynolds {
             llt.solve_in_place(x.as_mut());
             let woodbury = match &lumped {
                 Some(l) => {
-                    let wb = Woodbury::build(l.clone(), n, &active, &|cols| {
-                        solve_columns(&llt, cols)
-                    });
+                    let wb =
+                        Woodbury::build(l.clone(), n, &active, &|cols| solve_columns(&llt, cols));
                     let mut y: Vec<f64> = (0..n).map(|u| x[(u, 0)]).collect();
                     wb.correct(&c_static, &mut y)?;
                     for u in 0..n {
