@@ -867,7 +867,13 @@ fn csv_header_is_the_documented_column_list() {
                         number(f, &format!("{} row {i} {name}", path.display()));
                     }
                 }
-                assert_eq!(r[header.len() - 1], "ok", "{} row {i}", path.display());
+                // "saturated": a valid row whose valve reached its linear range's limit.
+                let status = &r[header.len() - 1];
+                assert!(
+                    status == "ok" || status == "saturated",
+                    "{} row {i}: {status}",
+                    path.display()
+                );
             }
         }
         let text = fs::read_to_string(&config).unwrap();

@@ -182,7 +182,7 @@ impl ActiveLubrication {
                     s.pad + 1
                 ));
             }
-            if !(s.position > 0.0 && s.position < 1.0) || !(s.zbar.abs() < 1.0) {
+            if !(s.position > 0.0 && s.position < 1.0 && s.zbar.abs() < 1.0) {
                 return bad(format!(
                     "orifice {}: position must be in (0, 1) of the arc and zbar in (-1, 1)",
                     o + 1

@@ -712,7 +712,7 @@ pub fn info(args: InfoArgs) -> anyhow::Result<()> {
     let failed = t.failed_points();
     let _ = writeln!(out, "\nfailed points: {failed} of {}", t.len());
     let mut reasons: BTreeMap<&str, usize> = BTreeMap::new();
-    for s in t.status.iter().filter(|s| s.as_str() != "ok") {
+    for s in t.status.iter().filter(|s| tablegen::table::is_failure(s)) {
         *reasons.entry(s.as_str()).or_insert(0) += 1;
     }
     for (reason, count) in &reasons {

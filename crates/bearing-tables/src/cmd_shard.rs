@@ -882,7 +882,7 @@ pub fn merge(args: MergeArgs) -> anyhow::Result<()> {
     let mut failures: BTreeMap<&str, usize> = BTreeMap::new();
     for p in 0..points {
         let s = merged.status[p * per_point].as_str();
-        if s != "ok" {
+        if tablegen::table::is_failure(s) {
             *failures.entry(s).or_insert(0) += 1;
         }
     }

@@ -462,6 +462,7 @@ impl Woodbury {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::grid::{Grid, Nodes};

@@ -642,10 +642,9 @@ impl StaticSolution {
                 }
                 wb.correct(&c_held, &mut y)?;
                 let mut f = vec![0.0; pat.grid.len()];
-                for u in 0..n {
-                    let m = pat.node[u];
+                for (&m, &yu) in pat.node.iter().zip(&y) {
                     if !self.cavitated[m] {
-                        f[m] = y[u];
+                        f[m] = yu;
                     }
                 }
                 Ok(f)

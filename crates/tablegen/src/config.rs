@@ -18,7 +18,8 @@
 //! ```
 
 use bearing_geometry::{
-    GridSpec, JournalBearing, NewtonOptions, Pad, Physical, Pivot, TiltingPadBearing,
+    ActiveLubrication, GridSpec, JournalBearing, NewtonOptions, Pad, Physical, Pivot,
+    TiltingPadBearing,
 };
 use reynolds_core::Cavitation;
 use serde::Deserialize;
@@ -46,6 +47,7 @@ fn rule(key: &str, rule: impl Into<String>) -> ConfigError {
 struct RawConfig {
     bearing: RawBearing,
     operating: Option<RawOperating>,
+    active: Option<RawActive>,
     sweep: RawSweep,
     #[serde(default)]
     solver: RawSolver,
@@ -200,6 +202,96 @@ struct RawSweep {
     sommerfeld: Option<Vec<f64>>,
     frequency_ratio: Option<Vec<f64>>,
     chamber_pressure_pa: Option<Vec<f64>>,
+    supply_pressure_pa: Option<Vec<f64>>,
+    gain_p: Option<Vec<f64>>,
+    gain_d: Option<Vec<f64>>,
+}
+
+/// Active lubrication (tilting pads): orifices, servo valves, mode.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawActive {
+    mode: RawMode,
+    #[serde(default = "four")]
+    cells_across_orifice: f64,
+    /// The same orifice on every pad fed by a valve ...
+    orifice: Option<RawOrifice>,
+    /// ... or a list, each with its pad.
+    orifices: Option<Vec<RawOrifice>>,
+    valve: RawValve,
+    valves: Vec<RawValveLine>,
+    linear_range: Option<RawRange>,
+}
+
+fn four() -> f64 {
+    4.0
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+enum RawMode {
+    Passive,
+    Hybrid,
+    Active,
+    SupplyLost,
+    StuckAtNull,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawOrifice {
+    pad: Option<i64>,
+    #[serde(default = "half")]
+    position: f64,
+    #[serde(default)]
+    zbar: f64,
+    diameter_m: f64,
+    length_m: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawValve {
+    gain_m3_per_s_per_v: f64,
+    natural_frequency_hz: f64,
+    damping_ratio: f64,
+    #[serde(default)]
+    pressure_flow_m3_per_s_per_pa: f64,
+    /// Leakage conductance of each metering edge of an under-lapped spool; 0: zero-lapped.
+    #[serde(default)]
+    leakage_m3_per_s_per_pa: f64,
+    #[serde(default)]
+    line_capacitance_m3_per_pa: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawValveLine {
+    axis_deg: f64,
+    port_a_pad: i64,
+    port_b_pad: i64,
+    #[serde(default = "one")]
+    gain_scale: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawRange {
+    #[serde(default = "thesis_voltage")]
+    max_voltage_v: f64,
+    #[serde(default = "thesis_fraction")]
+    amplitude_fraction: f64,
+}
+
+fn thesis_voltage() -> f64 {
+    servo::THESIS_MAX_VOLTAGE_V
+}
+fn thesis_fraction() -> f64 {
+    servo::THESIS_AMPLITUDE_FRACTION
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -305,10 +397,16 @@ impl Plan {
         match &self.bearing {
             BearingKind::TiltingPad {
                 chamber_pressure_pa,
+                supply_pressure_pa,
                 ..
-            } if !chamber_pressure_pa.is_empty() => n * chamber_pressure_pa.len(),
+            } => n * chamber_pressure_pa.len().max(1) * supply_pressure_pa.len().max(1),
             _ => n,
         }
+    }
+
+    /// Number of table rows per equilibrium point: frequencies x gains.
+    pub fn n_algebra_points(&self) -> usize {
+        self.frequency_ratio.len() * self.gain_p.len().max(1) * self.gain_d.len().max(1)
     }
 }
 
@@ -323,6 +421,7 @@ impl PointAxis {
 
 /// The bearing of a plan.
 #[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)]
 pub enum BearingKind {
     /// A fixed-geometry journal bearing.
     Fixed(JournalBearing),
@@ -333,6 +432,8 @@ pub enum BearingKind {
         chamber_pressure_pa: Vec<f64>,
         /// Which pads' chambers the chamber-pressure axis pressurizes.
         pressurized: Vec<bool>,
+        /// Supply pressures of the valves (Pa), a table axis (empty: no axis).
+        supply_pressure_pa: Vec<f64>,
     },
 }
 
@@ -361,6 +462,10 @@ pub struct Plan {
     pub points: PointAxis,
     /// Excitation / running speed.
     pub frequency_ratio: Vec<f64>,
+    /// Controller gains (active lubrication): proportional (V/m) and derivative (V s/m)
+    /// axes; empty without active lubrication.
+    pub gain_p: Vec<f64>,
+    pub gain_d: Vec<f64>,
     /// The config text the plan came from (stored in the tables).
     pub config_text: String,
 }
@@ -590,6 +695,34 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
         }
         (None, _) => Vec::new(),
     };
+    let supply_pressure_pa = match &raw.active {
+        Some(a) => {
+            let ph = physical.as_ref().ok_or_else(|| {
+                rule(
+                    "operating",
+                    "active lubrication needs [operating] diameter-m, clearance-m, viscosity-pa-s, speed-rpm",
+                )
+            })?;
+            let (lub, supply) = active_of(a, &raw.sweep, p.count as usize, ph)?;
+            bearing.active = Some(lub);
+            supply
+        }
+        None => {
+            for (key, present) in [
+                (
+                    "sweep.supply-pressure-pa",
+                    raw.sweep.supply_pressure_pa.is_some(),
+                ),
+                ("sweep.gain-p", raw.sweep.gain_p.is_some()),
+                ("sweep.gain-d", raw.sweep.gain_d.is_some()),
+            ] {
+                if present {
+                    return Err(rule(key, "only with an [active] section"));
+                }
+            }
+            Vec::new()
+        }
+    };
     bearing
         .validate()
         .map_err(|e| rule("bearing", e.to_string()))?;
@@ -613,9 +746,248 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
             bearing,
             chamber_pressure_pa,
             pressurized,
+            supply_pressure_pa,
         },
         desc,
     ))
+}
+
+/// The `[active]` section: orifices, valves and mode, and the supply-pressure axis.
+fn active_of(
+    a: &RawActive,
+    sweep: &RawSweep,
+    n_pads: usize,
+    ph: &Physical,
+) -> Result<(ActiveLubrication, Vec<f64>), ConfigError> {
+    use bearing_geometry::active::{Mode, OrificeSite, ValveLine};
+    let mode = match a.mode {
+        RawMode::Passive => Mode::Passive,
+        RawMode::Hybrid => Mode::Hybrid,
+        RawMode::Active => Mode::Active,
+        RawMode::SupplyLost => Mode::SupplyLost,
+        RawMode::StuckAtNull => Mode::StuckAtNull,
+    };
+    if !(a.cells_across_orifice >= 1.0 && a.cells_across_orifice <= 20.0) {
+        return Err(rule(
+            "active.cells-across-orifice",
+            format!("must be in [1, 20], got {}", a.cells_across_orifice),
+        ));
+    }
+    let v = &a.valve;
+    for (key, x) in [
+        ("active.valve.gain-m3-per-s-per-v", v.gain_m3_per_s_per_v),
+        ("active.valve.natural-frequency-hz", v.natural_frequency_hz),
+        ("active.valve.damping-ratio", v.damping_ratio),
+    ] {
+        if !(x > 0.0) || !x.is_finite() {
+            return Err(rule(key, format!("must be positive and finite, got {x}")));
+        }
+    }
+    for (key, x) in [
+        (
+            "active.valve.pressure-flow-m3-per-s-per-pa",
+            v.pressure_flow_m3_per_s_per_pa,
+        ),
+        (
+            "active.valve.leakage-m3-per-s-per-pa",
+            v.leakage_m3_per_s_per_pa,
+        ),
+        (
+            "active.valve.line-capacitance-m3-per-pa",
+            v.line_capacitance_m3_per_pa,
+        ),
+    ] {
+        if !(x >= 0.0) || !x.is_finite() {
+            return Err(rule(key, format!("must be finite and >= 0, got {x}")));
+        }
+    }
+    let under_lapped = v.leakage_m3_per_s_per_pa > 0.0;
+    let supply = match (&sweep.supply_pressure_pa, under_lapped) {
+        (Some(list), true) => {
+            check_finite_list("sweep.supply-pressure-pa", list)?;
+            if let Some(x) = list.iter().find(|x| !(**x > 0.0)) {
+                return Err(rule(
+                    "sweep.supply-pressure-pa",
+                    format!("values must be positive, got {x}"),
+                ));
+            }
+            let mut sorted = list.clone();
+            sorted.sort_by(f64::total_cmp);
+            if sorted.windows(2).any(|w| w[0] == w[1]) {
+                return Err(rule("sweep.supply-pressure-pa", "values must not repeat"));
+            }
+            list.clone()
+        }
+        (None, true) => {
+            return Err(rule(
+                "sweep.supply-pressure-pa",
+                "an under-lapped valve (active.valve.leakage-m3-per-s-per-pa > 0) needs the supply pressure(s)",
+            ))
+        }
+        (Some(_), false) => {
+            return Err(rule(
+                "sweep.supply-pressure-pa",
+                "a zero-lapped valve (no leakage) has no static supply; set active.valve.leakage-m3-per-s-per-pa",
+            ))
+        }
+        (None, false) => Vec::new(),
+    };
+    let lap = if under_lapped {
+        servo::Lap::UnderLapped {
+            leakage_m3_per_s_per_pa: v.leakage_m3_per_s_per_pa,
+            supply_pressure_pa: supply[0],
+        }
+    } else {
+        servo::Lap::ZeroLapped
+    };
+    let valve = servo::ServoValve::new(
+        v.gain_m3_per_s_per_v,
+        2.0 * std::f64::consts::PI * v.natural_frequency_hz,
+        v.damping_ratio,
+        v.pressure_flow_m3_per_s_per_pa,
+        lap,
+    )
+    .map_err(|e| rule("active.valve", e.to_string()))?;
+    if matches!(mode, Mode::Hybrid | Mode::StuckAtNull) && !under_lapped {
+        return Err(rule(
+            "active.mode",
+            "hybrid injection needs an under-lapped valve (active.valve.leakage-m3-per-s-per-pa > 0)",
+        ));
+    }
+    let pad = |k: i64, key: &str| -> Result<usize, ConfigError> {
+        if k < 1 || k as usize > n_pads {
+            return Err(rule(
+                key,
+                format!("pad numbers run from 1 to {n_pads}, got {k}"),
+            ));
+        }
+        Ok((k - 1) as usize)
+    };
+    if a.valves.is_empty() {
+        return Err(rule("active.valves", "must list at least one valve"));
+    }
+    let mut lines = Vec::new();
+    for (k, l) in a.valves.iter().enumerate() {
+        let key = format!("active.valves[{k}]");
+        if !l.axis_deg.is_finite() || !l.gain_scale.is_finite() {
+            return Err(rule(&key, "axis-deg and gain-scale must be finite"));
+        }
+        lines.push(ValveLine {
+            valve,
+            axis_deg: l.axis_deg,
+            pad_a: pad(l.port_a_pad, &format!("{key}.port-a-pad"))?,
+            pad_b: pad(l.port_b_pad, &format!("{key}.port-b-pad"))?,
+            line_capacitance_m3_per_pa: v.line_capacitance_m3_per_pa,
+            gain_scale: l.gain_scale,
+        });
+    }
+    let site = |o: &RawOrifice, pad: usize| OrificeSite {
+        pad,
+        position: o.position,
+        zbar: o.zbar,
+        diameter_m: o.diameter_m,
+        length_m: o.length_m,
+    };
+    let orifices: Vec<OrificeSite> = match (&a.orifice, &a.orifices) {
+        (Some(_), Some(_)) => {
+            return Err(rule(
+                "active.orifices",
+                "give orifice or orifices, not both",
+            ))
+        }
+        (Some(o), None) => {
+            if o.pad.is_some() {
+                return Err(rule(
+                    "active.orifice.pad",
+                    "the single orifice goes on every pad fed by a valve; use orifices = [...] to place them per pad",
+                ));
+            }
+            let mut fed: Vec<usize> = lines.iter().flat_map(|l| [l.pad_a, l.pad_b]).collect();
+            fed.sort_unstable();
+            fed.dedup();
+            fed.into_iter().map(|p| site(o, p)).collect()
+        }
+        (None, Some(list)) => list
+            .iter()
+            .enumerate()
+            .map(|(k, o)| {
+                let key = format!("active.orifices[{k}].pad");
+                let p = o
+                    .pad
+                    .ok_or_else(|| rule(&key, "each orifice of the list needs its pad"))?;
+                Ok(site(o, pad(p, &key)?))
+            })
+            .collect::<Result<_, ConfigError>>()?,
+        (None, None) => {
+            return Err(rule(
+                "active.orifice",
+                "give orifice = { ... } or orifices = [...]",
+            ))
+        }
+    };
+    for (k, o) in orifices.iter().enumerate() {
+        let key = format!("active.orifices[{k}]");
+        if !(o.position > 0.0 && o.position < 1.0) {
+            return Err(rule(
+                &format!("{key}.position"),
+                format!("must be in (0, 1) of the arc, got {}", o.position),
+            ));
+        }
+        if !(o.zbar.abs() < 1.0) {
+            return Err(rule(
+                &format!("{key}.zbar"),
+                format!("must be in (-1, 1), got {}", o.zbar),
+            ));
+        }
+        if !(o.diameter_m > 0.0)
+            || !(o.length_m > 0.0)
+            || !o.diameter_m.is_finite()
+            || !o.length_m.is_finite()
+        {
+            return Err(rule(&key, "diameter-m and length-m must be positive"));
+        }
+        if !(o.diameter_m < 0.5 * ph.length_m) {
+            return Err(rule(
+                &format!("{key}.diameter-m"),
+                "must be well below the bearing length",
+            ));
+        }
+    }
+    let range = match &a.linear_range {
+        Some(r) => servo::LinearRange::from_clearance(
+            r.max_voltage_v,
+            r.amplitude_fraction,
+            ph.clearance_m,
+        ),
+        None => servo::LinearRange::thesis(ph.clearance_m),
+    }
+    .map_err(|e| rule("active.linear-range", e.to_string()))?;
+    for (key, list) in [
+        ("sweep.gain-p", &sweep.gain_p),
+        ("sweep.gain-d", &sweep.gain_d),
+    ] {
+        if let Some(l) = list {
+            check_finite_list(key, l)?;
+            let mut sorted = l.clone();
+            sorted.sort_by(f64::total_cmp);
+            if sorted.windows(2).any(|w| w[0] == w[1]) {
+                return Err(rule(key, "values must not repeat"));
+            }
+            if mode != Mode::Active && l.iter().any(|&g| g != 0.0) {
+                return Err(rule(key, "non-zero gains need active.mode = \"active\""));
+            }
+        }
+    }
+    let lub = ActiveLubrication {
+        orifices,
+        valves: lines,
+        mode,
+        cells_across: a.cells_across_orifice,
+        range,
+    };
+    lub.validate(n_pads)
+        .map_err(|e| rule("active", e.to_string()))?;
+    Ok((lub, supply))
 }
 
 /// A validated pivot; `key` names it in errors.
@@ -766,6 +1138,13 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
                 "sweep.chamber-pressure-pa",
                 raw.sweep.chamber_pressure_pa.is_some(),
             ),
+            ("active", raw.active.is_some()),
+            (
+                "sweep.supply-pressure-pa",
+                raw.sweep.supply_pressure_pa.is_some(),
+            ),
+            ("sweep.gain-p", raw.sweep.gain_p.is_some()),
+            ("sweep.gain-d", raw.sweep.gain_d.is_some()),
         ] {
             if present {
                 return Err(rule(key, "only for type = \"tilting-pad\""));
@@ -940,6 +1319,13 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
         }
     }
 
+    let (gain_p, gain_d) = match &raw.active {
+        Some(_) => (
+            raw.sweep.gain_p.clone().unwrap_or_else(|| vec![0.0]),
+            raw.sweep.gain_d.clone().unwrap_or_else(|| vec![0.0]),
+        ),
+        None => (Vec::new(), Vec::new()),
+    };
     let s = &raw.solver;
     let cavitation =
         match s.cavitation {
@@ -1029,6 +1415,8 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
         newton,
         points,
         frequency_ratio,
+        gain_p,
+        gain_d,
         config_text: text.to_string(),
     })
 }

@@ -787,7 +787,7 @@ impl GridTable {
         let mut out: Vec<String> = Vec::new();
         for f in flats {
             let s = &self.table.status[f];
-            if s != "ok" && !out.contains(s) {
+            if crate::table::is_failure(s) && !out.contains(s) {
                 out.push(s.clone());
             }
         }

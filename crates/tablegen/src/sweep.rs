@@ -7,8 +7,9 @@
 
 use crate::config::{BearingKind, Plan, PointAxis};
 use crate::table::{Axis, Quantity, Table};
+use bearing_geometry::active::{ActiveDynamics, FrequencyTerms, Gains};
 use bearing_geometry::groups;
-use bearing_geometry::stability::lund_stability;
+use bearing_geometry::stability::{lund_stability, Stability};
 use bearing_geometry::{
     Dimensionless, GeometryError, Model, Pivot, TiltingPadBearing, TiltingPadModel,
     TiltingPadSolution,
@@ -143,9 +144,17 @@ pub type Coefficients = ([[f64; 2]; 2], [[f64; 2]; 2]);
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointRow {
     pub statics: Dimensionless,
+    /// Per table row of the point (row-major over gain_p, gain_d, freq_ratio where the gain
+    /// axes exist); empty: the static row's for every row.
     pub per_frequency: Vec<Coefficients>,
+    /// Per table row: Lund's stability (empty: the static row's).
+    pub stability: Vec<Stability>,
+    /// Per table row: whether a valve saturated (empty: none).
+    pub saturated: Vec<bool>,
     pub extras: Vec<(String, String, String, f64)>,
 }
+
+pub use crate::table::SATURATED;
 
 /// The solver of a plan's equilibrium points, built once per sweep.
 enum PointSolver {
@@ -163,8 +172,10 @@ impl PointSolver {
                 bearing,
                 chamber_pressure_pa,
                 pressurized,
+                supply_pressure_pa,
             } => {
-                // One model per chamber pressure (the pressure is part of the bearing).
+                // One model per chamber pressure (the pressure is part of the bearing), and
+                // per supply pressure (sharing the grids).
                 let variants: Vec<TiltingPadBearing> = if chamber_pressure_pa.is_empty() {
                     vec![bearing.clone()]
                 } else {
@@ -173,12 +184,18 @@ impl PointSolver {
                         .map(|&pc| with_chamber_pressure(bearing, pressurized, pc))
                         .collect()
                 };
-                PointSolver::Tilting(
-                    variants
-                        .iter()
-                        .map(|b| TiltingPadModel::new(b, &plan.grid, plan.cavitation))
-                        .collect::<Result<_, _>>()?,
-                )
+                let mut models = Vec::new();
+                for b in &variants {
+                    let m = TiltingPadModel::new(b, &plan.grid, plan.cavitation)?;
+                    if supply_pressure_pa.is_empty() {
+                        models.push(m);
+                    } else {
+                        for &ps in supply_pressure_pa {
+                            models.push(m.with_supply_pressure(ps)?);
+                        }
+                    }
+                }
+                PointSolver::Tilting(models)
             }
         })
     }
@@ -195,6 +212,8 @@ impl PointSolver {
                     PointRow {
                         statics: sol.dimensionless(),
                         per_frequency: Vec::new(),
+                        stability: Vec::new(),
+                        saturated: Vec::new(),
                         extras: Vec::new(),
                     },
                     sol.factorizations,
@@ -208,10 +227,11 @@ impl PointSolver {
                     PointAxis::Eccentricity(e) => model.at_eccentricity(e[ip], &plan.newton)?,
                     PointAxis::Sommerfeld(s) => model.at_sommerfeld(s[ip], &plan.newton)?,
                 };
-                Ok((
-                    tilting_row(model, &sol, &plan.frequency_ratio),
-                    sol.factorizations,
-                ))
+                let mut row = tilting_row(model, &sol, &plan.frequency_ratio);
+                if sol.ports.is_some() {
+                    active_rows(model, &sol, plan, &mut row)?;
+                }
+                Ok((row, sol.factorizations))
             }
         }
     }
@@ -325,8 +345,105 @@ fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64])
     PointRow {
         statics,
         per_frequency,
+        stability: Vec::new(),
+        saturated: Vec::new(),
         extras,
     }
+}
+
+/// The rows of an actively lubricated point: coefficients per frequency and gain point by
+/// superposition (no Reynolds solve), Lund's stability per gain point at its own whirl
+/// frequency (fixed point, as for passive pads), saturation flags, and the port pressures and
+/// flows for HDF5. Replaces the passive frequency rows that `tilting_row` made.
+fn active_rows(
+    model: &TiltingPadModel,
+    sol: &TiltingPadSolution,
+    plan: &Plan,
+    row: &mut PointRow,
+) -> Result<(), GeometryError> {
+    let bearing = model.bearing();
+    let (Some(lub), Some(ph)) = (&bearing.active, &bearing.physical) else {
+        return Ok(());
+    };
+    let dynm = ActiveDynamics::new(sol, lub, ph)?;
+    let w = sol.load();
+    let scale = |m: [[f64; 2]; 2]| m.map(|r| r.map(|v| v / w));
+    let terms: Vec<FrequencyTerms> = plan
+        .frequency_ratio
+        .iter()
+        .map(|&f| dynm.at_frequency(f))
+        .collect::<Result<_, _>>()?;
+    let gains: Vec<Gains> = plan
+        .gain_p
+        .iter()
+        .flat_map(|&p| {
+            plan.gain_d.iter().map(move |&d| Gains {
+                p_v_per_m: p,
+                d_v_s_per_m: d,
+            })
+        })
+        .collect();
+    // Stability per gain point: the coefficients at w = wfr Omega, iterated.
+    let mut stab = Vec::with_capacity(gains.len());
+    let sync = dynm.at_frequency(1.0)?;
+    for &g in &gains {
+        let (r, _) = sync.coefficients(g);
+        let mut st = lund_stability(&scale(r.k), &scale(r.b));
+        for _ in 0..WFR_ITERATIONS {
+            if !(st.wfr > 0.0) {
+                break;
+            }
+            let (r, _) = dynm.at_frequency(st.wfr)?.coefficients(g);
+            let next = lund_stability(&scale(r.k), &scale(r.b));
+            let done = (next.wfr - st.wfr).abs() < 1e-10;
+            st = next;
+            if done {
+                break;
+            }
+        }
+        stab.push(st);
+    }
+    let n = terms.len() * gains.len();
+    row.per_frequency = Vec::with_capacity(n);
+    row.stability = Vec::with_capacity(n);
+    row.saturated = Vec::with_capacity(n);
+    // Row-major over (gain_p, gain_d, freq_ratio), the frequency fastest.
+    for (g, st) in gains.iter().zip(&stab) {
+        for t in &terms {
+            let (r, sat) = t.coefficients(*g);
+            row.per_frequency.push((scale(r.k), scale(r.b)));
+            row.stability.push(*st);
+            row.saturated.push(sat);
+        }
+    }
+    // The headline (static row) coefficients: synchronous, gains zero.
+    let (r0, _) = sync.coefficients(Gains {
+        p_v_per_m: 0.0,
+        d_v_s_per_m: 0.0,
+    });
+    row.statics.k = scale(r0.k);
+    row.statics.c = scale(r0.b);
+    let units = bearing_geometry::active::Units::new(ph);
+    let pl = sol.ports.as_ref().expect("active rows need ports");
+    for (k, (p, q)) in pl.pressures.iter().zip(&pl.flows).enumerate() {
+        let (valve, port) = (k / 2 + 1, if k % 2 == 0 { "A" } else { "B" });
+        row.extras.push((
+            format!("port_pressure_{}{}", valve, port.to_lowercase()),
+            "Pa".to_string(),
+            format!("static pressure of port {port} of valve {valve} (gauge)"),
+            p * units.pressure,
+        ));
+        row.extras.push((
+            format!("port_flow_{}{}", valve, port.to_lowercase()),
+            "1".to_string(),
+            format!(
+                "static flow from port {port} of valve {valve} into the film through its orifices, Q / (R C N L) (negative: out of the film)"
+            ),
+            // Solver flow unit Omega R C L / 2 = pi R C N L.
+            q * std::f64::consts::PI,
+        ));
+    }
+    Ok(())
 }
 
 /// Most fixed-point iterations for the whirl frequency ratio.
@@ -403,7 +520,7 @@ const COEFF_COLUMNS: &[Column] = &[
 /// The table of a plan from the outcome of each equilibrium point (row-major over the
 /// plan's equilibrium axes; a point's error message becomes the `status` of its rows).
 pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
-    let nf = plan.frequency_ratio.len();
+    let nf = plan.n_algebra_points();
     let npts = rows.len() * nf;
     let (point_axis, other) = match &plan.points {
         PointAxis::Eccentricity(v) => (
@@ -450,7 +567,37 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
             });
         }
     }
+    let mut supply_axis = false;
+    if let BearingKind::TiltingPad {
+        supply_pressure_pa, ..
+    } = &plan.bearing
+    {
+        if !supply_pressure_pa.is_empty() {
+            supply_axis = true;
+            axes.push(Axis {
+                name: "supply_pressure".into(),
+                unit: "Pa".into(),
+                description: "supply pressure of the servo valves (gauge); the static injection comes from the leakage of the centred under-lapped spools".into(),
+                values: supply_pressure_pa.clone(),
+            });
+        }
+    }
     let n_equilibrium_axes = axes.len();
+    let gain_axes = !plan.gain_p.is_empty();
+    if gain_axes {
+        axes.push(Axis {
+            name: "gain_p".into(),
+            unit: "V/m".into(),
+            description: "proportional gain G_P of every valve's controller (times its gain-scale), on the journal displacement along the valve's axis".into(),
+            values: plan.gain_p.clone(),
+        });
+        axes.push(Axis {
+            name: "gain_d".into(),
+            unit: "V s/m".into(),
+            description: "derivative gain G_D of every valve's controller (times its gain-scale), on the journal velocity along the valve's axis".into(),
+            values: plan.gain_d.clone(),
+        });
+    }
     axes.push(Axis {
         name: "freq_ratio".into(),
         unit: "1".into(),
@@ -504,12 +651,26 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
                 (usize::from(*a == b'y'), usize::from(*b == b'y'), *k == b'c')
             }
             _ => {
-                // Stability columns: per point.
+                // Stability columns: per point, or per row where the gains change them.
+                let mut values = Vec::with_capacity(npts);
+                for r in rows {
+                    for a in 0..nf {
+                        values.push(match r {
+                            Ok(row) if row.stability.len() == nf => {
+                                let mut d = row.statics;
+                                d.stability = row.stability[a];
+                                (c.get)(&d)
+                            }
+                            Ok(row) => (c.get)(&row.statics),
+                            Err(_) => f64::NAN,
+                        });
+                    }
+                }
                 quantities.push(Quantity {
                     name: c.name.into(),
                     unit: "1".into(),
                     description: c.description.into(),
-                    values: per_point(&|r: &PointRow| (c.get)(&r.statics)),
+                    values,
                 });
                 continue;
             }
@@ -540,19 +701,32 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
     }
     let mut status = Vec::with_capacity(npts);
     for r in rows {
-        let s = match r {
-            Ok(_) => "ok".to_string(),
-            Err(e) => e.clone(),
-        };
-        status.extend(std::iter::repeat_n(s, nf));
+        match r {
+            Ok(row) if row.saturated.len() == nf => status.extend(
+                row.saturated
+                    .iter()
+                    .map(|&sat| if sat { SATURATED } else { "ok" }.to_string()),
+            ),
+            Ok(_) => status.extend(std::iter::repeat_n("ok".to_string(), nf)),
+            Err(e) => status.extend(std::iter::repeat_n(e.clone(), nf)),
+        }
     }
     let mut csv_columns: Vec<String> = ["sommerfeld", "eccentricity"]
         .iter()
         .map(|s| s.to_string())
         .collect();
     csv_columns.extend(STATIC_COLUMNS.iter().map(|c| c.name.to_string()));
-    if n_equilibrium_axes > 1 {
+    if axes.iter().any(|a| a.name == "chamber_pressure") {
         csv_columns.push("chamber_pressure".into());
+    }
+    if supply_axis {
+        csv_columns.push("supply_pressure".into());
+    }
+    // DESIGN.md: the axes a bearing type adds stand between the static columns and
+    // `freq_ratio` (the rows still run over the axes in the HDF5 order).
+    if gain_axes {
+        csv_columns.push("gain_p".into());
+        csv_columns.push("gain_d".into());
     }
     csv_columns.push("freq_ratio".into());
     csv_columns.extend(COEFF_COLUMNS.iter().map(|c| c.name.to_string()));

@@ -92,9 +92,9 @@ impl Table {
             .map(|(_, v)| v.as_str())
     }
 
-    /// Number of points whose status is not `"ok"`.
+    /// Number of points that failed (status neither `"ok"` nor [`SATURATED`]).
     pub fn failed_points(&self) -> usize {
-        self.status.iter().filter(|s| s.as_str() != "ok").count()
+        self.status.iter().filter(|s| is_failure(s)).count()
     }
 }
 
@@ -145,4 +145,13 @@ impl FlatTable {
             status: t.status.clone(),
         }
     }
+}
+
+/// `status` of a valid row whose valve voltage reached the limit of its linear range
+/// (regions II and III of thesis figs. 4.1.2 and 4.1.3): its values are those of the limit.
+pub const SATURATED: &str = "saturated";
+
+/// Whether a row's `status` says the point failed (anything but `"ok"` and [`SATURATED`]).
+pub fn is_failure(status: &str) -> bool {
+    status != "ok" && status != SATURATED
 }
