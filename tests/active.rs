@@ -408,3 +408,57 @@ fn finding_e_force_per_volt_falls_beyond_the_valve_frequency() {
     }
     assert!(mags[8] < 0.25 * low, "{} vs {low}", mags[8]);
 }
+
+/// Superposition against a direct solve: one complex dense linear system over every pad's
+/// film unknowns, the four port pressures and the pad tilts, with the valves and the PD
+/// controller inside it (the thesis's modified Reynolds equation with the gains in it), the
+/// journal motion prescribed. The coefficients of the superposition path (stored responses,
+/// affine in the gains) agree with it to 1e-8 at random frequencies and gains.
+#[test]
+fn superposition_equals_the_direct_solve_with_the_controller_inside() {
+    // A coarse grid keeps the dense system small (about 600 unknowns).
+    let mut b = rig(Mode::Active, 5.0e6);
+    b.active.as_mut().unwrap().cells_across = 2.0;
+    let model =
+        TiltingPadModel::new(&b, &GridSpec::uniform(12, 7), Cavitation::SwiftStieber).unwrap();
+    let sol = model.at_sommerfeld(1.0, &opts()).unwrap();
+    let act = b.active.as_ref().unwrap();
+    let dynm = ActiveDynamics::new(&sol, act, b.physical.as_ref().unwrap()).unwrap();
+    let omega = physical().speed_rad_s;
+    let mut seed = 987654321u64;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..3 {
+        let w = 0.3 + 12.0 * rnd();
+        let gp = 1.4e4 * (2.0 * rnd() - 1.0);
+        let gd = 1.0e4 / (w * omega) * (2.0 * rnd() - 1.0);
+        let t = dynm.at_frequency(w).unwrap();
+        let (fast, sat) = t.coefficients(Gains {
+            p_v_per_m: gp,
+            d_v_s_per_m: gd,
+        });
+        assert!(!sat);
+        let g = nalgebra::Complex::new(gp, w * omega * gd);
+        let z = model.direct_active_impedance(&sol, w, &[g, g]).unwrap();
+        let scale = z.iter().flatten().fold(0.0f64, |s, v| s.max(v.norm()));
+        for i in 0..2 {
+            for j in 0..2 {
+                let (k, c) = (z[i][j].re, z[i][j].im / w);
+                assert!(
+                    (fast.k[i][j] - k).abs() < 1e-8 * scale,
+                    "k{i}{j} at w {w}: {} vs {k}",
+                    fast.k[i][j]
+                );
+                assert!(
+                    (fast.b[i][j] - c).abs() * w < 1e-8 * scale,
+                    "c{i}{j} at w {w}: {} vs {c}",
+                    fast.b[i][j]
+                );
+            }
+        }
+    }
+}

@@ -1377,3 +1377,198 @@ impl TiltingPadSolution {
 pub fn attitude_deg(s: &TiltingPadSolution) -> f64 {
     s.y.atan2(s.x) * 180.0 / PI
 }
+
+impl TiltingPadModel {
+    /// The reduced journal impedance `Z_red(w)` (solver units, 2 x 2 complex) of an
+    /// actively lubricated solution computed directly: one complex dense linear system over
+    /// every pad's film unknowns, the port pressures and the pad coordinates, with the valves
+    /// and the controller (complex gains per valve, V/m) inside it; the journal motion is
+    /// prescribed. No stored response and no superposition: an independent check of
+    /// [`crate::active::ActiveDynamics`] (small grids only, dense storage).
+    #[doc(hidden)]
+    pub fn direct_active_impedance(
+        &self,
+        sol: &TiltingPadSolution,
+        w: f64,
+        gains: &[Complex<f64>],
+    ) -> Result<[[Complex<f64>; 2]; 2], GeometryError> {
+        let (Some(act), Some(ph)) = (&self.bearing.active, &self.bearing.physical) else {
+            return Err(GeometryError::Invalid(
+                "not an actively lubricated bearing".into(),
+            ));
+        };
+        let units = crate::active::Units::new(ph);
+        let c = |re: f64, im: f64| Complex::new(re, im);
+        let nd = self.dofs.len();
+        let np = act.n_ports();
+        // Per pad: its dense system, its coordinates and the force weights per unknown.
+        struct PadSys {
+            sys: reynolds_core::DenseSystem,
+            dofs: Vec<usize>,
+            weights: Vec<Vec<f64>>,
+            port: Option<usize>,
+        }
+        let mut pads = Vec::new();
+        for (i, pad) in self.bearing.pads.iter().enumerate() {
+            let solver = &self.solvers[i];
+            let grid = solver.grid();
+            let (xe, ye) = pad.effective(sol.x, sol.y, sol.tilts[i], sol.radial[i]);
+            let land = pad.land();
+            let h = grid.sample_theta(&|t| land.film(t, xe, ye));
+            let inj = self.pad_injection(i);
+            let st = solver.solve_injected(
+                &h,
+                self.cavitation,
+                &Edges::ambient(),
+                inj.as_ref(),
+                None,
+                &LcpOptions::default(),
+            )?;
+            let tp = pad.pivot_angle;
+            let mut dofs = Vec::new();
+            let mut fields = Vec::new();
+            for (kk, d) in self.dofs.iter().enumerate() {
+                let f = match *d {
+                    Dof::X => grid.sample_theta(&|t: f64| -t.cos()),
+                    Dof::Y => grid.sample_theta(&|t: f64| -t.sin()),
+                    Dof::Tilt(j) if j == i => grid.sample_theta(&|t: f64| -(t - tp).sin()),
+                    Dof::Radial(j) if j == i => grid.sample_theta(&|t: f64| (t - tp).cos()),
+                    _ => continue,
+                };
+                dofs.push(kk);
+                fields.push(f);
+            }
+            let refs: Vec<&_> = fields.iter().collect();
+            let sys = st.dense_perturbation_system(&refs)?;
+            // Generalized force per unknown: sum p dh/dq dA (mirror included).
+            let weights = fields
+                .iter()
+                .map(|f| {
+                    sys.node
+                        .iter()
+                        .map(|&m| {
+                            let mut e = vec![0.0; grid.len()];
+                            e[m] = 1.0;
+                            integrate::weighted_field(grid, &e, f)
+                        })
+                        .collect()
+                })
+                .collect();
+            pads.push(PadSys {
+                sys,
+                dofs,
+                weights,
+                port: self.injection[i].as_ref().map(|p| p.port),
+            });
+        }
+        // Unknowns: film of each pad, then ports, then the pad coordinates (2..nd).
+        let offs: Vec<usize> = pads
+            .iter()
+            .scan(0, |s, p| {
+                let o = *s;
+                *s += p.sys.node.len();
+                Some(o)
+            })
+            .collect();
+        let nfilm: usize = pads.iter().map(|p| p.sys.node.len()).sum();
+        let n = nfilm + np + (nd - 2);
+        let (po, qo) = (nfilm, nfilm + np);
+        let mut m = DMatrix::<Complex<f64>>::zeros(n, n);
+        let mut rhs = DMatrix::<Complex<f64>>::zeros(n, 2);
+        for (p, off) in pads.iter().zip(&offs) {
+            let nn = p.sys.node.len();
+            for r in 0..nn {
+                for cc in 0..nn {
+                    m[(off + r, off + cc)] = c(p.sys.matrix[r * nn + cc], 0.0);
+                }
+            }
+            if let Some(k) = p.port {
+                for r in 0..nn {
+                    m[(off + r, po + k)] -= c(p.sys.port_rhs[0][r], 0.0);
+                }
+                // Port balance: film-side flow G (dP - w^T dp).
+                for (wts, g, _) in &p.sys.orifices {
+                    m[(po + k, po + k)] += c(*g, 0.0);
+                    for &(u, wu) in wts {
+                        m[(po + k, off + u)] -= c(g * wu, 0.0);
+                    }
+                }
+            }
+            for (a, &dof) in p.dofs.iter().enumerate() {
+                for r in 0..nn {
+                    let v = c(p.sys.displacement_rhs[a][r], w * p.sys.velocity_rhs[a][r]);
+                    if dof < 2 {
+                        rhs[(off + r, dof)] += v;
+                    } else {
+                        m[(off + r, qo + dof - 2)] -= v;
+                    }
+                }
+                // Pad equations: the generalized film force on the pad's coordinate.
+                if dof >= 2 {
+                    for r in 0..nn {
+                        m[(qo + dof - 2, off + r)] += c(p.weights[a][r], 0.0);
+                    }
+                }
+            }
+        }
+        for k in 2..nd {
+            let z = c(
+                sol.support_stiffness[(k, k)] - w * w * sol.inertia[(k, k)],
+                w * sol.support_damping[(k, k)],
+            );
+            m[(qo + k - 2, qo + k - 2)] -= z;
+        }
+        let ys = units.pressure / units.flow;
+        for (v, l) in act.valves.iter().enumerate() {
+            let (a, b) = (2 * v, 2 * v + 1);
+            let y = l.valve.port_admittance_m3_per_s_per_pa();
+            m[(po + a, po + a)] += c(
+                y[0][0] * ys,
+                w * units.speed * l.line_capacitance_m3_per_pa * ys,
+            );
+            m[(po + a, po + b)] += c(y[0][1] * ys, 0.0);
+            m[(po + b, po + a)] += c(y[1][0] * ys, 0.0);
+            m[(po + b, po + b)] += c(
+                y[1][1] * ys,
+                w * units.speed * l.line_capacitance_m3_per_pa * ys,
+            );
+            if act.mode.controlled() {
+                let hv = l.valve.at_frequency(w * units.speed);
+                let g = gains.get(v).copied().unwrap_or_default();
+                let spool = Complex::new(hv.re, hv.im) * g * (units.length / units.flow);
+                let (sa, ca) = l.axis_deg.to_radians().sin_cos();
+                rhs[(po + a, 0)] += spool * ca;
+                rhs[(po + a, 1)] += spool * sa;
+                rhs[(po + b, 0)] -= spool * ca;
+                rhs[(po + b, 1)] -= spool * sa;
+            }
+        }
+        // Ports that feed nothing and have no valve conductance would be singular: their
+        // pressure does not matter; pin it.
+        for k in 0..np {
+            if m[(po + k, po + k)].norm() == 0.0 {
+                m[(po + k, po + k)] = c(1.0, 0.0);
+            }
+        }
+        let x = m
+            .lu()
+            .solve(&rhs)
+            .ok_or_else(|| GeometryError::Invalid("singular direct system".into()))?;
+        let mut z = [[Complex::new(0.0, 0.0); 2]; 2];
+        for (p, off) in pads.iter().zip(&offs) {
+            for (a, &dof) in p.dofs.iter().enumerate() {
+                if dof >= 2 {
+                    continue;
+                }
+                for col in 0..2 {
+                    let f: Complex<f64> = (0..p.sys.node.len())
+                        .map(|r| x[(off + r, col)] * p.weights[a][r])
+                        .sum();
+                    // dF = -Z_red q.
+                    z[dof][col] -= f;
+                }
+            }
+        }
+        Ok(z)
+    }
+}

@@ -37,5 +37,6 @@ pub use assembly::{Edges, Reynolds};
 pub use error::ReynoldsError;
 pub use inject::{Injection, Orifice, Port};
 pub use solve::{
-    factorizations_on_this_thread, Cavitation, LcpOptions, Perturbation, StaticSolution,
+    factorizations_on_this_thread, Cavitation, DenseSystem, LcpOptions, Perturbation,
+    StaticSolution,
 };
