@@ -107,7 +107,8 @@ pub fn run(nt: usize, nz: usize, reps: usize) -> anyhow::Result<()> {
         "speed-up, 2 threads over 1",
         rates[1] / rates[0]
     );
-    tilting_pad(reps)
+    tilting_pad(reps)?;
+    active(reps)
 }
 
 /// Five-pad tilting-pad bearing (load between pads, 60-degree centrally pivoted pads,
@@ -161,6 +162,123 @@ fn tilting_pad(reps: usize) -> anyhow::Result<()> {
         "{:<58} {:>10.5} ms   (checksum {acc:.3e})",
         "per extra excitation frequency (pad reduction)",
         1e3 * per
+    );
+    Ok(())
+}
+
+/// The actively lubricated example bearing (configs/active_tpjb_4pad_lbp.toml, its grid):
+/// a table of 20 Sommerfeld numbers x 30 frequencies x 21 x 21 gains (one supply pressure),
+/// split into the equilibrium points and the gain/frequency algebra.
+fn active(reps: usize) -> anyhow::Result<()> {
+    use bearing_geometry::active::{ActiveDynamics, Gains};
+    let text = include_str!("../../../configs/active_tpjb_4pad_lbp.toml");
+    let mut plan = tablegen::parse(text)?;
+    let som: Vec<f64> = (0..20).map(|k| 3.0 * 0.8f64.powi(k)).collect();
+    plan.points = tablegen::config::PointAxis::Sommerfeld(som.clone());
+    plan.frequency_ratio = (1..=30).map(|k| 0.25 * k as f64).collect();
+    plan.gain_p = (0..21).map(|k| -2.0e4 + 2.0e3 * k as f64).collect();
+    plan.gain_d = (0..21).map(|k| -40.0 + 4.0 * k as f64).collect();
+    if let tablegen::config::BearingKind::TiltingPad {
+        supply_pressure_pa, ..
+    } = &mut plan.bearing
+    {
+        supply_pressure_pa.truncate(1);
+    }
+    let tablegen::config::BearingKind::TiltingPad {
+        bearing,
+        supply_pressure_pa,
+        ..
+    } = &plan.bearing
+    else {
+        anyhow::bail!("the active example is a tilting-pad bearing");
+    };
+    let model = TiltingPadModel::new(bearing, &plan.grid, plan.cavitation)?
+        .with_supply_pressure(supply_pressure_pa[0])?;
+    println!();
+    println!(
+        "bearing: configs/active_tpjb_4pad_lbp.toml (4 pads LBP, orifice mid-pad, 2 valves), {} x {} nodes per pad before refinement; table of 20 S x 30 frequencies x 21 x 21 gains, supply {} Pa",
+        plan.grid.circumferential, plan.grid.axial, supply_pressure_pa[0]
+    );
+    let t = Instant::now();
+    let mut sols = Vec::new();
+    for &s in &som {
+        sols.push(model.at_sommerfeld(s, &plan.newton)?);
+    }
+    let t_eq = t.elapsed().as_secs_f64();
+    let facts: usize = sols.iter().map(|s| s.factorizations).sum();
+    println!(
+        "{:<58} {:>10.4} ms   ({:.0} pad factorizations per point)",
+        "equilibrium point (mean of 20, one thread)",
+        1e3 * t_eq / 20.0,
+        facts as f64 / 20.0
+    );
+    let lub = bearing.active.as_ref().expect("active");
+    let ph = bearing.physical.as_ref().expect("physical");
+    let gains: Vec<Gains> = plan
+        .gain_p
+        .iter()
+        .flat_map(|&p| {
+            plan.gain_d.iter().map(move |&d| Gains {
+                p_v_per_m: p,
+                d_v_s_per_m: d,
+            })
+        })
+        .collect();
+    let before = reynolds_core::factorizations_on_this_thread();
+    let mut acc = 0.0;
+    let (mut t_freq, mut t_gain) = (0.0, 0.0);
+    for _ in 0..reps {
+        for sol in &sols {
+            let dynm = ActiveDynamics::new(sol, lub, ph)?;
+            let t = Instant::now();
+            let terms = plan
+                .frequency_ratio
+                .iter()
+                .map(|&f| dynm.at_frequency(f))
+                .collect::<Result<Vec<_>, _>>()?;
+            t_freq += t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            for term in &terms {
+                for &g in &gains {
+                    let (r, sat) = term.coefficients(g);
+                    acc += r.k[0][0] + r.b[1][1] + f64::from(u8::from(sat));
+                }
+            }
+            t_gain += t.elapsed().as_secs_f64();
+        }
+    }
+    let (t_freq, t_gain) = (t_freq / reps as f64, t_gain / reps as f64);
+    let n_points = (som.len() * plan.frequency_ratio.len() * gains.len()) as f64;
+    println!(
+        "{:<58} {:>10.4} ms   (Z_0 and R_v, per equilibrium point)",
+        "30 frequencies: lumped port and pad algebra",
+        1e3 * t_freq / 20.0
+    );
+    println!(
+        "{:<58} {:>10.4} s    (checksum {acc:.3e})",
+        "264600 gain-frequency points: coefficients",
+        t_gain
+    );
+    println!(
+        "{:<58} {:>10.3e} points/s ({:.1e} with the frequency algebra)",
+        "gain-frequency points per second, one core",
+        n_points / t_gain,
+        n_points / (t_gain + t_freq)
+    );
+    println!(
+        "{:<58} {:>10}",
+        "factorizations for the gain and frequency axes",
+        reynolds_core::factorizations_on_this_thread() - before
+    );
+    // The whole sweep (stability per gain point included), both threads, table in memory.
+    let t = Instant::now();
+    let res = tablegen::run(&plan, &|| {})?;
+    println!(
+        "{:<58} {:>10.3} s    ({} rows, {} failed points; equilibrium, algebra, wfr/mcrit per gain point, table)",
+        "whole sweep in memory, all threads",
+        t.elapsed().as_secs_f64(),
+        res.table.len(),
+        res.failures.values().sum::<usize>()
     );
     Ok(())
 }
