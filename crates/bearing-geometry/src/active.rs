@@ -19,7 +19,8 @@
 //! * **Dynamics** (about the equilibrium): the linearized valve of [`servo::ServoValve`]
 //!   (`dQ_A = H_v u - K_PQ (P_A - P_B) - 2 c_l P_A`, `dQ_B = -H_v u - ...`), the line
 //!   compressibility `V / beta` of each port line, and the controller
-//!   `u_v = g_v(j w) s_v` with `s_v` the journal displacement along the valve's axis and
+//!   `u_v = g_v(j w) s_v` with `s_v` the journal displacement along the valve's axis (or along
+//!   its sensor axis: cross-coupled feedback) and
 //!   `g_v = G_P + j w G_D` (times the valve's gain scale), limited to the valve's linear range
 //!   (thesis eq. 4.1.1). The `K_PQ` term thus enters the perturbation only: it is the slope
 //!   of the spool flow at the operating point, as in the thesis's linearized valve.
@@ -69,6 +70,10 @@ pub struct ValveLine {
     /// Direction of the valve's axis (deg from x in the direction of rotation): the
     /// controller senses the journal displacement along it.
     pub axis_deg: f64,
+    /// Direction (deg) of the journal displacement the valve's controller senses; `None`: the
+    /// valve's own axis. Another direction is cross-coupled feedback (with the sensor at
+    /// 90 degrees to the valve, the X-Y coupled law of thesis 4.1.2 with `k_g` large).
+    pub sensor_axis_deg: Option<f64>,
     /// Pads fed by port A (on the positive side of the axis) and port B.
     pub pad_a: usize,
     pub pad_b: usize,
@@ -157,8 +162,8 @@ impl ActiveLubrication {
                     v + 1
                 ));
             }
-            if !l.axis_deg.is_finite() {
-                return bad(format!("valve {}: axis must be finite", v + 1));
+            if !l.axis_deg.is_finite() || !l.sensor_axis_deg.unwrap_or(0.0).is_finite() {
+                return bad(format!("valve {}: axes must be finite", v + 1));
             }
         }
         for pad in 0..n_pads {
@@ -404,7 +409,11 @@ impl<'a> ActiveDynamics<'a> {
             // H_v(j w) * C / flow unit, along the axis.
             let hv = l.valve.at_frequency(w_rad);
             let hv = Complex::new(hv.re, hv.im) * (u.length / u.flow);
-            let (sa, ca) = l.axis_deg.to_radians().sin_cos();
+            let (sa, ca) = l
+                .sensor_axis_deg
+                .unwrap_or(l.axis_deg)
+                .to_radians()
+                .sin_cos();
             let mut g = DMatrix::zeros(np, 2);
             if self.lub.mode.controlled() {
                 g[(a, 0)] = hv * ca;

@@ -1536,7 +1536,11 @@ impl TiltingPadModel {
                 let hv = l.valve.at_frequency(w * units.speed);
                 let g = gains.get(v).copied().unwrap_or_default();
                 let spool = Complex::new(hv.re, hv.im) * g * (units.length / units.flow);
-                let (sa, ca) = l.axis_deg.to_radians().sin_cos();
+                let (sa, ca) = l
+                    .sensor_axis_deg
+                    .unwrap_or(l.axis_deg)
+                    .to_radians()
+                    .sin_cos();
                 rhs[(po + a, 0)] += spool * ca;
                 rhs[(po + a, 1)] += spool * sa;
                 rhs[(po + b, 0)] -= spool * ca;

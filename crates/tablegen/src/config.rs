@@ -268,6 +268,8 @@ struct RawValve {
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 struct RawValveLine {
     axis_deg: f64,
+    /// Direction of the sensed displacement (default: the valve's axis).
+    sensor_axis_deg: Option<f64>,
     port_a_pad: i64,
     port_b_pad: i64,
     #[serde(default = "one")]
@@ -872,9 +874,13 @@ fn active_of(
         if !l.axis_deg.is_finite() || !l.gain_scale.is_finite() {
             return Err(rule(&key, "axis-deg and gain-scale must be finite"));
         }
+        if !l.sensor_axis_deg.unwrap_or(0.0).is_finite() {
+            return Err(rule(&format!("{key}.sensor-axis-deg"), "must be finite"));
+        }
         lines.push(ValveLine {
             valve,
             axis_deg: l.axis_deg,
+            sensor_axis_deg: l.sensor_axis_deg,
             pad_a: pad(l.port_a_pad, &format!("{key}.port-a-pad"))?,
             pad_b: pad(l.port_b_pad, &format!("{key}.port-b-pad"))?,
             line_capacitance_m3_per_pa: v.line_capacitance_m3_per_pa,

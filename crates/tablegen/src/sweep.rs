@@ -266,20 +266,15 @@ fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64])
         .collect();
     let sync = sol.reduced(1.0);
     let (k, c) = (scale(sync.k), scale(sync.b));
-    // Whirl frequency ratio: the coefficients at w = wfr Omega, iterated to a fixed point.
-    let mut stability = lund_stability(&k, &c);
-    for _ in 0..WFR_ITERATIONS {
-        if !(stability.wfr > 0.0) {
-            break;
-        }
-        let r = sol.reduced(stability.wfr);
-        let next = lund_stability(&scale(r.k), &scale(r.b));
-        let done = (next.wfr - stability.wfr).abs() < 1e-10;
-        stability = next;
-        if done {
-            break;
-        }
-    }
+    // Whirl frequency ratio: the coefficients at w = wfr Omega, to a fixed point.
+    let stability = whirl_fixed_point(lund_stability(&k, &c), &mut |f| {
+        let r = sol.reduced(f);
+        Ok(lund_stability(&scale(r.k), &scale(r.b)))
+    })
+    .unwrap_or(Stability {
+        wfr: f64::NAN,
+        mcrit: f64::NAN,
+    });
     let statics = Dimensionless {
         sommerfeld: groups::sommerfeld_of_load(w),
         eccentricity: sol.x.hypot(sol.y),
@@ -388,19 +383,10 @@ fn active_rows(
     let sync = dynm.at_frequency(1.0)?;
     for &g in &gains {
         let (r, _) = sync.coefficients(g);
-        let mut st = lund_stability(&scale(r.k), &scale(r.b));
-        for _ in 0..WFR_ITERATIONS {
-            if !(st.wfr > 0.0) {
-                break;
-            }
-            let (r, _) = dynm.at_frequency(st.wfr)?.coefficients(g);
-            let next = lund_stability(&scale(r.k), &scale(r.b));
-            let done = (next.wfr - st.wfr).abs() < 1e-10;
-            st = next;
-            if done {
-                break;
-            }
-        }
+        let st = whirl_fixed_point(lund_stability(&scale(r.k), &scale(r.b)), &mut |f| {
+            let (r, _) = dynm.at_frequency(f)?.coefficients(g);
+            Ok(lund_stability(&scale(r.k), &scale(r.b)))
+        })?;
         stab.push(st);
     }
     let n = terms.len() * gains.len();
@@ -446,8 +432,53 @@ fn active_rows(
     Ok(())
 }
 
-/// Most fixed-point iterations for the whirl frequency ratio.
-const WFR_ITERATIONS: usize = 50;
+/// Most iterations for the whirl frequency ratio's fixed point.
+const WFR_ITERATIONS: usize = 60;
+
+/// Lund's stability at the whirl frequency ratio `w` that reproduces itself: `phi(w) = w` with
+/// `phi(w)` the wfr of the coefficients at frequency ratio `w` (PHYSICS.md: frequency-dependent
+/// coefficients). Secant steps on `phi(w) - w` from the direct iterates, falling back to
+/// plain iteration when a step leaves the positive axis; stops at `|phi(w) - w| < 1e-12 w`.
+/// Without a threshold at the start (`wfr` NaN: stable for any mass) that is the answer; the
+/// last iterate when the budget runs out.
+fn whirl_fixed_point(
+    start: Stability,
+    phi: &mut dyn FnMut(f64) -> Result<Stability, GeometryError>,
+) -> Result<Stability, GeometryError> {
+    let mut w0 = start.wfr;
+    if !(w0 > 0.0) {
+        return Ok(start);
+    }
+    let mut s0 = phi(w0)?;
+    if !(s0.wfr > 0.0) {
+        return Ok(s0);
+    }
+    let mut g0 = s0.wfr - w0;
+    let mut w1 = s0.wfr;
+    for _ in 0..WFR_ITERATIONS {
+        let s1 = phi(w1)?;
+        if !(s1.wfr > 0.0) {
+            return Ok(s1);
+        }
+        let g1 = s1.wfr - w1;
+        if g1.abs() < 1e-12 * w1 {
+            return Ok(s1);
+        }
+        let secant = if g1 != g0 {
+            w1 - g1 * (w1 - w0) / (g1 - g0)
+        } else {
+            s1.wfr
+        };
+        let next = if secant > 0.0 && secant.is_finite() {
+            secant
+        } else {
+            s1.wfr
+        };
+        (w0, g0, s0) = (w1, g1, s1);
+        w1 = next;
+    }
+    Ok(s0)
+}
 
 struct Column {
     name: &'static str,
