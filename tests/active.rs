@@ -549,3 +549,60 @@ fn wfr_and_mcrit_follow_lunds_closed_forms() {
 fn support_root() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
+
+/// Fixed geometry: the same pads with their tilts locked are a four-lobe bearing (the
+/// tilting-pad tests show locked pads equal the lobed bearing). Active lubrication works
+/// there unchanged: closed injection gives the passive coefficients, the superposition path
+/// equals the direct solve with the controller inside, and the P gain adds direct stiffness.
+#[test]
+fn fixed_geometry_lobed_bearing_with_injection() {
+    let mut b = rig(Mode::Active, 5.0e6);
+    b.lock_tilt = true;
+    b.active.as_mut().unwrap().cells_across = 2.0;
+    let grid = GridSpec::uniform(12, 7);
+    let model = TiltingPadModel::new(&b, &grid, Cavitation::SwiftStieber).unwrap();
+    let sol = model.at_sommerfeld(1.0, &opts()).unwrap();
+    assert_eq!(
+        sol.film_stiffness.nrows(),
+        2,
+        "no pad coordinates when locked"
+    );
+    let act = b.active.as_ref().unwrap();
+    let dynm = ActiveDynamics::new(&sol, act, b.physical.as_ref().unwrap()).unwrap();
+    let omega = physical().speed_rad_s;
+    for (w, gp, gd) in [(1.0, 8.0e3, 10.0), (3.3, -5.0e3, 4.0)] {
+        let (fast, sat) = dynm.at_frequency(w).unwrap().coefficients(Gains {
+            p_v_per_m: gp,
+            d_v_s_per_m: gd,
+        });
+        assert!(!sat);
+        let g = nalgebra::Complex::new(gp, w * omega * gd);
+        let z = model.direct_active_impedance(&sol, w, &[g, g]).unwrap();
+        let scale = z.iter().flatten().fold(0.0f64, |s, v| s.max(v.norm()));
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!((fast.k[i][j] - z[i][j].re).abs() < 1e-8 * scale);
+                assert!((fast.b[i][j] * w - z[i][j].im).abs() < 1e-8 * scale);
+            }
+        }
+    }
+    let t = dynm.at_frequency(1.0).unwrap();
+    let k0 = t
+        .coefficients(Gains {
+            p_v_per_m: 0.0,
+            d_v_s_per_m: 0.0,
+        })
+        .0
+        .k;
+    let k1 = t
+        .coefficients(Gains {
+            p_v_per_m: 1.0e4,
+            d_v_s_per_m: 0.0,
+        })
+        .0
+        .k;
+    assert!(
+        k1[0][0] > 1.05 * k0[0][0] && k1[1][1] > 1.05 * k0[1][1],
+        "{k0:?} -> {k1:?}"
+    );
+}
