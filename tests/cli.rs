@@ -18,7 +18,13 @@ use support::*;
 /// The CSV columns of a fixed-geometry journal bearing table, in DESIGN.md order
 /// ("Table contents"), `status` last.
 /// Axis columns that bearing types add to the documented list.
-const EXTRA_AXES: [&str; 4] = ["chamber_pressure", "supply_pressure", "gain_p", "gain_d"];
+const EXTRA_AXES: [&str; 5] = [
+    "chamber_pressure",
+    "supply_pressure",
+    "gain_pressure",
+    "gain_p",
+    "gain_d",
+];
 
 const CSV_HEADER: [&str; 20] = [
     "sommerfeld",

@@ -82,6 +82,10 @@ pub struct ValveLine {
     /// Multiplies the table's gains for this valve (1: the gain axes apply as they are;
     /// 0: this valve is not controlled).
     pub gain_scale: f64,
+    /// Feedback of the measured port pressures, `u += G_c (P_A - P_B)` (V/Pa; thesis 2.1:
+    /// chamber pressure feedback). It enters the port equations, so the coefficients are
+    /// not affine in it: each value is its own set of frequency terms.
+    pub pressure_gain_v_per_pa: f64,
 }
 
 /// Mode of operation.
@@ -123,6 +127,12 @@ pub struct ActiveLubrication {
     pub cells_across: f64,
     /// Linear range of the valves (thesis eq. 4.1.1).
     pub range: LinearRange,
+    /// The valves feed the hydraulic chambers under their pads (thesis 2.1, 3.3.1, 4.2.1)
+    /// instead of orifices: the port pressure is the chamber pressure, which pushes the pad
+    /// towards the journal (`-A P` on its radial coordinate) and whose volume the pad's
+    /// radial motion changes (`A ds/dt`); `line_capacitance_m3_per_pa` is `V / beta` of
+    /// chamber and line. The static chamber pressure is the pivot's.
+    pub chambers: bool,
 }
 
 impl ActiveLubrication {
@@ -206,8 +216,26 @@ impl ActiveLubrication {
                 self.cells_across
             ));
         }
-        if self.mode.injects() && self.orifices.is_empty() {
+        if self.chambers {
+            if !self.orifices.is_empty() {
+                return bad("chamber actuation has no orifices".into());
+            }
+            if matches!(
+                self.mode,
+                Mode::Hybrid | Mode::SupplyLost | Mode::StuckAtNull
+            ) {
+                return bad(
+                    "chamber actuation: the mode is passive or active (the static chamber pressure is the pivot's)"
+                        .into(),
+                );
+            }
+        } else if self.mode.injects() && self.orifices.is_empty() {
             return bad("injection needs at least one orifice".into());
+        }
+        for (v, l) in self.valves.iter().enumerate() {
+            if !l.pressure_gain_v_per_pa.is_finite() {
+                return bad(format!("valve {}: pressure gain must be finite", v + 1));
+            }
         }
         Ok(())
     }
@@ -231,6 +259,16 @@ impl ActiveLubrication {
                 (c * ps / units.flow, 2.0 * c * units.pressure / units.flow)
             }
         }
+    }
+
+    /// The same lubrication with every valve's pressure-feedback gain set to
+    /// `gain_v_per_pa` times its gain scale.
+    pub fn with_pressure_gain(&self, gain_v_per_pa: f64) -> Self {
+        let mut out = self.clone();
+        for l in &mut out.valves {
+            l.pressure_gain_v_per_pa = gain_v_per_pa * l.gain_scale;
+        }
+        out
     }
 
     /// The same lubrication with every under-lapped valve supplied at `supply_pressure_pa`.
@@ -405,10 +443,18 @@ impl<'a> ActiveDynamics<'a> {
             let cap = Complex::new(0.0, w * u.speed * l.line_capacitance_m3_per_pa * ys);
             m[(a, a)] += cap;
             m[(b, b)] += cap;
+            let hv_raw = l.valve.at_frequency(w_rad);
+            if self.lub.mode.controlled() && l.pressure_gain_v_per_pa != 0.0 {
+                // u += G_c (P_A - P_B): spool flow H_v u into A, out of B; moved to the left.
+                let hp = Complex::new(hv_raw.re, hv_raw.im) * l.pressure_gain_v_per_pa * ys;
+                m[(a, a)] -= hp;
+                m[(a, b)] += hp;
+                m[(b, a)] += hp;
+                m[(b, b)] -= hp;
+            }
             // Spool flow per unit gain (V/m) per unit journal displacement (C):
             // H_v(j w) * C / flow unit, along the axis.
-            let hv = l.valve.at_frequency(w_rad);
-            let hv = Complex::new(hv.re, hv.im) * (u.length / u.flow);
+            let hv = Complex::new(hv_raw.re, hv_raw.im) * (u.length / u.flow);
             let (sa, ca) = l
                 .sensor_axis_deg
                 .unwrap_or(l.axis_deg)
@@ -463,12 +509,15 @@ impl<'a> ActiveDynamics<'a> {
     }
 
     /// `Z_0(w)` and the per-valve gain terms `R_v(w)` (module docs).
+    /// At `w = 0` the damping is the limit `Im Z / w` for small `w`, evaluated at `w = 1e-6`
+    /// (as [`TiltingPadSolution::reduced`]).
     pub fn at_frequency(&self, w: f64) -> Result<FrequencyTerms, GeometryError> {
-        if !(w > 0.0) || !w.is_finite() {
+        if !(w >= 0.0) || !w.is_finite() {
             return Err(GeometryError::Invalid(format!(
-                "frequency ratio must be positive, got {w}"
+                "frequency ratio must be >= 0 and finite, got {w}"
             )));
         }
+        let w = if w == 0.0 { 1e-6 } else { w };
         let pl = self.sol.ports.as_ref().expect("checked in new");
         let (m, gammas) = self.lumped(w);
         let z = self.sol.impedance(w);

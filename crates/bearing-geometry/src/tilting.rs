@@ -225,6 +225,18 @@ impl TiltingPadBearing {
                 ));
             }
             a.validate(self.pads.len())?;
+            if a.chambers {
+                for l in &a.valves {
+                    for pad in [l.pad_a, l.pad_b] {
+                        if !matches!(self.pads[pad].pivot, Pivot::Chamber { .. }) {
+                            return Err(GeometryError::Invalid(format!(
+                                "chamber actuation: pad {} has no hydraulic chamber (pivot type \"chamber\")",
+                                pad + 1
+                            )));
+                        }
+                    }
+                }
+            }
         }
         for (i, p) in self.pads.iter().enumerate() {
             let needs_physical = p.mass_kg > 0.0 || p.inertia_kg_m2 > 0.0 || p.moves_radially();
@@ -796,6 +808,38 @@ impl TiltingPadModel {
         })
     }
 
+    /// The ports of chamber actuation: port `k` is the chamber of the pad it feeds; its
+    /// pressure pushes the pad inwards (`-A P` on the radial coordinate) and the pad's outward
+    /// velocity compresses it (flow `A ds/dt` into the chamber, i.e. `-A` film-side outflow
+    /// per unit velocity). Solver units: pressure `mu Omega R^2 / C^2`, force
+    /// `mu Omega R^3 L / (2 C^2)`, flow `Omega R C L / 2`.
+    fn chamber_ports(&self, pl: &mut PortLinearization) {
+        let (Some(act), Some(ph)) = (&self.bearing.active, &self.bearing.physical) else {
+            return;
+        };
+        let units = crate::active::Units::new(ph);
+        let fu = ph.force_unit();
+        for (v, l) in act.valves.iter().enumerate() {
+            for (port, pad) in [(2 * v, l.pad_a), (2 * v + 1, l.pad_b)] {
+                let Pivot::Chamber {
+                    area_m2,
+                    pressure_pa,
+                    ..
+                } = self.bearing.pads[pad].pivot
+                else {
+                    continue;
+                };
+                let Some(k) = self.dofs.iter().position(|d| *d == Dof::Radial(pad)) else {
+                    continue;
+                };
+                pl.force_per_pressure[(k, port)] = -area_m2 * units.pressure / fu;
+                pl.flow_per_velocity[(port, k)] =
+                    -area_m2 * ph.clearance_m * ph.speed_rad_s / units.flow;
+                pl.pressures[port] = pressure_pa / units.pressure;
+            }
+        }
+    }
+
     /// The injection of pad `i` for its solve: its orifices and its port's static supply.
     fn pad_injection(&self, i: usize) -> Option<Injection> {
         let pi = self.injection[i].as_ref()?;
@@ -941,7 +985,8 @@ impl TiltingPadModel {
         let mut settled = true;
         let mut active = Vec::with_capacity(self.solvers.len());
         let np = self.bearing.active.as_ref().map_or(0, |a| a.n_ports());
-        let any_port = self.injection.iter().any(|p| p.is_some());
+        let chambers = self.bearing.active.as_ref().is_some_and(|a| a.chambers);
+        let any_port = chambers || self.injection.iter().any(|p| p.is_some());
         let mut pl = PortLinearization {
             force_per_pressure: DMatrix::zeros(nd, np),
             flow_per_displacement: DMatrix::zeros(np, nd),
@@ -978,6 +1023,9 @@ impl TiltingPadModel {
             fact += blk.factorizations;
             settled &= blk.settled;
             active.push(blk.active);
+        }
+        if chambers {
+            self.chamber_ports(&mut pl);
         }
         let mut ks = DMatrix::zeros(nd, nd);
         let mut bs = DMatrix::zeros(nd, nd);
@@ -1487,10 +1535,10 @@ impl TiltingPadModel {
                     m[(off + r, po + k)] -= c(p.sys.port_rhs[0][r], 0.0);
                 }
                 // Port balance: film-side flow G (dP - w^T dp).
-                for (wts, g, _) in &p.sys.orifices {
-                    m[(po + k, po + k)] += c(*g, 0.0);
-                    for &(u, wu) in wts {
-                        m[(po + k, off + u)] -= c(g * wu, 0.0);
+                for o in &p.sys.orifices {
+                    m[(po + k, po + k)] += c(o.conductance, 0.0);
+                    for &(u, wu) in &o.weights {
+                        m[(po + k, off + u)] -= c(o.conductance * wu, 0.0);
                     }
                 }
             }

@@ -256,8 +256,7 @@ fn active(reps: usize) -> anyhow::Result<()> {
     );
     println!(
         "{:<58} {:>10.4} s    (checksum {acc:.3e})",
-        "264600 gain-frequency points: coefficients",
-        t_gain
+        "264600 gain-frequency points: coefficients", t_gain
     );
     println!(
         "{:<58} {:>10.3e} points/s ({:.1e} with the frequency algebra)",

@@ -671,7 +671,17 @@ pub struct DenseSystem {
     /// Per port: the right-hand side of a unit port pressure, `12 sum_{o in k} G_o w_o`.
     pub port_rhs: Vec<Vec<f64>>,
     /// Per orifice: weights per unknown (free unknowns), whole-film conductance, port.
-    pub orifices: Vec<(Vec<(usize, f64)>, f64, usize)>,
+    pub orifices: Vec<DenseOrifice>,
+}
+
+/// One orifice of a [`DenseSystem`].
+#[derive(Debug, Clone)]
+pub struct DenseOrifice {
+    /// (unknown, weight) over the free unknowns of its footprint.
+    pub weights: Vec<(usize, f64)>,
+    /// Whole-film conductance (solver units).
+    pub conductance: f64,
+    pub port: usize,
 }
 
 impl StaticSolution {
@@ -710,7 +720,11 @@ impl StaticSolution {
                     }
                     port_rhs[l.port[o]][u] += 12.0 * l.g[o] * wu;
                 }
-                orifices.push((w, l.g_full[o], l.port[o]));
+                orifices.push(DenseOrifice {
+                    weights: w,
+                    conductance: l.g_full[o],
+                    port: l.port[o],
+                });
             }
         }
         let mut displacement_rhs = Vec::new();

@@ -205,6 +205,7 @@ struct RawSweep {
     supply_pressure_pa: Option<Vec<f64>>,
     gain_p: Option<Vec<f64>>,
     gain_d: Option<Vec<f64>>,
+    gain_pressure: Option<Vec<f64>>,
 }
 
 /// Active lubrication (tilting pads): orifices, servo valves, mode.
@@ -212,6 +213,12 @@ struct RawSweep {
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 struct RawActive {
     mode: RawMode,
+    /// What the valves feed: orifices on the pads (default) or the pads' hydraulic chambers.
+    #[serde(default)]
+    actuator: RawActuator,
+    /// Chamber actuation: volume of each chamber with its line, and the oil's bulk modulus.
+    chamber_volume_m3: Option<f64>,
+    bulk_modulus_pa: Option<f64>,
     #[serde(default = "four")]
     cells_across_orifice: f64,
     /// The same orifice on every pad fed by a valve ...
@@ -225,6 +232,14 @@ struct RawActive {
 
 fn four() -> f64 {
     4.0
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+enum RawActuator {
+    #[default]
+    Orifices,
+    Chambers,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
@@ -262,6 +277,9 @@ struct RawValve {
     leakage_m3_per_s_per_pa: f64,
     #[serde(default)]
     line_capacitance_m3_per_pa: f64,
+    /// Feedback of the port (chamber) pressure difference, V/Pa.
+    #[serde(default)]
+    pressure_gain_v_per_pa: f64,
 }
 
 #[derive(Debug, Deserialize)]
@@ -408,7 +426,10 @@ impl Plan {
 
     /// Number of table rows per equilibrium point: frequencies x gains.
     pub fn n_algebra_points(&self) -> usize {
-        self.frequency_ratio.len() * self.gain_p.len().max(1) * self.gain_d.len().max(1)
+        self.frequency_ratio.len()
+            * self.gain_p.len().max(1)
+            * self.gain_d.len().max(1)
+            * self.gain_pressure.len().max(1)
     }
 }
 
@@ -468,6 +489,9 @@ pub struct Plan {
     /// axes; empty without active lubrication.
     pub gain_p: Vec<f64>,
     pub gain_d: Vec<f64>,
+    /// Pressure-feedback gains (V/Pa), an axis before the other gains; empty: the config's
+    /// `active.valve.pressure-gain-v-per-pa`, no axis.
+    pub gain_pressure: Vec<f64>,
     /// The config text the plan came from (stored in the tables).
     pub config_text: String,
 }
@@ -705,7 +729,7 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                     "active lubrication needs [operating] diameter-m, clearance-m, viscosity-pa-s, speed-rpm",
                 )
             })?;
-            let (lub, supply) = active_of(a, &raw.sweep, p.count as usize, ph)?;
+            let (lub, supply) = active_of(a, &raw.sweep, p.count as usize, p.arc_deg, ph)?;
             bearing.active = Some(lub);
             supply
         }
@@ -717,6 +741,7 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                 ),
                 ("sweep.gain-p", raw.sweep.gain_p.is_some()),
                 ("sweep.gain-d", raw.sweep.gain_d.is_some()),
+                ("sweep.gain-pressure", raw.sweep.gain_pressure.is_some()),
             ] {
                 if present {
                     return Err(rule(key, "only with an [active] section"));
@@ -759,6 +784,7 @@ fn active_of(
     a: &RawActive,
     sweep: &RawSweep,
     n_pads: usize,
+    arc_deg: f64,
     ph: &Physical,
 ) -> Result<(ActiveLubrication, Vec<f64>), ConfigError> {
     use bearing_geometry::active::{Mode, OrificeSite, ValveLine};
@@ -868,6 +894,43 @@ fn active_of(
     if a.valves.is_empty() {
         return Err(rule("active.valves", "must list at least one valve"));
     }
+    let chambers = a.actuator == RawActuator::Chambers;
+    let chamber_cap = match (chambers, a.chamber_volume_m3, a.bulk_modulus_pa) {
+        (true, Some(v), Some(b)) => {
+            if !(v > 0.0) || !v.is_finite() {
+                return Err(rule(
+                    "active.chamber-volume-m3",
+                    format!("must be positive, got {v}"),
+                ));
+            }
+            if !(b > 0.0) || !b.is_finite() {
+                return Err(rule(
+                    "active.bulk-modulus-pa",
+                    format!("must be positive, got {b}"),
+                ));
+            }
+            v / b
+        }
+        (true, _, _) => {
+            return Err(rule(
+                "active.chamber-volume-m3",
+                "chamber actuation needs chamber-volume-m3 and bulk-modulus-pa",
+            ))
+        }
+        (false, None, None) => 0.0,
+        (false, _, _) => {
+            return Err(rule(
+                "active.chamber-volume-m3",
+                "chamber-volume-m3 and bulk-modulus-pa only with actuator = \"chambers\"",
+            ))
+        }
+    };
+    if !v.pressure_gain_v_per_pa.is_finite() {
+        return Err(rule(
+            "active.valve.pressure-gain-v-per-pa",
+            "must be finite",
+        ));
+    }
     let mut lines = Vec::new();
     for (k, l) in a.valves.iter().enumerate() {
         let key = format!("active.valves[{k}]");
@@ -883,8 +946,9 @@ fn active_of(
             sensor_axis_deg: l.sensor_axis_deg,
             pad_a: pad(l.port_a_pad, &format!("{key}.port-a-pad"))?,
             pad_b: pad(l.port_b_pad, &format!("{key}.port-b-pad"))?,
-            line_capacitance_m3_per_pa: v.line_capacitance_m3_per_pa,
+            line_capacitance_m3_per_pa: v.line_capacitance_m3_per_pa + chamber_cap,
             gain_scale: l.gain_scale,
+            pressure_gain_v_per_pa: v.pressure_gain_v_per_pa * l.gain_scale,
         });
     }
     let site = |o: &RawOrifice, pad: usize| OrificeSite {
@@ -895,6 +959,13 @@ fn active_of(
         length_m: o.length_m,
     };
     let orifices: Vec<OrificeSite> = match (&a.orifice, &a.orifices) {
+        (Some(_), _) | (_, Some(_)) if chambers => {
+            return Err(rule(
+                "active.orifice",
+                "actuator = \"chambers\" has no orifices",
+            ))
+        }
+        (None, None) if chambers => Vec::new(),
         (Some(_), Some(_)) => {
             return Err(rule(
                 "active.orifices",
@@ -958,6 +1029,26 @@ fn active_of(
                 "must be well below the bearing length",
             ));
         }
+        // The whole orifice lies on its pad: inside the arc and the bearing's length.
+        let half_arc = 0.5 * o.diameter_m / ph.radius_m / arc_deg.to_radians();
+        if !(o.position - half_arc > 0.0 && o.position + half_arc < 1.0) {
+            return Err(rule(
+                &format!("{key}.position"),
+                format!(
+                    "the orifice (diameter {} m) must lie on the pad: its edge reaches past the arc",
+                    o.diameter_m
+                ),
+            ));
+        }
+        if !(o.zbar.abs() + o.diameter_m / ph.length_m < 1.0) {
+            return Err(rule(
+                &format!("{key}.zbar"),
+                format!(
+                    "the orifice (diameter {} m) must lie on the pad: its edge reaches past the bearing's end",
+                    o.diameter_m
+                ),
+            ));
+        }
     }
     let range = match &a.linear_range {
         Some(r) => servo::LinearRange::from_clearance(
@@ -990,6 +1081,7 @@ fn active_of(
         mode,
         cells_across: a.cells_across_orifice,
         range,
+        chambers,
     };
     lub.validate(n_pads)
         .map_err(|e| rule("active", e.to_string()))?;
@@ -1151,6 +1243,7 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
             ),
             ("sweep.gain-p", raw.sweep.gain_p.is_some()),
             ("sweep.gain-d", raw.sweep.gain_d.is_some()),
+            ("sweep.gain-pressure", raw.sweep.gain_pressure.is_some()),
         ] {
             if present {
                 return Err(rule(key, "only for type = \"tilting-pad\""));
@@ -1325,12 +1418,13 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
         }
     }
 
-    let (gain_p, gain_d) = match &raw.active {
+    let (gain_p, gain_d, gain_pressure) = match &raw.active {
         Some(_) => (
             raw.sweep.gain_p.clone().unwrap_or_else(|| vec![0.0]),
             raw.sweep.gain_d.clone().unwrap_or_else(|| vec![0.0]),
+            raw.sweep.gain_pressure.clone().unwrap_or_default(),
         ),
-        None => (Vec::new(), Vec::new()),
+        None => (Vec::new(), Vec::new(), Vec::new()),
     };
     let s = &raw.solver;
     let cavitation =
@@ -1423,6 +1517,7 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
         frequency_ratio,
         gain_p,
         gain_d,
+        gain_pressure,
         config_text: text.to_string(),
     })
 }

@@ -49,7 +49,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 
 use crate::sweep::{build_table, EQUILIBRIUM_AXES_ATTRIBUTE, NOT_IN_SHARD, SHARD_ATTRIBUTE};
-use crate::table::Table;
+use crate::table::{Quantity, Table};
 
 /// A shard table among the tables given to [`merge`]: its position in the slice (0-based)
 /// and its shard `index` of `count`. Displays as `table 2 (shard 1/3)`, the table counted
@@ -418,6 +418,43 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
     if shards.is_empty() {
         return Err(MergeError::NoShards);
     }
+    // The HDF5-only quantities are named after a computed point: a shard that computed none
+    // (more shards than points, or only failed points) has only the common ones. Give it the
+    // richest shard's extra quantities, all NaN, as the whole sweep writes for such rows.
+    let richest = shards.iter().fold(&shards[0], |a, t| {
+        if t.quantities.len() > a.quantities.len() {
+            t
+        } else {
+            a
+        }
+    });
+    let padded: Vec<Table> = shards
+        .iter()
+        .map(|t| {
+            let n = t.quantities.len();
+            let computed_none = t
+                .status
+                .iter()
+                .all(|s| s == NOT_IN_SHARD || crate::table::is_failure(s));
+            let prefix = richest.quantities[..n.min(richest.quantities.len())]
+                .iter()
+                .zip(&t.quantities)
+                .all(|(a, b)| a.name == b.name);
+            if n < richest.quantities.len() && computed_none && prefix {
+                let mut t2 = t.clone();
+                for q in &richest.quantities[n..] {
+                    t2.quantities.push(Quantity {
+                        values: vec![f64::NAN; t.status.len()],
+                        ..q.clone()
+                    });
+                }
+                t2
+            } else {
+                t.clone()
+            }
+        })
+        .collect();
+    let shards = &padded[..];
     // Every table is a shard.
     let mut refs = Vec::with_capacity(shards.len());
     for (position, t) in shards.iter().enumerate() {

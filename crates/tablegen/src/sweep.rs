@@ -360,14 +360,8 @@ fn active_rows(
     let (Some(lub), Some(ph)) = (&bearing.active, &bearing.physical) else {
         return Ok(());
     };
-    let dynm = ActiveDynamics::new(sol, lub, ph)?;
     let w = sol.load();
     let scale = |m: [[f64; 2]; 2]| m.map(|r| r.map(|v| v / w));
-    let terms: Vec<FrequencyTerms> = plan
-        .frequency_ratio
-        .iter()
-        .map(|&f| dynm.at_frequency(f))
-        .collect::<Result<_, _>>()?;
     let gains: Vec<Gains> = plan
         .gain_p
         .iter()
@@ -378,30 +372,49 @@ fn active_rows(
             })
         })
         .collect();
-    // Stability per gain point: the coefficients at w = wfr Omega, iterated.
-    let mut stab = Vec::with_capacity(gains.len());
-    let sync = dynm.at_frequency(1.0)?;
-    for &g in &gains {
-        let (r, _) = sync.coefficients(g);
-        let st = whirl_fixed_point(lund_stability(&scale(r.k), &scale(r.b)), &mut |f| {
-            let (r, _) = dynm.at_frequency(f)?.coefficients(g);
-            Ok(lund_stability(&scale(r.k), &scale(r.b)))
-        })?;
-        stab.push(st);
-    }
-    let n = terms.len() * gains.len();
+    // The pressure-feedback gain enters the port equations: one set of frequency terms per
+    // value (none listed: the config's own).
+    let variants: Vec<_> = if plan.gain_pressure.is_empty() {
+        vec![lub.clone()]
+    } else {
+        plan.gain_pressure
+            .iter()
+            .map(|&gc| lub.with_pressure_gain(gc))
+            .collect()
+    };
+    let n = variants.len() * plan.frequency_ratio.len() * gains.len();
     row.per_frequency = Vec::with_capacity(n);
     row.stability = Vec::with_capacity(n);
     row.saturated = Vec::with_capacity(n);
-    // Row-major over (gain_p, gain_d, freq_ratio), the frequency fastest.
-    for (g, st) in gains.iter().zip(&stab) {
-        for t in &terms {
-            let (r, sat) = t.coefficients(*g);
-            row.per_frequency.push((scale(r.k), scale(r.b)));
-            row.stability.push(*st);
-            row.saturated.push(sat);
+    for variant in &variants {
+        let dynm = ActiveDynamics::new(sol, variant, ph)?;
+        let terms: Vec<FrequencyTerms> = plan
+            .frequency_ratio
+            .iter()
+            .map(|&f| dynm.at_frequency(f))
+            .collect::<Result<_, _>>()?;
+        // Stability per gain point: the coefficients at w = wfr Omega, to a fixed point.
+        let sync = dynm.at_frequency(1.0)?;
+        let mut stab = Vec::with_capacity(gains.len());
+        for &g in &gains {
+            let (r, _) = sync.coefficients(g);
+            let st = whirl_fixed_point(lund_stability(&scale(r.k), &scale(r.b)), &mut |f| {
+                let (r, _) = dynm.at_frequency(f)?.coefficients(g);
+                Ok(lund_stability(&scale(r.k), &scale(r.b)))
+            })?;
+            stab.push(st);
+        }
+        // Row-major over (gain_pressure, gain_p, gain_d, freq_ratio), the frequency fastest.
+        for (g, st) in gains.iter().zip(&stab) {
+            for t in &terms {
+                let (r, sat) = t.coefficients(*g);
+                row.per_frequency.push((scale(r.k), scale(r.b)));
+                row.stability.push(*st);
+                row.saturated.push(sat);
+            }
         }
     }
+    let sync = ActiveDynamics::new(sol, &variants[0], ph)?.at_frequency(1.0)?;
     // The headline (static row) coefficients: synchronous, gains zero.
     let (r0, _) = sync.coefficients(Gains {
         p_v_per_m: 0.0,
@@ -615,6 +628,14 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
     }
     let n_equilibrium_axes = axes.len();
     let gain_axes = !plan.gain_p.is_empty();
+    if !plan.gain_pressure.is_empty() {
+        axes.push(Axis {
+            name: "gain_pressure".into(),
+            unit: "V/Pa".into(),
+            description: "pressure-feedback gain G_c of every valve (times its gain-scale): u += G_c (P_A - P_B), the port (chamber) pressures".into(),
+            values: plan.gain_pressure.clone(),
+        });
+    }
     if gain_axes {
         axes.push(Axis {
             name: "gain_p".into(),
@@ -755,6 +776,9 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
     }
     // DESIGN.md: the axes a bearing type adds stand between the static columns and
     // `freq_ratio` (the rows still run over the axes in the HDF5 order).
+    if !plan.gain_pressure.is_empty() {
+        csv_columns.push("gain_pressure".into());
+    }
     if gain_axes {
         csv_columns.push("gain_p".into());
         csv_columns.push("gain_d".into());
