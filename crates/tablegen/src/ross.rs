@@ -334,6 +334,17 @@ pub fn ross_bearing(
         )));
     }
     bearing.check_table(table)?;
+    if let Some(rpm) = table
+        .table()
+        .attribute(crate::sweep::ACTIVE_SPEED_ATTRIBUTE)
+        .and_then(|t| t.trim().parse::<f64>().ok())
+    {
+        if let Some(v) = speeds.iter().find(|v| (**v - rpm).abs() > 1e-9 * rpm) {
+            return Err(RossError::BadSpeeds(format!(
+                "speed {v} rpm: this table is for an actively lubricated bearing at {rpm} rpm (its valves, orifices and controller act in physical units, so its coefficients do not carry over to other speeds by the Sommerfeld number); export it at --speed-rpm {rpm} only, or sweep the config at the other speed"
+            )));
+        }
+    }
     let table = table.over_sommerfeld()?;
     let s_axis = table
         .axis(SOMMERFELD)

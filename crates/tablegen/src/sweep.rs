@@ -69,6 +69,10 @@ impl Shard {
 /// `status` of the rows of points that a shard does not compute.
 pub const NOT_IN_SHARD: &str = "not computed in this shard";
 
+/// Root attribute of an actively lubricated bearing's table: the running speed (rpm) its
+/// coefficients hold for.
+pub const ACTIVE_SPEED_ATTRIBUTE: &str = "operating_speed_rpm";
+
 /// Root attribute naming the shard of a shard table (`"K/N"`); absent in a whole table.
 pub const SHARD_ATTRIBUTE: &str = "shard";
 
@@ -816,6 +820,31 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
             ),
         ),
     ];
+    if let BearingKind::TiltingPad {
+        bearing:
+            TiltingPadBearing {
+                active: Some(a),
+                physical: Some(ph),
+                ..
+            },
+        ..
+    } = &plan.bearing
+    {
+        attributes.push((
+            ACTIVE_SPEED_ATTRIBUTE.to_string(),
+            format!("{}", ph.speed_rad_s * 30.0 / std::f64::consts::PI),
+        ));
+        attributes.push((
+            "active_lubrication".to_string(),
+            format!(
+                "{:?} mode, {} valve(s) feeding {}; the coefficients hold for this running speed, viscosity and clearance only (valve, orifice and controller act in physical units); saturated rows (status \"saturated\") hold the gain at the limit of the valves' linear range |G_P + j w G_D| <= {} V/m",
+                a.mode,
+                a.valves.len(),
+                if a.chambers { "the pads' hydraulic chambers".to_string() } else { format!("{} orifice(s)", a.orifices.len()) },
+                a.range.max_gain_v_per_m()
+            ),
+        ));
+    }
     if let BearingKind::TiltingPad { bearing, .. } = &plan.bearing {
         attributes.push((
             "full_matrix_coordinates".to_string(),
