@@ -439,17 +439,28 @@ const BAD_CASES: &[BadCase] = &[
         expect: &["active.valves[1].port-a-pad", "got 5"],
     },
     BadCase {
-        // The message names the section and the valve, not the port key (see the report).
         what: "the same pad on both ports of one valve",
         base: Base::Active,
         edits: &[("port-b-pad = 3", "port-b-pad = 1")],
-        expect: &["active:", "valve 1", "must be two different pads"],
+        expect: &["active.valves[0].port-b-pad", "must differ from port-a-pad"],
     },
     BadCase {
         what: "the same pad on ports of two valves",
         base: Base::Active,
         edits: &[("port-a-pad = 2", "port-a-pad = 1")],
-        expect: &["active:", "pad 1 is fed by 2 valve ports"],
+        expect: &[
+            "active.valves[1].port-a-pad",
+            "pad 1 is already fed by active.valves[0].port-a-pad",
+        ],
+    },
+    BadCase {
+        what: "linear-range amplitude fraction 0",
+        base: Base::Active,
+        edits: &[(
+            "valves = [",
+            "linear-range = { amplitude-fraction = 0.0 }\nvalves = [",
+        )],
+        expect: &["active.linear-range.amplitude-fraction", "must be in (0, 1]"],
     },
     BadCase {
         what: "no valve",

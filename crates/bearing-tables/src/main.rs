@@ -221,16 +221,35 @@ fn sweep(
         written.push(csv);
     }
     let failed: usize = result.failures.values().sum();
+    let rows_per_point = plan.n_algebra_points();
+    let per_point = if rows_per_point == plan.frequency_ratio.len() {
+        format!("{} frequencies", rows_per_point)
+    } else {
+        format!("{rows_per_point} frequency-gain rows")
+    };
+    let saturated = result
+        .table
+        .status
+        .iter()
+        .filter(|s| s.as_str() == tablegen::table::SATURATED)
+        .count();
     say!(
-        "{}: {} equilibrium points x {} frequencies in {:.3} s ({:.2} ms per point, {} threads), {} failed",
+        "{}: {} equilibrium points x {} in {:.3} s ({:.2} ms per point, {} threads), {} failed",
         plan.name,
         result.points,
-        plan.frequency_ratio.len(),
+        per_point,
         elapsed.as_secs_f64(),
         1e3 * elapsed.as_secs_f64() / result.points.max(1) as f64,
         pool.current_num_threads(),
         failed
     );
+    if saturated > 0 {
+        say!(
+            "{}: {saturated} of {} rows saturated (gain beyond the valves' linear range; status \"saturated\")",
+            plan.name,
+            result.table.len()
+        );
+    }
     for (reason, count) in &result.failures {
         say!("  {count} failed: {reason}");
     }

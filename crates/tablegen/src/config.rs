@@ -951,6 +951,24 @@ fn active_of(
             pressure_gain_v_per_pa: v.pressure_gain_v_per_pa * l.gain_scale,
         });
     }
+    let mut fed = vec![None; n_pads];
+    for (k, l) in lines.iter().enumerate() {
+        if l.pad_a == l.pad_b {
+            return Err(rule(
+                &format!("active.valves[{k}].port-b-pad"),
+                format!("must differ from port-a-pad (pad {})", l.pad_a + 1),
+            ));
+        }
+        for (port, pad) in [("port-a-pad", l.pad_a), ("port-b-pad", l.pad_b)] {
+            if let Some(other) = &fed[pad] {
+                return Err(rule(
+                    &format!("active.valves[{k}].{port}"),
+                    format!("pad {} is already fed by {other}", pad + 1),
+                ));
+            }
+            fed[pad] = Some(format!("active.valves[{k}].{port}"));
+        }
+    }
     let site = |o: &RawOrifice, pad: usize| OrificeSite {
         pad,
         position: o.position,
@@ -1047,6 +1065,20 @@ fn active_of(
                     "the orifice (diameter {} m) must lie on the pad: its edge reaches past the bearing's end",
                     o.diameter_m
                 ),
+            ));
+        }
+    }
+    if let Some(r) = &a.linear_range {
+        if !(r.max_voltage_v > 0.0) || !r.max_voltage_v.is_finite() {
+            return Err(rule(
+                "active.linear-range.max-voltage-v",
+                format!("must be positive and finite, got {}", r.max_voltage_v),
+            ));
+        }
+        if !(r.amplitude_fraction > 0.0 && r.amplitude_fraction <= 1.0) {
+            return Err(rule(
+                "active.linear-range.amplitude-fraction",
+                format!("must be in (0, 1], got {}", r.amplitude_fraction),
             ));
         }
     }
