@@ -591,7 +591,7 @@ const BAD_CASES: &[BadCase] = &[
         what: "[active] on a plain bearing",
         base: Base::Active,
         edits: &[("type = \"tilting-pad\"", "type = \"plain\""), (PADS, "")],
-        expect: &["active: only for type = \"tilting-pad\""],
+        expect: &["active: active lubrication of a fixed-geometry bearing needs its lands", "bearing.grooves"],
     },
     BadCase {
         what: "[operating] missing (the valves and orifices need physical units)",
@@ -1261,4 +1261,47 @@ fn orifice_reaching_past_the_pad_is_refused() {
         let text = edited(what, Base::Active, &[edit]);
         assert_refused(&text, &[key], what);
     }
+}
+
+/// Fixed geometry: `[active]` on a four-lobe bearing (grooves between the lobes) solves its
+/// lands as locked pads; the table equals that of the tilting-pad config with the same pads
+/// and `lock-tilt = true` (the same films), value for value.
+#[test]
+fn active_lobed_bearing_equals_the_locked_pad_bearing() {
+    let example = fs::read_to_string(repo_root().join(ACTIVE_EXAMPLE)).unwrap();
+    let tail = &example[example.find("[operating]").unwrap()..];
+    let tail = tail
+        .replace("sommerfeld = [2.0, 1.0, 0.5]", "sommerfeld = [1.0]")
+        .replace(
+            "supply-pressure-pa = [2.0e6, 5.0e6, 1.0e7]",
+            "supply-pressure-pa = [5.0e6]",
+        )
+        .replace(
+            "grid = { circumferential = 30, axial = 30 }",
+            "grid = { circumferential = 16, axial = 9 }",
+        );
+    let lobed = format!(
+        "[bearing]\ntype = \"lobed\"\nlength-to-diameter = 0.5\ngrooves = {{ count = 4, width-deg = 10.0, first-center-deg = 0.0 }}\nlobes = {{ preload = 0.25, offset = 0.5 }}\n\n{tail}"
+    );
+    let locked = format!(
+        "[bearing]\ntype = \"tilting-pad\"\nlength-to-diameter = 0.5\npads = {{ count = 4, arc-deg = 80.0, offset = 0.5, preload = 0.25, first-pivot-deg = 45.0 }}\nlock-tilt = true\n\n{tail}"
+    );
+    let tmp = tempfile::tempdir().unwrap();
+    let mut tables = Vec::new();
+    for (name, text) in [("lobed", &lobed), ("locked", &locked)] {
+        let config = tmp.path().join(format!("{name}.toml"));
+        fs::write(&config, text).unwrap();
+        let out = tmp.path().join(name);
+        run([
+            OsStr::new("sweep"),
+            config.as_os_str(),
+            OsStr::new("-o"),
+            out.as_os_str(),
+            OsStr::new("--no-progress"),
+        ])
+        .expect_code(0);
+        tables.push(fs::read_to_string(out.join("active_tpjb_4pad_lbp.csv")).unwrap());
+    }
+    assert!(tables[0].lines().count() > 10);
+    assert_eq!(tables[0], tables[1], "lobed and locked-pad tables differ");
 }

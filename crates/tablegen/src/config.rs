@@ -502,6 +502,42 @@ fn fixed(
     b.map(BearingKind::Fixed)
 }
 
+/// The `[operating]` section as a physical bearing (None without it).
+fn physical_of(raw: &RawConfig, ld: f64) -> Result<Option<Physical>, ConfigError> {
+    Ok(match &raw.operating {
+        Some(o) => {
+            for (key, v) in [
+                ("operating.diameter-m", o.diameter_m),
+                ("operating.clearance-m", o.clearance_m),
+                ("operating.viscosity-pa-s", o.viscosity_pa_s),
+                ("operating.speed-rpm", o.speed_rpm),
+            ] {
+                if !(v > 0.0) || !v.is_finite() {
+                    return Err(rule(key, format!("must be positive and finite, got {v}")));
+                }
+            }
+            if !(o.pad_thickness_m >= 0.0) || !o.pad_thickness_m.is_finite() {
+                return Err(rule("operating.pad-thickness-m", "must be finite and >= 0"));
+            }
+            if !(o.clearance_m < 0.1 * o.diameter_m) {
+                return Err(rule(
+                    "operating.clearance-m",
+                    "must be well below the diameter",
+                ));
+            }
+            Some(Physical {
+                radius_m: 0.5 * o.diameter_m,
+                length_m: ld * o.diameter_m,
+                clearance_m: o.clearance_m,
+                pad_thickness_m: o.pad_thickness_m,
+                viscosity_pa_s: o.viscosity_pa_s,
+                speed_rad_s: o.speed_rpm * std::f64::consts::PI / 30.0,
+            })
+        }
+        None => None,
+    })
+}
+
 /// The tilting-pad part of a config.
 fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), ConfigError> {
     let b = &raw.bearing;
@@ -576,38 +612,7 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
             return Err(rule(key, format!("must be finite and >= 0, got {v}")));
         }
     }
-    let physical = match &raw.operating {
-        Some(o) => {
-            for (key, v) in [
-                ("operating.diameter-m", o.diameter_m),
-                ("operating.clearance-m", o.clearance_m),
-                ("operating.viscosity-pa-s", o.viscosity_pa_s),
-                ("operating.speed-rpm", o.speed_rpm),
-            ] {
-                if !(v > 0.0) || !v.is_finite() {
-                    return Err(rule(key, format!("must be positive and finite, got {v}")));
-                }
-            }
-            if !(o.pad_thickness_m >= 0.0) || !o.pad_thickness_m.is_finite() {
-                return Err(rule("operating.pad-thickness-m", "must be finite and >= 0"));
-            }
-            if !(o.clearance_m < 0.1 * o.diameter_m) {
-                return Err(rule(
-                    "operating.clearance-m",
-                    "must be well below the diameter",
-                ));
-            }
-            Some(Physical {
-                radius_m: 0.5 * o.diameter_m,
-                length_m: ld * o.diameter_m,
-                clearance_m: o.clearance_m,
-                pad_thickness_m: o.pad_thickness_m,
-                viscosity_pa_s: o.viscosity_pa_s,
-                speed_rad_s: o.speed_rpm * std::f64::consts::PI / 30.0,
-            })
-        }
-        None => None,
-    };
+    let physical = physical_of(raw, ld)?;
     let mut bearing = TiltingPadBearing::equal_pads(
         ld,
         p.count as usize,
@@ -1268,14 +1273,22 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
                 "sweep.chamber-pressure-pa",
                 raw.sweep.chamber_pressure_pa.is_some(),
             ),
-            ("active", raw.active.is_some()),
             (
                 "sweep.supply-pressure-pa",
-                raw.sweep.supply_pressure_pa.is_some(),
+                raw.active.is_none() && raw.sweep.supply_pressure_pa.is_some(),
             ),
-            ("sweep.gain-p", raw.sweep.gain_p.is_some()),
-            ("sweep.gain-d", raw.sweep.gain_d.is_some()),
-            ("sweep.gain-pressure", raw.sweep.gain_pressure.is_some()),
+            (
+                "sweep.gain-p",
+                raw.active.is_none() && raw.sweep.gain_p.is_some(),
+            ),
+            (
+                "sweep.gain-d",
+                raw.active.is_none() && raw.sweep.gain_d.is_some(),
+            ),
+            (
+                "sweep.gain-pressure",
+                raw.active.is_none() && raw.sweep.gain_pressure.is_some(),
+            ),
         ] {
             if present {
                 return Err(rule(key, "only for type = \"tilting-pad\""));
@@ -1391,6 +1404,72 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
                 format!("\"{name}\" is not implemented yet (implemented: \"plain\", \"lobed\")"),
             ));
         }
+    };
+    // Active lubrication of a grooved or lobed bearing: its lands as locked pads (the same
+    // films: tests/tilting.rs shows locked pads equal the lobed bearing), with the orifices
+    // and valves on them.
+    let (bearing, bearing_type) = match (bearing, &raw.active) {
+        (BearingKind::Fixed(_), Some(a)) => {
+            let Some(g) = grooves else {
+                return Err(rule(
+                    "active",
+                    "active lubrication of a fixed-geometry bearing needs its lands: give bearing.grooves (an ungrooved 360-degree or partial-arc bearing is not supported)",
+                ));
+            };
+            if g.pressure != 0.0 {
+                return Err(rule(
+                    "bearing.grooves.pressure",
+                    "must be 0 with [active] (the lands are solved with ambient edges)",
+                ));
+            }
+            if a.actuator == RawActuator::Chambers {
+                return Err(rule(
+                    "active.actuator",
+                    "\"chambers\" needs tilting pads on chamber pivots",
+                ));
+            }
+            let (preload, offset) = b
+                .lobes
+                .as_ref()
+                .map_or((0.0, 0.5), |l| (l.preload, l.offset));
+            let pitch = 360.0 / g.count as f64;
+            let arc = pitch - g.width_deg;
+            let first = g.first_center_deg + 0.5 * g.width_deg + offset * arc;
+            let mut pads = TiltingPadBearing::equal_pads(
+                ld,
+                g.count as usize,
+                arc,
+                offset,
+                preload,
+                first,
+                Pivot::Rigid,
+                0.0,
+                0.0,
+            )
+            .map_err(|e| rule("bearing.grooves", e.to_string()))?;
+            pads.lock_tilt = true;
+            let ph = physical_of(&raw, ld)?.ok_or_else(|| {
+                rule(
+                    "operating",
+                    "active lubrication needs [operating] diameter-m, clearance-m, viscosity-pa-s, speed-rpm",
+                )
+            })?;
+            pads.physical = Some(ph);
+            let (lub, supply) = active_of(a, &raw.sweep, g.count as usize, arc, &ph)?;
+            pads.active = Some(lub);
+            pads.validate()
+                .map_err(|e| rule("bearing", e.to_string()))?;
+            (
+                BearingKind::TiltingPad {
+                    bearing: pads,
+                    chamber_pressure_pa: Vec::new(),
+                    pressurized: vec![false; g.count as usize],
+                    supply_pressure_pa: supply,
+                },
+                format!("{bearing_type}; lands numbered from the first groove as pads 1..{} (solved as locked pads) with active lubrication", g.count),
+            )
+        }
+        (other, _) => (other, bearing_type),
     };
 
     let points = match (&raw.sweep.eccentricity, &raw.sweep.sommerfeld) {
