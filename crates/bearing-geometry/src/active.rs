@@ -370,10 +370,26 @@ impl FrequencyTerms {
     /// Reduced coefficients for `gains`, with the linear range applied per valve, and whether
     /// any valve saturated.
     pub fn coefficients(&self, gains: Gains) -> (Reduced, bool) {
+        self.coefficients_with(&mut |_| gains)
+    }
+
+    /// [`FrequencyTerms::coefficients`] with gains per valve (`gains[v]` for valve `v`,
+    /// times its gain scale): a named gain set.
+    pub fn coefficients_per_valve(&self, gains: &[Gains]) -> (Reduced, bool) {
+        self.coefficients_with(&mut |v| {
+            gains.get(v).copied().unwrap_or(Gains {
+                p_v_per_m: 0.0,
+                d_v_s_per_m: 0.0,
+            })
+        })
+    }
+
+    fn coefficients_with(&self, gains: &mut dyn FnMut(usize) -> Gains) -> (Reduced, bool) {
         let mut z = self.z0;
         let mut saturated = false;
-        for (r, &s) in self.r.iter().zip(&self.scale) {
-            let g = Complex::new(s * gains.p_v_per_m, s * self.w_rad_s * gains.d_v_s_per_m);
+        for (v, (r, &s)) in self.r.iter().zip(&self.scale).enumerate() {
+            let gv = gains(v);
+            let g = Complex::new(s * gv.p_v_per_m, s * self.w_rad_s * gv.d_v_s_per_m);
             if g.norm() == 0.0 {
                 continue;
             }

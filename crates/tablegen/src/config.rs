@@ -206,6 +206,17 @@ struct RawSweep {
     gain_p: Option<Vec<f64>>,
     gain_d: Option<Vec<f64>>,
     gain_pressure: Option<Vec<f64>>,
+    gain_sets: Option<Vec<RawGainSet>>,
+}
+
+/// A named set of gains, one value per valve.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawGainSet {
+    name: String,
+    gain_p: Vec<f64>,
+    #[serde(default)]
+    gain_d: Option<Vec<f64>>,
 }
 
 /// Active lubrication (tilting pads): orifices, servo valves, mode.
@@ -426,10 +437,12 @@ impl Plan {
 
     /// Number of table rows per equilibrium point: frequencies x gains.
     pub fn n_algebra_points(&self) -> usize {
-        self.frequency_ratio.len()
-            * self.gain_p.len().max(1)
-            * self.gain_d.len().max(1)
-            * self.gain_pressure.len().max(1)
+        let gains = if self.gain_sets.is_empty() {
+            self.gain_p.len().max(1) * self.gain_d.len().max(1)
+        } else {
+            self.gain_sets.len()
+        };
+        self.frequency_ratio.len() * gains * self.gain_pressure.len().max(1)
     }
 }
 
@@ -470,6 +483,13 @@ impl BearingKind {
     }
 }
 
+/// A named gain set: proportional (V/m) and derivative (V s/m) gains per valve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GainSet {
+    pub name: String,
+    pub per_valve: Vec<bearing_geometry::Gains>,
+}
+
 /// A validated sweep: everything the solver needs, in the solver's types.
 #[derive(Debug, Clone)]
 pub struct Plan {
@@ -492,6 +512,9 @@ pub struct Plan {
     /// Pressure-feedback gains (V/Pa), an axis before the other gains; empty: the config's
     /// `active.valve.pressure-gain-v-per-pa`, no axis.
     pub gain_pressure: Vec<f64>,
+    /// Named gain sets (per valve), in place of the `gain_p` and `gain_d` axes (which are then
+    /// empty): the axis `gain_set` indexes them.
+    pub gain_sets: Vec<GainSet>,
     /// The config text the plan came from (stored in the tables).
     pub config_text: String,
 }
@@ -747,6 +770,7 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                 ("sweep.gain-p", raw.sweep.gain_p.is_some()),
                 ("sweep.gain-d", raw.sweep.gain_d.is_some()),
                 ("sweep.gain-pressure", raw.sweep.gain_pressure.is_some()),
+                ("sweep.gain-sets", raw.sweep.gain_sets.is_some()),
             ] {
                 if present {
                     return Err(rule(key, "only with an [active] section"));
@@ -1289,6 +1313,10 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
                 "sweep.gain-pressure",
                 raw.active.is_none() && raw.sweep.gain_pressure.is_some(),
             ),
+            (
+                "sweep.gain-sets",
+                raw.active.is_none() && raw.sweep.gain_sets.is_some(),
+            ),
         ] {
             if present {
                 return Err(rule(key, "only for type = \"tilting-pad\""));
@@ -1530,12 +1558,89 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
     }
 
     let (gain_p, gain_d, gain_pressure) = match &raw.active {
+        Some(_) if raw.sweep.gain_sets.is_some() => {
+            for (key, present) in [
+                ("sweep.gain-p", raw.sweep.gain_p.is_some()),
+                ("sweep.gain-d", raw.sweep.gain_d.is_some()),
+            ] {
+                if present {
+                    return Err(rule(key, "give gain-p and gain-d or gain-sets, not both"));
+                }
+            }
+            (
+                Vec::new(),
+                Vec::new(),
+                raw.sweep.gain_pressure.clone().unwrap_or_default(),
+            )
+        }
         Some(_) => (
             raw.sweep.gain_p.clone().unwrap_or_else(|| vec![0.0]),
             raw.sweep.gain_d.clone().unwrap_or_else(|| vec![0.0]),
             raw.sweep.gain_pressure.clone().unwrap_or_default(),
         ),
         None => (Vec::new(), Vec::new(), Vec::new()),
+    };
+    let gain_sets = match (&raw.sweep.gain_sets, &bearing) {
+        (None, _) => Vec::new(),
+        (Some(_), _) if raw.active.is_none() => {
+            return Err(rule("sweep.gain-sets", "only with an [active] section"))
+        }
+        (
+            Some(sets),
+            BearingKind::TiltingPad {
+                bearing:
+                    TiltingPadBearing {
+                        active: Some(lub), ..
+                    },
+                ..
+            },
+        ) => {
+            let nv = lub.valves.len();
+            if sets.is_empty() {
+                return Err(rule("sweep.gain-sets", "must list at least one set"));
+            }
+            let mut out: Vec<GainSet> = Vec::new();
+            for (k, g) in sets.iter().enumerate() {
+                let key = format!("sweep.gain-sets[{k}]");
+                if g.name.is_empty() || out.iter().any(|o| o.name == g.name) {
+                    return Err(rule(
+                        &format!("{key}.name"),
+                        "names must be non-empty and distinct",
+                    ));
+                }
+                let d = g.gain_d.clone().unwrap_or_else(|| vec![0.0; nv]);
+                for (sub, list) in [("gain-p", &g.gain_p), ("gain-d", &d)] {
+                    if list.len() != nv {
+                        return Err(rule(
+                            &format!("{key}.{sub}"),
+                            format!("needs one value per valve ({nv}), got {}", list.len()),
+                        ));
+                    }
+                    if list.iter().any(|x| !x.is_finite()) {
+                        return Err(rule(&format!("{key}.{sub}"), "values must be finite"));
+                    }
+                }
+                if lub.mode != bearing_geometry::Mode::Active
+                    && g.gain_p.iter().chain(&d).any(|&x| x != 0.0)
+                {
+                    return Err(rule(&key, "non-zero gains need active.mode = \"active\""));
+                }
+                out.push(GainSet {
+                    name: g.name.clone(),
+                    per_valve: g
+                        .gain_p
+                        .iter()
+                        .zip(&d)
+                        .map(|(&p, &dd)| bearing_geometry::Gains {
+                            p_v_per_m: p,
+                            d_v_s_per_m: dd,
+                        })
+                        .collect(),
+                });
+            }
+            out
+        }
+        (Some(_), _) => return Err(rule("sweep.gain-sets", "only with an [active] section")),
     };
     let s = &raw.solver;
     let cavitation =
@@ -1629,6 +1734,7 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
         gain_p,
         gain_d,
         gain_pressure,
+        gain_sets,
         config_text: text.to_string(),
     })
 }

@@ -48,7 +48,7 @@
 //!
 //! A CSV table has one row per point but does not say which columns are axes (HDF5 does).
 //! The rule: the axis columns are the point axis, `sommerfeld` or `eccentricity`, followed
-//! by those of [`TRAILING_AXES`] (`freq_ratio`, `supply_pressure`, `gain_pressure`, `gain_p`, `gain_d`,
+//! by those of [`TRAILING_AXES`] (`freq_ratio`, `supply_pressure`, `gain_pressure`, `gain_set`, `gain_p`, `gain_d`,
 //! `chamber_pressure`) that the file has, in the file's column order; they are axes when
 //! the rows form a full row-major grid over them in that order (the last one fastest, every
 //! combination once, every value finite). `sommerfeld` is tried first, then
@@ -71,10 +71,11 @@ pub const SOMMERFELD: &str = "sommerfeld";
 /// Name of the eccentricity ratio (axis or quantity).
 pub const ECCENTRICITY: &str = "eccentricity";
 /// Axes that follow the point axis in a CSV file, when present (see the module docs).
-pub const TRAILING_AXES: [&str; 6] = [
+pub const TRAILING_AXES: [&str; 7] = [
     "freq_ratio",
     "supply_pressure",
     "gain_pressure",
+    "gain_set",
     "gain_p",
     "gain_d",
     "chamber_pressure",

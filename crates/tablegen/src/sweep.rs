@@ -366,16 +366,27 @@ fn active_rows(
     };
     let w = sol.load();
     let scale = |m: [[f64; 2]; 2]| m.map(|r| r.map(|v| v / w));
-    let gains: Vec<Gains> = plan
-        .gain_p
-        .iter()
-        .flat_map(|&p| {
-            plan.gain_d.iter().map(move |&d| Gains {
-                p_v_per_m: p,
-                d_v_s_per_m: d,
+    // Gain points, each with one gain per valve: the gain_p x gain_d grid applied to every
+    // valve, or the named gain sets.
+    let nv = lub.valves.len();
+    let gains: Vec<Vec<Gains>> = if plan.gain_sets.is_empty() {
+        plan.gain_p
+            .iter()
+            .flat_map(|&p| {
+                plan.gain_d.iter().map(move |&d| {
+                    vec![
+                        Gains {
+                            p_v_per_m: p,
+                            d_v_s_per_m: d,
+                        };
+                        nv
+                    ]
+                })
             })
-        })
-        .collect();
+            .collect()
+    } else {
+        plan.gain_sets.iter().map(|g| g.per_valve.clone()).collect()
+    };
     // The pressure-feedback gain enters the port equations: one set of frequency terms per
     // value (none listed: the config's own).
     let variants: Vec<_> = if plan.gain_pressure.is_empty() {
@@ -400,10 +411,10 @@ fn active_rows(
         // Stability per gain point: the coefficients at w = wfr Omega, to a fixed point.
         let sync = dynm.at_frequency(1.0)?;
         let mut stab = Vec::with_capacity(gains.len());
-        for &g in &gains {
-            let (r, _) = sync.coefficients(g);
+        for g in &gains {
+            let (r, _) = sync.coefficients_per_valve(g);
             let st = whirl_fixed_point(lund_stability(&scale(r.k), &scale(r.b)), &mut |f| {
-                let (r, _) = dynm.at_frequency(f)?.coefficients(g);
+                let (r, _) = dynm.at_frequency(f)?.coefficients_per_valve(g);
                 Ok(lund_stability(&scale(r.k), &scale(r.b)))
             })?;
             stab.push(st);
@@ -411,7 +422,7 @@ fn active_rows(
         // Row-major over (gain_pressure, gain_p, gain_d, freq_ratio), the frequency fastest.
         for (g, st) in gains.iter().zip(&stab) {
             for t in &terms {
-                let (r, sat) = t.coefficients(*g);
+                let (r, sat) = t.coefficients_per_valve(g);
                 row.per_frequency.push((scale(r.k), scale(r.b)));
                 row.stability.push(*st);
                 row.saturated.push(sat);
@@ -640,6 +651,30 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
             values: plan.gain_pressure.clone(),
         });
     }
+    if !plan.gain_sets.is_empty() {
+        axes.push(Axis {
+            name: "gain_set".into(),
+            unit: "1".into(),
+            description: format!(
+                "index of the named gain set (per valve: G_P in V/m, G_D in V s/m): {}",
+                plan.gain_sets
+                    .iter()
+                    .enumerate()
+                    .map(|(k, g)| format!(
+                        "{k} = {} (G_P {:?}, G_D {:?})",
+                        g.name,
+                        g.per_valve.iter().map(|x| x.p_v_per_m).collect::<Vec<_>>(),
+                        g.per_valve
+                            .iter()
+                            .map(|x| x.d_v_s_per_m)
+                            .collect::<Vec<_>>()
+                    ))
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            ),
+            values: (0..plan.gain_sets.len()).map(|k| k as f64).collect(),
+        });
+    }
     if gain_axes {
         axes.push(Axis {
             name: "gain_p".into(),
@@ -782,6 +817,9 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
     // `freq_ratio` (the rows still run over the axes in the HDF5 order).
     if !plan.gain_pressure.is_empty() {
         csv_columns.push("gain_pressure".into());
+    }
+    if !plan.gain_sets.is_empty() {
+        csv_columns.push("gain_set".into());
     }
     if gain_axes {
         csv_columns.push("gain_p".into());
