@@ -279,8 +279,8 @@ const ORIFICE: &str =
     "orifice = { position = 0.5, zbar = 0.0, diameter-m = 2.0e-3, length-m = 2.0e-2 }";
 const LEAKAGE: &str = ", leakage-m3-per-s-per-pa = 1.0e-12";
 const SUPPLY: &str = "supply-pressure-pa = [2.0e6, 5.0e6, 1.0e7]";
-const GAIN_P: &str = "gain-p = [-2.0e4, -1.0e4, 0.0, 1.0e4, 2.0e4]";
-const GAIN_D: &str = "gain-d = [0.0, 20.0, 40.0]";
+const GAIN_P: &str = "gain-p = [-3.0e4, -1.5e4, -7.5e3, 0.0, 7.5e3, 1.5e4, 3.0e4]";
+const GAIN_D: &str = "gain-d = [0.0, 20.0]";
 const OPERATING: &str = "[operating]
 diameter-m = 0.1
 clearance-m = 5.556e-5
@@ -457,25 +457,25 @@ const BAD_CASES: &[BadCase] = &[
         what: "a gain set with one gain for two valves",
         base: Base::Active,
         edits: &[(
-            "gain-d = [0.0, 20.0, 40.0]",
+            "gain-d = [0.0, 20.0]",
             "gain-sets = [{ name = \"a\", gain-p = [1.0] }]",
-        ), ("gain-p = [-2.0e4, -1.0e4, 0.0, 1.0e4, 2.0e4]\n", "")],
+        ), ("gain-p = [-3.0e4, -1.5e4, -7.5e3, 0.0, 7.5e3, 1.5e4, 3.0e4]\n", "")],
         expect: &["sweep.gain-sets[0].gain-p", "one value per valve (2)"],
     },
     BadCase {
         what: "gain sets with the same name",
         base: Base::Active,
         edits: &[(
-            "gain-d = [0.0, 20.0, 40.0]",
+            "gain-d = [0.0, 20.0]",
             "gain-sets = [{ name = \"a\", gain-p = [1.0, 0.0] }, { name = \"a\", gain-p = [0.0, 1.0] }]",
-        ), ("gain-p = [-2.0e4, -1.0e4, 0.0, 1.0e4, 2.0e4]\n", "")],
+        ), ("gain-p = [-3.0e4, -1.5e4, -7.5e3, 0.0, 7.5e3, 1.5e4, 3.0e4]\n", "")],
         expect: &["sweep.gain-sets[1].name", "distinct"],
     },
     BadCase {
         what: "gain sets beside gain-p",
         base: Base::Active,
         edits: &[(
-            "gain-d = [0.0, 20.0, 40.0]",
+            "gain-d = [0.0, 20.0]",
             "gain-sets = [{ name = \"a\", gain-p = [1.0, 0.0] }]",
         )],
         expect: &["sweep.gain-p", "not both"],
@@ -1138,7 +1138,7 @@ fn interp_reads_the_active_table_at_an_interior_point() {
             axis: "gain_p",
             at: 5e3,
             lower: 0.0,
-            upper: 1e4,
+            upper: 7.5e3,
         },
         Coordinate {
             axis: "gain_d",
@@ -1355,10 +1355,10 @@ fn named_gain_sets_give_per_valve_gains() {
             "frequency-ratio = [1.0]",
         );
     let sets = common
-        .replace("gain-p = [-2.0e4, -1.0e4, 0.0, 1.0e4, 2.0e4]\n", "")
+        .replace("gain-p = [-3.0e4, -1.5e4, -7.5e3, 0.0, 7.5e3, 1.5e4, 3.0e4]\n", "")
         .replace(
-            "gain-d = [0.0, 20.0, 40.0]",
-            "gain-sets = [\n  { name = \"off\", gain-p = [0.0, 0.0] },\n  { name = \"both\", gain-p = [1.0e4, 1.0e4], gain-d = [20.0, 20.0] },\n  { name = \"valve1\", gain-p = [1.0e4, 0.0] },\n]",
+            "gain-d = [0.0, 20.0]",
+            "gain-sets = [\n  { name = \"off\", gain-p = [0.0, 0.0] },\n  { name = \"both\", gain-p = [7.5e3, 7.5e3], gain-d = [20.0, 20.0] },\n  { name = \"valve1\", gain-p = [1.0e4, 0.0] },\n]",
         );
     assert_ne!(sets, common);
     let tmp = tempfile::tempdir().unwrap();
@@ -1406,7 +1406,7 @@ fn named_gain_sets_give_per_valve_gains() {
             .clone()
     };
     let num = |r: &BTreeMap<String, String>, k: &str| r[k].parse::<f64>().unwrap();
-    for (set, gp, gd) in [(0, "0.0", "0.0"), (1, "10000.0", "20.0")] {
+    for (set, gp, gd) in [(0, "0.0", "0.0"), (1, "7500.0", "20.0")] {
         let c = find(gp, gd);
         for k in ["kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy"] {
             assert_eq!(sets[set][k], c[k], "set {set} {k}");
