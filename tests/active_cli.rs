@@ -481,6 +481,21 @@ const BAD_CASES: &[BadCase] = &[
         expect: &["sweep.gain-p", "not both"],
     },
     BadCase {
+        what: "an orifice off the mid-plane on a half grid",
+        base: Base::Active,
+        edits: &[("zbar = 0.0", "zbar = 0.4")],
+        expect: &["active.orifices[0].zbar", "mid-plane-symmetry = false"],
+    },
+    BadCase {
+        what: "port A on the negative side of the valve's axis",
+        base: Base::Active,
+        edits: &[(
+            "{ axis-deg = 45.0, port-a-pad = 1, port-b-pad = 3 }",
+            "{ axis-deg = 45.0, port-a-pad = 3, port-b-pad = 1 }",
+        )],
+        expect: &["bearing", "valve 1: port A feeds the pad on the positive side"],
+    },
+    BadCase {
         what: "linear-range amplitude fraction 0",
         base: Base::Active,
         edits: &[(

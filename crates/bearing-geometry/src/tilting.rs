@@ -225,6 +225,21 @@ impl TiltingPadBearing {
                 ));
             }
             a.validate(self.pads.len())?;
+            for (v, l) in a.valves.iter().enumerate() {
+                let along =
+                    |pad: usize| (self.pads[pad].pivot_angle - l.axis_deg.to_radians()).cos();
+                if !(along(l.pad_a) > 1e-9 && along(l.pad_b) < -1e-9) {
+                    return Err(GeometryError::Invalid(format!(
+                        "valve {}: port A feeds the pad on the positive side of the valve's axis ({} deg) and port B the pad on the negative side; pads {} and {} (pivots at {:.1} and {:.1} deg) are not",
+                        v + 1,
+                        l.axis_deg,
+                        l.pad_a + 1,
+                        l.pad_b + 1,
+                        self.pads[l.pad_a].pivot_angle.to_degrees(),
+                        self.pads[l.pad_b].pivot_angle.to_degrees()
+                    )));
+                }
+            }
             if a.chambers {
                 for l in &a.valves {
                     for pad in [l.pad_a, l.pad_b] {
@@ -587,6 +602,15 @@ impl TiltingPadModel {
                 .iter()
                 .map(|o| (o.zbar, o.diameter_m / ph.length_m))
                 .collect();
+            if grid.mid_plane_symmetry {
+                if let Some(o) = sites.iter().find(|o| o.zbar != 0.0) {
+                    return Err(GeometryError::Invalid(format!(
+                        "an orifice off the mid-plane (pad {}, zbar = {}) has no mirror image: solve the full length (mid-plane symmetry off)",
+                        o.pad + 1,
+                        o.zbar
+                    )));
+                }
+            }
             let theta = theta.refined(&tf, act.cells_across, false)?;
             let solver = Reynolds::new(grid.grid_refined(theta, &zf, act.cells_across)?, a)?;
             let port = act.port_of_pad(i).expect("validated: pad has a port");
@@ -594,13 +618,6 @@ impl TiltingPadModel {
                 .iter()
                 .zip(tf.iter().zip(&zf))
                 .map(|(o, (&(tc, rt), &(zc, rz)))| {
-                    // On a half grid an orifice off the mid-plane stands for itself and its
-                    // mirror image; its footprint is searched on the grid's side.
-                    let zc = if solver.grid().is_half() {
-                        zc.abs()
-                    } else {
-                        zc
-                    };
                     Ok(Orifice {
                         weights: solver.orifice_footprint(tc, zc, rt, rz)?,
                         conductance: orifice_conductance(

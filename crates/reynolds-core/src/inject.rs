@@ -33,8 +33,10 @@
 //! C = 12 (diag(G) - [G_o G_o' / D_k for o, o' on the same port k]),   g_k = sum_{o in k} G_o w_o
 //! ```
 //!
-//! `C` is positive semi-definite, so the operator stays symmetric positive definite and an
-//! M-matrix (the cavitation complementarity problem keeps its structure). The large sparse
+//! `C` is positive semi-definite, so the operator stays symmetric positive definite (it is
+//! no longer an M-matrix where a port has a valve conductance: `U C U^T` couples footprint
+//! nodes with positive entries; the complementarity problem then starts from the full film,
+//! see [`crate::solve`]). The large sparse
 //! factorization of `A` is unchanged; the rank-`n_o` term is applied by the Woodbury identity
 //! `(A + U C U^T)^-1 r = y - Z C (I + T C)^-1 U^T y` with `y = A^-1 r`, `Z = A^-1 U`,
 //! `T = U^T Z`: `n_o` extra triangular solves per factorization and an `n_o x n_o` dense solve.
@@ -44,9 +46,10 @@
 //! with the valve's dynamics and the controller, are closed by small dense algebra in the
 //! bearing model, so that no frequency or gain needs a factorization.
 //!
-//! On a half grid (mid-plane symmetry) an orifice footprint is its half on the grid and
-//! stands for the whole orifice (an orifice off the mid-plane stands for itself and its mirror
-//! image); every quantity of an [`Injection`] is for the whole film.
+//! On a half grid (mid-plane symmetry) an orifice on the mid-plane has its half footprint on
+//! the grid and stands for the whole orifice; every quantity of an [`Injection`] is for the
+//! whole film. An orifice off the mid-plane has no mirror image and needs a full grid (the
+//! bearing models refuse it on a half grid).
 
 use crate::assembly::Reynolds;
 use crate::error::ReynoldsError;
@@ -620,6 +623,41 @@ mod tests {
             assert!((x - y).abs() < 1e-11 * scale);
         }
         assert!(with.orifice_flows[0].abs() < 1e-11 * scale);
+    }
+
+    /// A cold injected solve on a fine grid with a large cavitated zone settles in a handful
+    /// of factorizations (started from the full film; from the passive coarse-grid set it
+    /// used to free one column per iteration and run out of iterations).
+    #[test]
+    fn cold_injected_solve_settles_on_a_fine_grid() {
+        let (a, b) = (0.2, 0.2 + 80f64.to_radians());
+        let t = Nodes::uniform(a, b, 241).unwrap();
+        let grid = Grid::half(t, Nodes::uniform(0.0, 1.0, 51).unwrap(), false).unwrap();
+        let s = Reynolds::new(grid, 4.0).unwrap();
+        let tc = 0.5 * (a + b);
+        let inj = injection(&s, tc, 0.5, 0.2);
+        let h = s.grid().sample_theta(&|t| 1.0 - 0.7 * (t - tc - 0.2).cos());
+        let sol = s
+            .solve_injected(
+                &h,
+                Cavitation::SwiftStieber,
+                &Edges::ambient(),
+                Some(&inj),
+                None,
+                &Default::default(),
+            )
+            .unwrap();
+        let cav = sol.cavitated.iter().filter(|c| **c).count();
+        assert!(cav > 100, "test wants a cavitated zone, got {cav} nodes");
+        eprintln!(
+            "fine injected solve: {} + {} coarse factorizations",
+            sol.factorizations, sol.coarse_factorizations
+        );
+        assert!(
+            sol.settled && sol.factorizations <= 8,
+            "{} factorizations",
+            sol.factorizations
+        );
     }
 
     /// The port response is the derivative of the film pressure with respect to a held port

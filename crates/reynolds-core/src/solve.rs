@@ -6,7 +6,9 @@
 //! move free nodes with `p < -tol max|p|` into `C` and cavitated nodes with
 //! `w < -tol max|b|` out of it; stop when the set no longer changes. For an M-matrix this
 //! terminates in a few iterations; a warm start (the set of a nearby solution) usually needs
-//! one or two. On return every free node has `p >= -tol max|p|` and every cavitated node
+//! one or two. (With injection the operator is symmetric positive definite but no longer an
+//! M-matrix; started from the full film the iteration still settles in a handful of steps.)
+//! On return every free node has `p >= -tol max|p|` and every cavitated node
 //! `w >= -tol max|b|` (`tol` = [`LcpOptions::tol`]).
 
 use crate::assembly::{Edges, Entry, Pattern, Reynolds};
@@ -181,10 +183,17 @@ impl Reynolds {
         // prolonged; PDAS then corrects the one or two node layers it is off by. Without a
         // coarse level: the linear (full-Sommerfeld) solution's negative region.
         let mut coarse_factorizations = 0;
+        // With injection the coarse levels carry it too (restricted footprints): without it
+        // they would start from the passive cavitated zone, far larger than the injected one,
+        // and the set would free about one column per iteration. Where an orifice keeps no
+        // coarse node, the full film is the start.
         let mut active = match (cavitation, warm) {
             (Cavitation::SwiftStieber, Some(w)) if w.len() == n => w.to_vec(),
             (Cavitation::SwiftStieber, _) => {
-                self.cold_start_set(h, edges, opts, &mut coarse_factorizations)?
+                match self.cold_start_set(h, edges, injection, opts, &mut coarse_factorizations)? {
+                    Some(set) => set,
+                    None => vec![false; n],
+                }
             }
             _ => vec![false; n],
         };
@@ -363,22 +372,35 @@ impl Reynolds {
         &self,
         h: &Field,
         edges: &Edges,
+        injection: Option<&Injection>,
         opts: &LcpOptions,
         coarse_factorizations: &mut usize,
-    ) -> Result<Vec<bool>, ReynoldsError> {
+    ) -> Result<Option<Vec<bool>>, ReynoldsError> {
         let pat = &*self.pattern;
         let n = pat.node.len();
         let Some(c) = &self.coarse else {
-            return Ok(vec![false; n]);
+            return Ok(Some(vec![false; n]));
+        };
+        let coarse_injection = match injection {
+            Some(inj) if !inj.orifices.is_empty() => match c.restrict_injection(&pat.grid, inj) {
+                Some(ci) => Some(ci),
+                None => return Ok(None),
+            },
+            _ => None,
         };
         let hc = c.restrict(&pat.grid, h);
         let lcp = LcpOptions {
             return_unsettled: true,
             ..*opts
         };
-        let sc = c
-            .solver
-            .solve_with(&hc, Cavitation::SwiftStieber, edges, None, &lcp)?;
+        let sc = c.solver.solve_injected(
+            &hc,
+            Cavitation::SwiftStieber,
+            edges,
+            coarse_injection.as_ref(),
+            None,
+            &lcp,
+        )?;
         *coarse_factorizations += sc.factorizations + sc.coarse_factorizations;
         let cg = c.solver.grid();
         let flag = |ic: usize, jc: usize| -> f64 {
@@ -389,17 +411,18 @@ impl Reynolds {
             }
         };
         let fine_nt = pat.grid.nt();
-        Ok(pat
-            .node
-            .iter()
-            .map(|&m| {
-                let (i, j) = (m % fine_nt, m / fine_nt);
-                let (i0, i1) = c.bracket_t[i];
-                let (j0, j1) = c.bracket_z[j];
-                let v = 0.25 * (flag(i0, j0) + flag(i1, j0) + flag(i0, j1) + flag(i1, j1));
-                v > 0.5
-            })
-            .collect())
+        Ok(Some(
+            pat.node
+                .iter()
+                .map(|&m| {
+                    let (i, j) = (m % fine_nt, m / fine_nt);
+                    let (i0, i1) = c.bracket_t[i];
+                    let (j0, j1) = c.bracket_z[j];
+                    let v = 0.25 * (flag(i0, j0) + flag(i1, j0) + flag(i0, j1) + flag(i1, j1));
+                    v > 0.5
+                })
+                .collect(),
+        ))
     }
 
     /// Numeric Cholesky factorization of the operator with the cavitated unknowns' rows and

@@ -757,7 +757,14 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                     "active lubrication needs [operating] diameter-m, clearance-m, viscosity-pa-s, speed-rpm",
                 )
             })?;
-            let (lub, supply) = active_of(a, &raw.sweep, p.count as usize, p.arc_deg, ph)?;
+            let (lub, supply) = active_of(
+                a,
+                &raw.sweep,
+                p.count as usize,
+                p.arc_deg,
+                ph,
+                raw.solver.grid.mid_plane_symmetry,
+            )?;
             bearing.active = Some(lub);
             supply
         }
@@ -815,6 +822,7 @@ fn active_of(
     n_pads: usize,
     arc_deg: f64,
     ph: &Physical,
+    grid_symmetric: bool,
 ) -> Result<(ActiveLubrication, Vec<f64>), ConfigError> {
     use bearing_geometry::active::{Mode, OrificeSite, ValveLine};
     let mode = match a.mode {
@@ -1074,6 +1082,12 @@ fn active_of(
             return Err(rule(
                 &format!("{key}.diameter-m"),
                 "must be well below the bearing length",
+            ));
+        }
+        if grid_symmetric && o.zbar != 0.0 {
+            return Err(rule(
+                &format!("{key}.zbar"),
+                "an orifice off the mid-plane has no mirror image: set solver.grid.mid-plane-symmetry = false (or place it on the mid-plane, zbar = 0)",
             ));
         }
         // The whole orifice lies on its pad: inside the arc and the bearing's length.
@@ -1483,7 +1497,14 @@ fn validate(raw: RawConfig, text: &str) -> Result<Plan, ConfigError> {
                 )
             })?;
             pads.physical = Some(ph);
-            let (lub, supply) = active_of(a, &raw.sweep, g.count as usize, arc, &ph)?;
+            let (lub, supply) = active_of(
+                a,
+                &raw.sweep,
+                g.count as usize,
+                arc,
+                &ph,
+                raw.solver.grid.mid_plane_symmetry,
+            )?;
             pads.active = Some(lub);
             pads.validate()
                 .map_err(|e| rule("bearing", e.to_string()))?;
