@@ -866,3 +866,49 @@ fn orifice_off_the_mid_plane_needs_the_full_length() {
         assert!((pl.flows[k] - valve).abs() < 1e-9 * big, "port {k}");
     }
 }
+
+/// Pressure feedback (u += G_c (P_A - P_B)) in the direct solve as well: the superposition
+/// path with its own set of frequency terms per G_c agrees with the complex dense system to
+/// 1e-8, and the feedback does change the coefficients.
+#[test]
+fn pressure_feedback_equals_the_direct_solve() {
+    let mut b = rig(Mode::Active, 5.0e6);
+    b.active.as_mut().unwrap().cells_across = 2.0;
+    let gc = -2.0e-7;
+    let lub0 = b.active.clone().unwrap();
+    b.active = Some(lub0.with_pressure_gain(gc));
+    let model =
+        TiltingPadModel::new(&b, &GridSpec::uniform(12, 7), Cavitation::SwiftStieber).unwrap();
+    let sol = model.at_sommerfeld(1.0, &opts()).unwrap();
+    let ph = physical();
+    let with = ActiveDynamics::new(&sol, b.active.as_ref().unwrap(), &ph).unwrap();
+    let without = ActiveDynamics::new(&sol, &lub0, &ph).unwrap();
+    for (w, gp, gd) in [(0.8, 6.0e3, 5.0), (3.1, -4.0e3, 2.0)] {
+        let g = Gains {
+            p_v_per_m: gp,
+            d_v_s_per_m: gd,
+        };
+        let (fast, sat) = with.at_frequency(w).unwrap().coefficients(g);
+        assert!(!sat);
+        let gz = nalgebra::Complex::new(gp, w * ph.speed_rad_s * gd);
+        let z = model.direct_active_impedance(&sol, w, &[gz, gz]).unwrap();
+        let scale = z.iter().flatten().fold(0.0f64, |s, v| s.max(v.norm()));
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!(
+                    (fast.k[i][j] - z[i][j].re).abs() < 1e-8 * scale,
+                    "k{i}{j} at {w}"
+                );
+                assert!(
+                    (fast.b[i][j] * w - z[i][j].im).abs() < 1e-8 * scale,
+                    "c{i}{j} at {w}"
+                );
+            }
+        }
+        let (plain, _) = without.at_frequency(w).unwrap().coefficients(g);
+        assert!(
+            (plain.k[0][0] - fast.k[0][0]).abs() > 1e-3 * scale,
+            "G_c changes nothing"
+        );
+    }
+}

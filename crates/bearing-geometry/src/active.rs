@@ -23,7 +23,11 @@
 //!   its sensor axis: cross-coupled feedback) and
 //!   `g_v = G_P + j w G_D` (times the valve's gain scale), limited to the valve's linear range
 //!   (thesis eq. 4.1.1). The `K_PQ` term thus enters the perturbation only: it is the slope
-//!   of the spool flow at the operating point, as in the thesis's linearized valve.
+//!   of the spool flow at the operating point, as in the thesis's linearized valve (so the
+//!   linearization is not the derivative of the static leakage law alone; give `K_PQ` as the
+//!   spool's load-pressure slope without the null leakage, which `2 c_l` already adds). The
+//!   linear range bounds the displacement and velocity gains (eq. 4.1.1); the voltage of the
+//!   pressure feedback `G_c (P_A - P_B)` is not counted in it.
 //!
 //! # Superposition
 //!
@@ -496,6 +500,7 @@ impl<'a> ActiveDynamics<'a> {
         w: f64,
         gains: &[Complex<f64>],
     ) -> Result<DMatrix<Complex<f64>>, GeometryError> {
+        let w = if w == 0.0 { 1e-6 } else { w };
         let pl = self.sol.ports.as_ref().expect("checked in new");
         let (m, gammas) = self.lumped(w);
         let z = self.sol.impedance(w);
@@ -568,22 +573,31 @@ impl<'a> ActiveDynamics<'a> {
             .map(|d| [[d[(0, 0)], d[(0, 1)]], [d[(1, 0)], d[(1, 1)]]])
             .collect();
         // The ports couple the pads of a pair (the valve's load-pressure term), so the pad
-        // coordinates are condensed together, not pad by pad.
+        // coordinates are condensed together, not pad by pad. A coordinate with an empty
+        // row and column (a fully cavitated pad with nothing holding it) carries nothing and
+        // is left out, as the passive reduction skips such a pad.
         let nn = zp.nrows();
-        if nn > 2 {
-            let zpp = zp.view((2, 2), (nn - 2, nn - 2)).clone_owned();
+        let keep: Vec<usize> = (2..nn)
+            .filter(|&k| (0..nn).any(|j| zp[(k, j)].norm() > 1e-300 || zp[(j, k)].norm() > 1e-300))
+            .collect();
+        if !keep.is_empty() {
+            let m = keep.len();
+            let zpp = DMatrix::from_fn(m, m, |a, b| zp[(keep[a], keep[b])]);
             let inv = zpp
                 .try_inverse()
                 .ok_or_else(|| GeometryError::Invalid("singular pad impedance".into()))?;
-            let zjp_inv = zp.view((0, 2), (2, nn - 2)).clone_owned() * inv;
-            let corr = &zjp_inv * zp.view((2, 0), (nn - 2, 2));
+            let zjp = DMatrix::from_fn(2, m, |a, b| zp[(a, keep[b])]);
+            let zpj = DMatrix::from_fn(m, 2, |a, b| zp[(keep[a], b)]);
+            let zjp_inv = zjp * inv;
+            let corr = &zjp_inv * zpj;
             for i in 0..2 {
                 for j in 0..2 {
                     z0[i][j] -= corr[(i, j)];
                 }
             }
             for (rv, d) in r.iter_mut().zip(&deltas) {
-                let c = &zjp_inv * d.view((2, 0), (nn - 2, 2));
+                let dp = DMatrix::from_fn(m, 2, |a, b| d[(keep[a], b)]);
+                let c = &zjp_inv * dp;
                 for i in 0..2 {
                     for j in 0..2 {
                         rv[i][j] -= c[(i, j)];
@@ -605,6 +619,7 @@ impl<'a> ActiveDynamics<'a> {
 /// Reduce a full impedance over journal and pad coordinates to the journal's 2 x 2 (pad blocks
 /// inverted as a whole), as coefficients at frequency ratio `w`.
 pub fn reduce_dense(z: &DMatrix<Complex<f64>>, w: f64) -> Option<Reduced> {
+    let w = if w == 0.0 { 1e-6 } else { w };
     let n = z.nrows();
     let mut zr = [[z[(0, 0)], z[(0, 1)]], [z[(1, 0)], z[(1, 1)]]];
     if n > 2 {

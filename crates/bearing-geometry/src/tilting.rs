@@ -1449,7 +1449,8 @@ impl TiltingPadModel {
     /// every pad's film unknowns, the port pressures and the pad coordinates, with the valves
     /// and the controller (complex gains per valve, V/m) inside it; the journal motion is
     /// prescribed. No stored response and no superposition: an independent check of
-    /// [`crate::active::ActiveDynamics`] (small grids only, dense storage).
+    /// [`crate::active::ActiveDynamics`] for orifices (small grids only, dense storage).
+    /// Chamber actuation is not covered (an error).
     #[doc(hidden)]
     pub fn direct_active_impedance(
         &self,
@@ -1462,6 +1463,11 @@ impl TiltingPadModel {
                 "not an actively lubricated bearing".into(),
             ));
         };
+        if act.chambers {
+            return Err(GeometryError::Invalid(
+                "the direct check covers orifices, not chambers".into(),
+            ));
+        }
         let units = crate::active::Units::new(ph);
         let c = |re: f64, im: f64| Complex::new(re, im);
         let nd = self.dofs.len();
@@ -1597,6 +1603,17 @@ impl TiltingPadModel {
                 y[1][1] * ys,
                 w * units.speed * l.line_capacitance_m3_per_pa * ys,
             );
+            if act.mode.controlled() && l.pressure_gain_v_per_pa != 0.0 {
+                // u = G_c (P_A - P_B) drives the spool flow H_v u into A and out of B: on
+                // the port rows, with the unknown port pressures.
+                let hv = l.valve.at_frequency(w * units.speed);
+                let k = Complex::new(hv.re, hv.im) * (l.pressure_gain_v_per_pa * units.pressure)
+                    / units.flow;
+                m[(po + a, po + a)] -= k;
+                m[(po + a, po + b)] += k;
+                m[(po + b, po + a)] += k;
+                m[(po + b, po + b)] -= k;
+            }
             if act.mode.controlled() {
                 let hv = l.valve.at_frequency(w * units.speed);
                 let g = gains.get(v).copied().unwrap_or_default();

@@ -757,7 +757,7 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                     "active lubrication needs [operating] diameter-m, clearance-m, viscosity-pa-s, speed-rpm",
                 )
             })?;
-            let (lub, supply) = active_of(
+            let (lub, mut supply) = active_of(
                 a,
                 &raw.sweep,
                 p.count as usize,
@@ -765,6 +765,10 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                 ph,
                 raw.solver.grid.mid_plane_symmetry,
             )?;
+            if lub.chambers {
+                // No supply axis: the placeholder supply of the valve stays.
+                supply.clear();
+            }
             bearing.active = Some(lub);
             supply
         }
@@ -867,7 +871,16 @@ fn active_of(
         }
     }
     let under_lapped = v.leakage_m3_per_s_per_pa > 0.0;
+    let chambers = a.actuator == RawActuator::Chambers;
+    if chambers && sweep.supply_pressure_pa.is_some() {
+        return Err(rule(
+            "sweep.supply-pressure-pa",
+            "has no effect with actuator = \"chambers\": the static chamber pressure is the pivot's pressure-pa (the valve's leakage enters its admittance only)",
+        ));
+    }
     let supply = match (&sweep.supply_pressure_pa, under_lapped) {
+        // Chambers: the supply pressure does not enter the linearization (a placeholder).
+        (None, true) if chambers => vec![1.0],
         (Some(list), true) => {
             check_finite_list("sweep.supply-pressure-pa", list)?;
             if let Some(x) = list.iter().find(|x| !(**x > 0.0)) {
@@ -931,7 +944,6 @@ fn active_of(
     if a.valves.is_empty() {
         return Err(rule("active.valves", "must list at least one valve"));
     }
-    let chambers = a.actuator == RawActuator::Chambers;
     let chamber_cap = match (chambers, a.chamber_volume_m3, a.bulk_modulus_pa) {
         (true, Some(v), Some(b)) => {
             if !(v > 0.0) || !v.is_finite() {
