@@ -618,7 +618,9 @@ impl StaticSolution {
             return;
         };
         let pat = &*self.pattern;
-        let pu: Vec<f64> = pat.node.iter().map(|&m| self.p[m]).collect();
+        // The linear solution (Gumbel: before negative pressures are discarded) is the one
+        // the port balances hold for.
+        let pu: Vec<f64> = pat.node.iter().map(|&m| self.p_linear[m]).collect();
         let a = wb.lumped.means(&pu);
         self.port_pressures = wb.lumped.port_pressures(&a);
         self.orifice_flows = (0..wb.lumped.n())
