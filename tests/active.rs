@@ -102,6 +102,33 @@ fn terms(b: &TiltingPadBearing, sol: &TiltingPadSolution, w: f64) -> FrequencyTe
         .unwrap()
 }
 
+/// The reduced coefficients `fast` (superposition) equal the directly solved impedance `z` at
+/// frequency ratio `w` (K = Re Z, B = Im Z / w) to `tol` of the largest entry of `z`.
+#[track_caller]
+fn assert_equals_direct(
+    fast: &bearing_geometry::tilting::Reduced,
+    z: &[[nalgebra::Complex<f64>; 2]; 2],
+    w: f64,
+    tol: f64,
+) {
+    let scale = z.iter().flatten().fold(0.0f64, |s, v| s.max(v.norm()));
+    for i in 0..2 {
+        for j in 0..2 {
+            let (k, c) = (z[i][j].re, z[i][j].im / w);
+            assert!(
+                (fast.k[i][j] - k).abs() < tol * scale,
+                "k{i}{j} at w {w}: {} vs {k}",
+                fast.k[i][j]
+            );
+            assert!(
+                (fast.b[i][j] - c).abs() * w < tol * scale,
+                "c{i}{j} at w {w}: {} vs {c}",
+                fast.b[i][j]
+            );
+        }
+    }
+}
+
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(1e-300)
 }
@@ -448,22 +475,7 @@ fn superposition_equals_the_direct_solve_with_the_controller_inside() {
         assert!(!sat);
         let g = nalgebra::Complex::new(gp, w * omega * gd);
         let z = model.direct_active_impedance(&sol, w, &[g, g]).unwrap();
-        let scale = z.iter().flatten().fold(0.0f64, |s, v| s.max(v.norm()));
-        for i in 0..2 {
-            for j in 0..2 {
-                let (k, c) = (z[i][j].re, z[i][j].im / w);
-                assert!(
-                    (fast.k[i][j] - k).abs() < 1e-8 * scale,
-                    "k{i}{j} at w {w}: {} vs {k}",
-                    fast.k[i][j]
-                );
-                assert!(
-                    (fast.b[i][j] - c).abs() * w < 1e-8 * scale,
-                    "c{i}{j} at w {w}: {} vs {c}",
-                    fast.b[i][j]
-                );
-            }
-        }
+        assert_equals_direct(&fast, &z, w, 1e-8);
     }
 }
 
@@ -581,13 +593,7 @@ fn fixed_geometry_lobed_bearing_with_injection() {
         assert!(!sat);
         let g = nalgebra::Complex::new(gp, w * omega * gd);
         let z = model.direct_active_impedance(&sol, w, &[g, g]).unwrap();
-        let scale = z.iter().flatten().fold(0.0f64, |s, v| s.max(v.norm()));
-        for i in 0..2 {
-            for j in 0..2 {
-                assert!((fast.k[i][j] - z[i][j].re).abs() < 1e-8 * scale);
-                assert!((fast.b[i][j] * w - z[i][j].im).abs() < 1e-8 * scale);
-            }
-        }
+        assert_equals_direct(&fast, &z, w, 1e-8);
     }
     let t = dynm.at_frequency(1.0).unwrap();
     let k0 = t
@@ -892,22 +898,10 @@ fn pressure_feedback_equals_the_direct_solve() {
         assert!(!sat);
         let gz = nalgebra::Complex::new(gp, w * ph.speed_rad_s * gd);
         let z = model.direct_active_impedance(&sol, w, &[gz, gz]).unwrap();
-        let scale = z.iter().flatten().fold(0.0f64, |s, v| s.max(v.norm()));
-        for i in 0..2 {
-            for j in 0..2 {
-                assert!(
-                    (fast.k[i][j] - z[i][j].re).abs() < 1e-8 * scale,
-                    "k{i}{j} at {w}"
-                );
-                assert!(
-                    (fast.b[i][j] * w - z[i][j].im).abs() < 1e-8 * scale,
-                    "c{i}{j} at {w}"
-                );
-            }
-        }
+        assert_equals_direct(&fast, &z, w, 1e-8);
         let (plain, _) = without.at_frequency(w).unwrap().coefficients(g);
         assert!(
-            (plain.k[0][0] - fast.k[0][0]).abs() > 1e-3 * scale,
+            (plain.k[0][0] - fast.k[0][0]).abs() > 1e-3 * fast.k[0][0].abs(),
             "G_c changes nothing"
         );
     }

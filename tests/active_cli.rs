@@ -68,19 +68,6 @@ fn bundled(path: &str) -> String {
     fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()))
 }
 
-/// File names in `dir`, sorted.
-fn file_names(dir: &Path) -> BTreeSet<String> {
-    fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()))
-        .map(|e| {
-            e.expect("directory entry")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
-        .collect()
-}
-
 /// The `.csv` and `.h5` files that a sweep wrote into the otherwise empty `dir`.
 fn written_table(dir: &Path) -> (PathBuf, PathBuf) {
     let names = file_names(dir);

@@ -109,19 +109,6 @@ fn bundled_configs() -> Vec<PathBuf> {
     v
 }
 
-/// File names in `dir`, sorted.
-fn file_names(dir: &Path) -> BTreeSet<String> {
-    fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()))
-        .map(|e| {
-            e.expect("directory entry")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
-        .collect()
-}
-
 /// The `.csv` file that a sweep wrote into the otherwise empty `dir`, and its stem.
 fn written_table(dir: &Path) -> (String, PathBuf) {
     let names = file_names(dir);

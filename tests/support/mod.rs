@@ -2,7 +2,9 @@
 //! the `bearing-tables` binary and read its outcome, and the fork guard around HDF5 files.
 #![allow(dead_code)]
 
+use std::collections::BTreeSet;
 use std::ffi::OsStr;
+use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::RwLock;
@@ -98,4 +100,17 @@ where
         stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
         what,
     }
+}
+
+/// File names in `dir`, sorted.
+pub fn file_names(dir: &Path) -> BTreeSet<String> {
+    fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("cannot list {}: {e}", dir.display()))
+        .map(|e| {
+            e.expect("directory entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect()
 }
