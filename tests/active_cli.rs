@@ -374,11 +374,20 @@ const BAD_CASES: &[BadCase] = &[
     BadCase {
         what: "non-zero gains with mode = \"passive\"",
         base: Base::Active,
-        edits: &[("mode = \"active\"", "mode = \"passive\"")],
+        edits: &[
+            ("mode = \"active\"", "mode = \"passive\""),
+            ("supply-pressure-pa = [2.0e6, 5.0e6, 1.0e7]\n", ""),
+        ],
         expect: &[
             "sweep.gain-p",
             "non-zero gains need active.mode = \"active\"",
         ],
+    },
+    BadCase {
+        what: "a supply-pressure axis with mode = \"supply-lost\"",
+        base: Base::Active,
+        edits: &[("mode = \"active\"", "mode = \"supply-lost\"")],
+        expect: &["sweep.supply-pressure-pa", "has no effect in mode SupplyLost"],
     },
     BadCase {
         what: "hybrid mode with a zero-lapped valve (gains zero, no supply axis)",

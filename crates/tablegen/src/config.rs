@@ -757,7 +757,7 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                     "active lubrication needs [operating] diameter-m, clearance-m, viscosity-pa-s, speed-rpm",
                 )
             })?;
-            let (lub, mut supply) = active_of(
+            let (lub, supply) = active_of(
                 a,
                 &raw.sweep,
                 p.count as usize,
@@ -765,10 +765,6 @@ fn tilting_pad(raw: &RawConfig, ld: f64) -> Result<(BearingKind, String), Config
                 ph,
                 raw.solver.grid.mid_plane_symmetry,
             )?;
-            if lub.chambers {
-                // No supply axis: the placeholder supply of the valve stays.
-                supply.clear();
-            }
             bearing.active = Some(lub);
             supply
         }
@@ -878,9 +874,21 @@ fn active_of(
             "has no effect with actuator = \"chambers\": the static chamber pressure is the pivot's pressure-pa (the valve's leakage enters its admittance only)",
         ));
     }
+    // Without injection from the supply (passive: orifices closed; supply lost) the supply
+    // pressure changes nothing either.
+    let no_supply = matches!(mode, Mode::Passive | Mode::SupplyLost);
+    if no_supply && !chambers && sweep.supply_pressure_pa.is_some() {
+        return Err(rule(
+            "sweep.supply-pressure-pa",
+            format!(
+                "has no effect in mode {:?} (no injection from the supply)",
+                a.mode
+            ),
+        ));
+    }
     let supply = match (&sweep.supply_pressure_pa, under_lapped) {
-        // Chambers: the supply pressure does not enter the linearization (a placeholder).
-        (None, true) if chambers => vec![1.0],
+        // Chambers, passive, supply lost: the supply pressure does not enter (a placeholder).
+        (None, true) if chambers || no_supply => vec![1.0],
         (Some(list), true) => {
             check_finite_list("sweep.supply-pressure-pa", list)?;
             if let Some(x) = list.iter().find(|x| !(**x > 0.0)) {
@@ -1172,6 +1180,12 @@ fn active_of(
     };
     lub.validate(n_pads)
         .map_err(|e| rule("active", e.to_string()))?;
+    // No supply axis where the supply changes nothing (the valve keeps its placeholder).
+    let supply = if chambers || no_supply {
+        Vec::new()
+    } else {
+        supply
+    };
     Ok((lub, supply))
 }
 
