@@ -125,25 +125,6 @@ fn written_table(dir: &Path) -> (String, PathBuf) {
     (stem, dir.join(csv[0]))
 }
 
-/// Split one CSV line into fields (double-quoted fields may hold commas and `""`).
-fn split_csv_line(line: &str) -> Vec<String> {
-    let mut fields = vec![String::new()];
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                chars.next();
-                fields.last_mut().unwrap().push('"');
-            }
-            ('"', _) => quoted = !quoted,
-            (',', false) => fields.push(String::new()),
-            (c, _) => fields.last_mut().unwrap().push(c),
-        }
-    }
-    fields
-}
-
 /// A CSV table as header and rows of fields, checking the layout that
 /// `pandas.read_csv(path)` needs with no arguments: `\n` line ends, one header line, every
 /// row as wide as the header, a final newline, no blank lines.
@@ -173,12 +154,6 @@ fn column(header: &[String], name: &str) -> usize {
         .iter()
         .position(|h| h == name)
         .unwrap_or_else(|| panic!("no column {name} in {header:?}"))
-}
-
-fn number(field: &str, what: &str) -> f64 {
-    field
-        .parse()
-        .unwrap_or_else(|_| panic!("{what}: {field:?} is not a number"))
 }
 
 // ---------------------------------------------------------------------------------------

@@ -114,3 +114,29 @@ pub fn file_names(dir: &Path) -> BTreeSet<String> {
         })
         .collect()
 }
+
+/// Split one CSV line into fields (double-quoted fields may hold commas and `""`).
+pub fn split_csv_line(line: &str) -> Vec<String> {
+    let mut fields = vec![String::new()];
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                chars.next();
+                fields.last_mut().unwrap().push('"');
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => fields.push(String::new()),
+            (c, _) => fields.last_mut().unwrap().push(c),
+        }
+    }
+    fields
+}
+
+/// A CSV field as a number (panics naming `what` otherwise).
+pub fn number(field: &str, what: &str) -> f64 {
+    field
+        .parse()
+        .unwrap_or_else(|_| panic!("{what}: {field:?} is not a number"))
+}

@@ -717,7 +717,8 @@ impl TiltingPadModel {
 
     /// Solve pad `i`'s film at journal `(x, y)` with the pad at `tilt`, `radial`: its
     /// generalized forces and film stiffness and damping over the coordinates it depends on
-    /// (`x`, `y` and its own), in global coordinate numbering.
+    /// (`x`, `y` and its own), in global coordinate numbering; with `ports`, also its port
+    /// responses (only the final state of an equilibrium needs them, not its searches).
     #[allow(clippy::too_many_arguments)]
     fn pad_block(
         &self,
@@ -728,6 +729,7 @@ impl TiltingPadModel {
         radial: f64,
         warm: Option<&[bool]>,
         lcp: &LcpOptions,
+        ports: bool,
     ) -> Result<PadBlock, GeometryError> {
         let pad = &self.bearing.pads[i];
         let solver = &self.solvers[i];
@@ -781,7 +783,7 @@ impl TiltingPadModel {
         }
         let [lo, hi] = integrate::side_flow(grid, sol.film(), &sol.p, solver.axial_coeff());
         let port = match (&self.injection[i], &inj) {
-            (Some(pi), Some(inj)) => {
+            (Some(pi), Some(inj)) if ports => {
                 let resp = sol.port_responses()?;
                 let r = &resp[0];
                 let g: Vec<f64> = inj.orifices.iter().map(|o| o.conductance).collect();
@@ -940,7 +942,7 @@ impl TiltingPadModel {
                         if !(pad.land().min_film(xe, ye) > 1e-4) {
                             return Ok(None);
                         }
-                        let blk = self.pad_block(i, x, y, t, r, Some(&warm[i]), &lcp)?;
+                        let blk = self.pad_block(i, x, y, t, r, Some(&warm[i]), &lcp, false)?;
                         *fact += blk.factorizations;
                         warm[i] = blk.active.clone();
                         let mut res = blk.q[2 + c];
@@ -1014,7 +1016,7 @@ impl TiltingPadModel {
         };
         for i in 0..self.bearing.pads.len() {
             let w = warm.and_then(|w| w.get(i)).map(|v| v.as_slice());
-            let blk = self.pad_block(i, u[0], u[1], tilts[i], radial[i], w, lcp)?;
+            let blk = self.pad_block(i, u[0], u[1], tilts[i], radial[i], w, lcp, true)?;
             for (a, &ka) in blk.dofs.iter().enumerate() {
                 q[ka] += blk.q[a];
                 for (bb, &kb) in blk.dofs.iter().enumerate() {

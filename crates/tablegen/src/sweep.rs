@@ -401,6 +401,7 @@ fn active_rows(
     row.per_frequency = Vec::with_capacity(n);
     row.stability = Vec::with_capacity(n);
     row.saturated = Vec::with_capacity(n);
+    let mut headline = None;
     for variant in &variants {
         let dynm = ActiveDynamics::new(sol, variant, ph)?;
         let terms: Vec<FrequencyTerms> = plan
@@ -410,6 +411,9 @@ fn active_rows(
             .collect::<Result<_, _>>()?;
         // Stability per gain point: the coefficients at w = wfr Omega, to a fixed point.
         let sync = dynm.at_frequency(1.0)?;
+        if headline.is_none() {
+            headline = Some(sync.clone());
+        }
         let mut stab = Vec::with_capacity(gains.len());
         for g in &gains {
             let (r, _) = sync.coefficients_per_valve(g);
@@ -429,8 +433,8 @@ fn active_rows(
             }
         }
     }
-    let sync = ActiveDynamics::new(sol, &variants[0], ph)?.at_frequency(1.0)?;
-    // The headline (static row) coefficients: synchronous, gains zero.
+    let sync = headline.expect("at least one variant");
+    // The headline (static row) coefficients: synchronous, gains zero (first pressure gain).
     let (r0, _) = sync.coefficients(Gains {
         p_v_per_m: 0.0,
         d_v_s_per_m: 0.0,
