@@ -5,7 +5,7 @@
 //!
 //! Run with `cargo test -p bearing-tables --test validation` (add `-- --nocapture` to see
 //! every comparison; each check prints `ok` or `FAIL` with both numbers). The reference data
-//! is read from `shared/references/` beside the checkout (see `common::REFERENCES_DIR`).
+//! is read from `tests/data/` (see `common::REFERENCES_DIR`).
 //!
 //! Frame (DESIGN.md): x along the static load (downward), y horizontal, the journal rotating
 //! from x towards y. Solver units (`PointSolution::force`, `stiffness`, `damping`): pressure
@@ -124,12 +124,12 @@ fn coeff_error(k: &[[f64; 2]; 2], b: &[[f64; 2]; 2], sb: &ShortBearing) -> f64 {
 // ---------------------------------------------------------------------------------------
 
 /// The transcription of the short-bearing closed forms (`common::ShortBearing`) against the
-/// sample values tabulated in closed_forms.md section 1 (computed there from the same
+/// sample values tabulated in tests/data/closed_forms.md section 1 (computed there from the same
 /// formulas, printed to 3 decimals, so 2e-3 absolute). Checks the frame mapping too:
 /// Kxx = Kvv, Kyy = Kuu, Kxy = -Kvu, Kyx = -Kuv, Bxx = Bvv, Byy = Buu, Bxy = Byx = -Buv.
 #[test]
 fn closed_forms_reproduce_their_tabulated_samples() {
-    // eps, Ss, phi, Kuu, Kuv, Kvu, Kvv, Buu, Buv, Bvv (closed_forms.md, section 1).
+    // eps, Ss, phi, Kuu, Kuv, Kvu, Kvv, Buu, Buv, Bvv (tests/data/closed_forms.md, section 1).
     let samples = [
         [
             0.1, 3.1101, 82.71, 2.531, 9.758, -10.381, 1.328, 19.790, -2.532, 20.487,
@@ -173,7 +173,7 @@ fn closed_forms_reproduce_their_tabulated_samples() {
 // 1. Short bearing
 // ---------------------------------------------------------------------------------------
 
-/// Short (Ocvirk) bearing, closed_forms.md section 1 (Friswell et al. 2010, section 5.5):
+/// Short (Ocvirk) bearing, tests/data/closed_forms.md section 1 (Friswell et al. 2010, section 5.5):
 /// plain 360-degree bearing, Gumbel (half-Sommerfeld) condition, prescribed eccentricity
 /// eps = 0.3, 0.5, 0.7. As L/D goes 0.25, 0.1, 0.05 the error of K and B (largest
 /// difference over the 8 coefficients over the largest |coefficient|), of S (via
@@ -280,7 +280,7 @@ fn short_bearing_gumbel_approaches_ocvirk_closed_forms() {
 // 2. Long bearing
 // ---------------------------------------------------------------------------------------
 
-/// Infinitely long bearing, half-Sommerfeld, closed_forms.md section 2: a plain bearing of
+/// Infinitely long bearing, half-Sommerfeld, tests/data/closed_forms.md section 2: a plain bearing of
 /// L/D = 400 with ends clustered ([`long_grid`]), Gumbel, prescribed eccentricity, reproduces
 /// `S = 1 / (pi G(eps))` (derived in `common::LongBearing` from the closed-form W/L and
 /// S = mu N L D (R/C)^2 / W) and `tan(phi) = pi sqrt(1 - eps^2) / (2 eps)` within

@@ -3,9 +3,10 @@
 //! - [`assert_close`] and [`Checks`]: one tolerance rule, `|got - want| <= max(rel_tol |want|,
 //!   abs_tol)`, that refuses NaN and prints both numbers and what they are;
 //! - the catalog of reference problems, each a struct that names its source: the short
-//!   (Ocvirk) and long (Sommerfeld) bearings of `shared/references/closed_forms.md`, and the
-//!   published tables of Raimondi & Boyd (1958) and Lund & Thomsen (1978) read from the CSV
-//!   files in `shared/references/`.
+//!   (Ocvirk) and long (Sommerfeld) bearings in closed form (Friswell et al., Dynamics of
+//!   Rotating Machines, 2010, section 5.5; written out below), and the published tables of
+//!   Raimondi & Boyd (1958) and Lund & Thomsen (1978), transcribed with their sources into
+//!   the CSV files of `tests/data/`.
 //!
 //! Frame of everything here (DESIGN.md): x along the static load (downward), y horizontal,
 //! the journal rotating from x towards y; `k[i][j]` is the force along axis i per unit
@@ -15,9 +16,9 @@
 
 use std::f64::consts::PI;
 
-/// Where the shared reference data lives: `shared/` beside the checkout (locally
-/// `/work/shared`, in CI a copy placed next to the repository).
-pub const REFERENCES_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/references");
+/// Where the published reference tables live: `tests/data/` of this repository (each file
+/// opens with its source).
+pub const REFERENCES_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data");
 
 /// Whether `got` is within `max(rel_tol |want|, abs_tol)` of `want`; false when either is NaN.
 pub fn within(got: f64, want: f64, rel_tol: f64, abs_tol: f64) -> bool {
@@ -144,11 +145,11 @@ pub fn max_abs(m: &[[f64; 2]; 2]) -> f64 {
 }
 
 // ---------------------------------------------------------------------------------------
-// Closed forms (shared/references/closed_forms.md)
+// Closed forms (Friswell et al. 2010, section 5.5; Sommerfeld's long bearing)
 // ---------------------------------------------------------------------------------------
 
 /// Short (Ocvirk) journal bearing, half-Sommerfeld (Gumbel) condition, L/D -> 0.
-/// Source: closed_forms.md section 1 (Friswell et al., Dynamics of Rotating Machines, 2010,
+/// Source: tests/data/closed_forms.md section 1 (Friswell et al., Dynamics of Rotating Machines, 2010,
 /// section 5.5). Coefficients in the frame of this project.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShortBearing {
@@ -178,7 +179,7 @@ impl ShortBearing {
         let buv = -8.0 * h0 * (pi2 * (1.0 + 2.0 * e2) - 16.0 * e2);
         let bvv = 2.0 * PI * h0 * (pi2 * q * q + 48.0 * e2) / (eps * sq);
         // Mapping to this project's frame (x along the load, y horizontal, rotation from x to
-        // y), written once here. closed_forms.md: "checked numerically with an independent
+        // y), written once here. tests/data/closed_forms.md: "checked numerically with an independent
         // finite-difference solver at L/D = 0.1, eps = 0.5: Kxx = Kvv, Kyy = Kuu, Kxy = -Kvu,
         // Kyx = -Kuv, Bxx = Bvv, Byy = Buu, Bxy = Byx = -Buv. (With it the closed forms agree
         // in sign with the Lund & Thomsen table: Kxy > 0, Kyx < 0 at moderate eccentricity.)"
@@ -194,14 +195,14 @@ impl ShortBearing {
     }
 
     /// Raimondi-Boyd / Lund Sommerfeld number for a bearing of this L/D:
-    /// `S = (Ss / pi) (D/L)^2` (closed_forms.md section 1).
+    /// `S = (Ss / pi) (D/L)^2` (tests/data/closed_forms.md section 1).
     pub fn sommerfeld(&self, length_to_diameter: f64) -> f64 {
         self.ocvirk_number / PI / (length_to_diameter * length_to_diameter)
     }
 }
 
 /// Infinitely long journal bearing, half-Sommerfeld (Gumbel) condition.
-/// Source: closed_forms.md section 2.
+/// Source: tests/data/closed_forms.md section 2.
 ///
 /// `W/L = mu omega R (R/c)^2 G(eps)`, `G = 6 eps sqrt(pi^2 - eps^2 (pi^2 - 4)) /
 /// ((2 + eps^2)(1 - eps^2))`. With `S = mu N L D (R/c)^2 / W`, `N = omega / (2 pi)` and
@@ -227,7 +228,7 @@ impl LongBearing {
 }
 
 // ---------------------------------------------------------------------------------------
-// Published tables (shared/references/*.csv)
+// Published tables (tests/data/*.csv)
 // ---------------------------------------------------------------------------------------
 
 /// One row of Raimondi & Boyd (1958), full 360-degree journal bearing, Swift-Stieber
@@ -282,9 +283,8 @@ impl Csv {
         let path = format!("{REFERENCES_DIR}/{name}");
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
             panic!(
-                "reference data {name} not found at {path}: {e}. The validation tests read \
-                 shared/references/ from beside the checkout (locally /work/shared; in CI a \
-                 copy of shared/ next to the repository)."
+                "reference data {name} not found at {path}: {e} (the published tables are \
+                 transcribed into tests/data/ of the repository)"
             )
         });
         let mut lines = text
