@@ -508,15 +508,14 @@ fn wfr_and_mcrit_follow_lunds_closed_forms() {
         );
     let mut plan = tablegen::parse(&text).unwrap();
     plan.points = tablegen::config::PointAxis::Sommerfeld(vec![1.0]);
-    plan.frequency_ratio = vec![1.0];
+    plan.frequency = tablegen::config::FrequencyAxis::Ratio(vec![1.0]);
     plan.gain_p = vec![1.0e4];
     plan.gain_d = vec![0.0];
-    if let tablegen::config::BearingKind::TiltingPad {
-        supply_pressure_pa, ..
-    } = &mut plan.bearing
-    {
-        supply_pressure_pa.truncate(1);
-    }
+    let mut tp = tablegen::family::tilting::TiltingPad::of(&plan)
+        .unwrap()
+        .clone();
+    tp.supply_pressure_pa.truncate(1);
+    plan.family = std::sync::Arc::new(tp.clone());
     let table = tablegen::run(&plan, &|| {}).unwrap().table;
     let wfr = table.value("wfr", 0).unwrap();
     let mcrit = table.value("mcrit", 0).unwrap();
@@ -525,14 +524,7 @@ fn wfr_and_mcrit_follow_lunds_closed_forms() {
         "wfr {wfr}, mcrit {mcrit}"
     );
     // The same point again, its coefficients at w = wfr.
-    let tablegen::config::BearingKind::TiltingPad {
-        bearing,
-        supply_pressure_pa,
-        ..
-    } = &plan.bearing
-    else {
-        unreachable!()
-    };
+    let (bearing, supply_pressure_pa) = (&tp.bearing, &tp.supply_pressure_pa);
     let model = TiltingPadModel::new(bearing, &plan.grid, plan.cavitation)
         .unwrap()
         .with_supply_pressure(supply_pressure_pa[0])

@@ -26,6 +26,25 @@ const EXTRA_AXES: [&str; 5] = [
     "gain_d",
 ];
 
+/// The dimensional columns that follow the documented list in a table whose `[operating]`
+/// gives the physical bearing and a running speed (README, "Physical tables").
+const DIMENSIONAL_COLUMNS: [&str; 14] = [
+    "load_n",
+    "eccentricity_m",
+    "hmin_m",
+    "pmax_pa",
+    "friction_power_w",
+    "flow_in_m3_per_s",
+    "kxx_n_per_m",
+    "kxy_n_per_m",
+    "kyx_n_per_m",
+    "kyy_n_per_m",
+    "cxx_n_s_per_m",
+    "cxy_n_s_per_m",
+    "cyx_n_s_per_m",
+    "cyy_n_s_per_m",
+];
+
 const CSV_HEADER: [&str; 20] = [
     "sommerfeld",
     "eccentricity",
@@ -812,12 +831,25 @@ fn csv_header_is_the_documented_column_list() {
             // DESIGN.md: the axes a bearing type adds (chamber pressure, supply pressure,
             // gains) stand between the static columns and `freq_ratio`; the rest is the
             // documented list.
+            let physical = header.iter().any(|h| h == "kxx_n_per_m");
             let core: Vec<String> = header
                 .iter()
                 .filter(|h| !EXTRA_AXES.contains(&h.as_str()))
+                .filter(|h| !DIMENSIONAL_COLUMNS.contains(&h.as_str()))
                 .cloned()
                 .collect();
             assert_eq!(core, CSV_HEADER, "{}", path.display());
+            if physical {
+                // The dimensional block stands just before `status`, in the documented
+                // order ("load_n" first where the load is not an axis).
+                let n = header.len();
+                assert_eq!(
+                    header[n - 15..n - 1],
+                    DIMENSIONAL_COLUMNS,
+                    "{}",
+                    path.display()
+                );
+            }
             let fr = header.iter().position(|h| h == "freq_ratio").unwrap();
             for (k, h) in header.iter().enumerate() {
                 if EXTRA_AXES.contains(&h.as_str()) {

@@ -302,7 +302,9 @@ sommerfeld = [0.5]
 name = "x"
 "#;
     let plan = tablegen::parse(base).unwrap();
-    let tablegen::config::BearingKind::TiltingPad { bearing, .. } = &plan.bearing else {
+    let Some(tablegen::family::tilting::TiltingPad { bearing, .. }) =
+        tablegen::family::tilting::TiltingPad::of(&plan)
+    else {
         panic!("not a tilting-pad plan")
     };
     let pre: Vec<f64> = bearing.pads.iter().map(|p| p.preload).collect();

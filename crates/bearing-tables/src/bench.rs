@@ -175,23 +175,17 @@ fn active(reps: usize) -> anyhow::Result<()> {
     let mut plan = tablegen::parse(text)?;
     let som: Vec<f64> = (0..20).map(|k| 3.0 * 0.8f64.powi(k)).collect();
     plan.points = tablegen::config::PointAxis::Sommerfeld(som.clone());
-    plan.frequency_ratio = (1..=30).map(|k| 0.25 * k as f64).collect();
+    plan.frequency =
+        tablegen::config::FrequencyAxis::Ratio((1..=30).map(|k| 0.25 * k as f64).collect());
     plan.gain_p = (0..21).map(|k| -2.0e4 + 2.0e3 * k as f64).collect();
     plan.gain_d = (0..21).map(|k| -40.0 + 4.0 * k as f64).collect();
-    if let tablegen::config::BearingKind::TiltingPad {
-        supply_pressure_pa, ..
-    } = &mut plan.bearing
-    {
-        supply_pressure_pa.truncate(1);
-    }
-    let tablegen::config::BearingKind::TiltingPad {
-        bearing,
-        supply_pressure_pa,
-        ..
-    } = &plan.bearing
-    else {
+    let Some(tp) = tablegen::family::tilting::TiltingPad::of(&plan) else {
         anyhow::bail!("the active example is a tilting-pad bearing");
     };
+    let mut tp = tp.clone();
+    tp.supply_pressure_pa.truncate(1);
+    plan.family = std::sync::Arc::new(tp.clone());
+    let (bearing, supply_pressure_pa) = (&tp.bearing, &tp.supply_pressure_pa);
     let model = TiltingPadModel::new(bearing, &plan.grid, plan.cavitation)?
         .with_supply_pressure(supply_pressure_pa[0])?;
     println!();
@@ -232,7 +226,8 @@ fn active(reps: usize) -> anyhow::Result<()> {
             let dynm = ActiveDynamics::new(sol, lub, ph)?;
             let t = Instant::now();
             let terms = plan
-                .frequency_ratio
+                .frequency
+                .values()
                 .iter()
                 .map(|&f| dynm.at_frequency(f))
                 .collect::<Result<Vec<_>, _>>()?;
@@ -248,7 +243,7 @@ fn active(reps: usize) -> anyhow::Result<()> {
         }
     }
     let (t_freq, t_gain) = (t_freq / reps as f64, t_gain / reps as f64);
-    let n_points = (som.len() * plan.frequency_ratio.len() * gains.len()) as f64;
+    let n_points = (som.len() * plan.frequency.values().len() * gains.len()) as f64;
     println!(
         "{:<58} {:>10.4} ms   (Z_0 and R_v, per equilibrium point)",
         "30 frequencies: lumped port and pad algebra",

@@ -222,7 +222,7 @@ fn sweep(
     }
     let failed: usize = result.failures.values().sum();
     let rows_per_point = plan.n_algebra_points();
-    let per_point = if rows_per_point == plan.frequency_ratio.len() {
+    let per_point = if rows_per_point == plan.frequency.len() {
         format!("{} frequencies", rows_per_point)
     } else {
         format!("{rows_per_point} frequency-gain rows")

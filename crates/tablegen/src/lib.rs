@@ -3,6 +3,8 @@
 //! Data flows one way: TOML config -> validated plan -> parallel evaluation of the
 //! equilibrium points -> [`table::Table`] -> writers ([`io`]).
 
+pub mod actuation;
+pub mod assemble;
 pub mod compare;
 pub mod interp;
 pub mod io;
@@ -12,6 +14,7 @@ pub mod table;
 
 pub use table::{Axis, FlatTable, Quantity, Table};
 pub mod config;
+pub mod family;
 pub mod sweep;
 
 pub use config::{parse, ConfigError, Plan};

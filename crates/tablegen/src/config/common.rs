@@ -1,0 +1,443 @@
+//! The sections every table has: the point and frequency axes of `[sweep]`, `[solver]` and
+//! `[output]`, and the one rule set that every axis of a table obeys ([`axis`]).
+
+use super::{rule, ConfigError, Operating};
+use bearing_geometry::{GridSpec, NewtonOptions};
+use reynolds_core::Cavitation;
+use serde::Deserialize;
+
+/// Default nodes per land (circumferential, axial).
+pub const DEFAULT_GRID: (usize, usize) = (40, 20);
+/// Fewest circumferential nodes per land (or over 360 degrees).
+pub const MIN_CIRCUMFERENTIAL: usize = 8;
+/// Fewest axial nodes.
+pub const MIN_AXIAL: usize = 5;
+/// Most nodes of one domain (keeps a mistyped grid from exhausting memory).
+pub const MAX_NODES: usize = 4_000_000;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawSweep {
+    pub eccentricity: Option<Vec<f64>>,
+    pub sommerfeld: Option<Vec<f64>>,
+    pub speed_rpm: Option<Vec<f64>>,
+    pub load_n: Option<Vec<f64>>,
+    pub frequency_ratio: Option<Vec<f64>>,
+    pub frequency_hz: Option<Vec<f64>>,
+    pub chamber_pressure_pa: Option<Vec<f64>>,
+    pub supply_pressure_pa: Option<Vec<f64>>,
+    pub gain_p: Option<Vec<f64>>,
+    pub gain_d: Option<Vec<f64>>,
+    pub gain_pressure: Option<Vec<f64>>,
+    pub gain_sets: Option<Vec<super::active::RawGainSet>>,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum RawCavitation {
+    Gumbel,
+    Reynolds,
+    Jfo,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawSolver {
+    #[serde(default = "default_cavitation")]
+    pub cavitation: RawCavitation,
+    #[serde(default)]
+    pub grid: RawGrid,
+    pub max_iterations: Option<i64>,
+    pub tolerance: Option<f64>,
+}
+
+fn default_cavitation() -> RawCavitation {
+    RawCavitation::Reynolds
+}
+
+impl Default for RawSolver {
+    fn default() -> Self {
+        RawSolver {
+            cavitation: RawCavitation::Reynolds,
+            grid: RawGrid::default(),
+            max_iterations: None,
+            tolerance: None,
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawGrid {
+    #[serde(default = "default_circ")]
+    pub circumferential: i64,
+    #[serde(default = "default_axial")]
+    pub axial: i64,
+    #[serde(default)]
+    pub circumferential_clustering: f64,
+    #[serde(default)]
+    pub axial_clustering: f64,
+    #[serde(default = "yes")]
+    pub mid_plane_symmetry: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+fn default_circ() -> i64 {
+    DEFAULT_GRID.0 as i64
+}
+fn default_axial() -> i64 {
+    DEFAULT_GRID.1 as i64
+}
+
+impl Default for RawGrid {
+    fn default() -> Self {
+        RawGrid {
+            circumferential: default_circ(),
+            axial: default_axial(),
+            circumferential_clustering: 0.0,
+            axial_clustering: 0.0,
+            mid_plane_symmetry: true,
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawOutput {
+    pub name: String,
+}
+
+/// The range an axis's values must lie in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Range {
+    /// Any finite value.
+    Finite,
+    /// `> 0`.
+    Positive,
+    /// `>= 0`.
+    NonNegative,
+    /// `[0, 1)`.
+    UnitInterval,
+}
+
+/// The rule every axis of a table obeys, checked here once: at least one value, every
+/// value finite and in `range`, no value repeated.
+pub fn axis(key: &str, values: &[f64], range: Range) -> Result<Vec<f64>, ConfigError> {
+    if values.is_empty() {
+        return Err(rule(key, "must list at least one value"));
+    }
+    if let Some(x) = values.iter().find(|x| !x.is_finite()) {
+        return Err(rule(key, format!("values must be finite, got {x}")));
+    }
+    let (ok, what): (fn(f64) -> bool, &str) = match range {
+        Range::Finite => (|_| true, ""),
+        Range::Positive => (|x| x > 0.0, "values must be positive"),
+        Range::NonNegative => (|x| x >= 0.0, "values must be >= 0"),
+        Range::UnitInterval => (|x| (0.0..1.0).contains(&x), "values must be in [0, 1)"),
+    };
+    if let Some(x) = values.iter().find(|&&x| !ok(x)) {
+        return Err(rule(key, format!("{what}, got {x}")));
+    }
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    if sorted.windows(2).any(|w| w[0] == w[1]) {
+        return Err(rule(key, "values must not repeat"));
+    }
+    Ok(values.to_vec())
+}
+
+/// How the table's equilibrium points are prescribed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PointAxis {
+    /// Eccentricity ratios, load along x (Raimondi-Boyd, Someya).
+    Eccentricity(Vec<f64>),
+    /// Sommerfeld numbers (equilibrium for the load).
+    Sommerfeld(Vec<f64>),
+    /// Physical operating points: running speeds (rpm) x loads (N), row-major (speed
+    /// slowest); each point's Sommerfeld number follows from the pair and `[operating]`.
+    SpeedLoad {
+        speed_rpm: Vec<f64>,
+        load_n: Vec<f64>,
+    },
+}
+
+impl PointAxis {
+    /// Number of equilibrium points along the point axes.
+    pub fn len(&self) -> usize {
+        match self {
+            PointAxis::Eccentricity(v) | PointAxis::Sommerfeld(v) => v.len(),
+            PointAxis::SpeedLoad { speed_rpm, load_n } => speed_rpm.len() * load_n.len(),
+        }
+    }
+
+    /// Whether there is no point.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The values of a one-dimensional point axis (eccentricity or Sommerfeld); empty for a
+    /// speed x load table.
+    pub fn values(&self) -> &[f64] {
+        match self {
+            PointAxis::Eccentricity(v) | PointAxis::Sommerfeld(v) => v,
+            PointAxis::SpeedLoad { .. } => &[],
+        }
+    }
+}
+
+/// The excitation frequencies of a table.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FrequencyAxis {
+    /// Excitation / running speed (axis `freq_ratio`).
+    Ratio(Vec<f64>),
+    /// Excitation frequency in hertz (axis `frequency_hz`); each point's ratios follow from
+    /// its running speed.
+    Hertz(Vec<f64>),
+}
+
+impl FrequencyAxis {
+    /// Number of frequencies.
+    pub fn len(&self) -> usize {
+        self.values().len()
+    }
+
+    /// Whether there is no frequency.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The axis values (ratios or hertz).
+    pub fn values(&self) -> &[f64] {
+        match self {
+            FrequencyAxis::Ratio(v) | FrequencyAxis::Hertz(v) => v,
+        }
+    }
+
+    /// The frequency ratios at running speed `speed_rpm` (needed for an axis in hertz).
+    pub fn ratios(&self, speed_rpm: Option<f64>) -> Vec<f64> {
+        match (self, speed_rpm) {
+            (FrequencyAxis::Ratio(v), _) => v.clone(),
+            (FrequencyAxis::Hertz(v), Some(n)) => v.iter().map(|f| f * 60.0 / n).collect(),
+            (FrequencyAxis::Hertz(v), None) => vec![f64::NAN; v.len()],
+        }
+    }
+}
+
+/// L/D, read before the family so that every family shares its rule.
+pub fn check_length_to_diameter(bearing: &toml::Table) -> Result<(), ConfigError> {
+    let ld = match bearing.get("length-to-diameter") {
+        Some(toml::Value::Float(x)) => *x,
+        Some(toml::Value::Integer(i)) => *i as f64,
+        _ => return Ok(()), // the family's raw struct reports it missing or mistyped
+    };
+    if !(ld > 0.0) || !ld.is_finite() {
+        return Err(rule(
+            "bearing.length-to-diameter",
+            format!("must be positive and finite, got {ld}"),
+        ));
+    }
+    Ok(())
+}
+
+/// The point axes: eccentricity, Sommerfeld, or speed x load.
+pub fn points(s: &RawSweep, op: Option<&Operating>) -> Result<PointAxis, ConfigError> {
+    match (&s.eccentricity, &s.sommerfeld, &s.load_n) {
+        (Some(_), Some(_), _) => Err(rule(
+            "sweep",
+            "give either eccentricity or sommerfeld, not both",
+        )),
+        (Some(_), _, Some(_)) | (_, Some(_), Some(_)) => Err(rule(
+            "sweep.load-n",
+            "give load-n (with speed-rpm) or eccentricity or sommerfeld, not two of them",
+        )),
+        (None, None, None) => Err(rule(
+            "sweep",
+            "give eccentricity or sommerfeld (or load-n with speed-rpm)",
+        )),
+        (Some(e), None, None) => {
+            no_speed_axis(s)?;
+            Ok(PointAxis::Eccentricity(axis(
+                "sweep.eccentricity",
+                e,
+                Range::UnitInterval,
+            )?))
+        }
+        (None, Some(v), None) => {
+            no_speed_axis(s)?;
+            Ok(PointAxis::Sommerfeld(axis(
+                "sweep.sommerfeld",
+                v,
+                Range::Positive,
+            )?))
+        }
+        (None, None, Some(w)) => speed_load(s, w, op),
+    }
+}
+
+fn no_speed_axis(s: &RawSweep) -> Result<(), ConfigError> {
+    if s.speed_rpm.is_some() {
+        return Err(rule(
+            "sweep.speed-rpm",
+            "a speed axis goes with load-n (a table over speed x load); with eccentricity or sommerfeld give operating.speed-rpm",
+        ));
+    }
+    Ok(())
+}
+
+fn speed_load(s: &RawSweep, w: &[f64], op: Option<&Operating>) -> Result<PointAxis, ConfigError> {
+    let Some(op) = op else {
+        return Err(rule(
+            "sweep.load-n",
+            "a table over load needs the physical bearing: [operating] diameter-m, clearance-m, viscosity-pa-s",
+        ));
+    };
+    let load_n = axis("sweep.load-n", w, Range::Positive)?;
+    let speed_rpm = match (&s.speed_rpm, op.speed_rpm) {
+        (Some(_), Some(_)) => {
+            return Err(rule(
+                "sweep.speed-rpm",
+                "give the speed in sweep.speed-rpm (an axis) or operating.speed-rpm, not both",
+            ))
+        }
+        (Some(v), None) => axis("sweep.speed-rpm", v, Range::Positive)?,
+        (None, Some(n)) => vec![n],
+        (None, None) => {
+            return Err(rule(
+                "sweep.speed-rpm",
+                "a table over load needs the running speed: sweep.speed-rpm = [...] or operating.speed-rpm",
+            ))
+        }
+    };
+    Ok(PointAxis::SpeedLoad { speed_rpm, load_n })
+}
+
+/// The frequency axis: ratios (default `[1.0]`) or hertz.
+pub fn frequency(
+    s: &RawSweep,
+    op: Option<&Operating>,
+    points: &PointAxis,
+) -> Result<FrequencyAxis, ConfigError> {
+    match (&s.frequency_ratio, &s.frequency_hz) {
+        (Some(_), Some(_)) => Err(rule(
+            "sweep.frequency-hz",
+            "give frequency-ratio or frequency-hz, not both",
+        )),
+        (Some(r), None) => Ok(FrequencyAxis::Ratio(axis(
+            "sweep.frequency-ratio",
+            r,
+            Range::NonNegative,
+        )?)),
+        (None, None) => Ok(FrequencyAxis::Ratio(vec![1.0])),
+        (None, Some(f)) => {
+            let has_speed = matches!(points, PointAxis::SpeedLoad { .. })
+                || op.is_some_and(|o| o.speed_rpm.is_some());
+            if !has_speed {
+                return Err(rule(
+                    "sweep.frequency-hz",
+                    "frequencies in hertz need the running speed: operating.speed-rpm, or sweep.speed-rpm with load-n",
+                ));
+            }
+            Ok(FrequencyAxis::Hertz(axis(
+                "sweep.frequency-hz",
+                f,
+                Range::NonNegative,
+            )?))
+        }
+    }
+}
+
+/// `[solver]`: cavitation model, grid, Newton options.
+pub fn solver(s: &RawSolver) -> Result<(Cavitation, GridSpec, NewtonOptions), ConfigError> {
+    let cavitation =
+        match s.cavitation {
+            RawCavitation::Gumbel => Cavitation::Gumbel,
+            RawCavitation::Reynolds => Cavitation::SwiftStieber,
+            RawCavitation::Jfo => return Err(rule(
+                "solver.cavitation",
+                "\"jfo\" (mass-conserving) is not implemented yet; use \"reynolds\" or \"gumbel\"",
+            )),
+        };
+    let grid = grid(&s.grid)?;
+    let mut newton = NewtonOptions::default();
+    if let Some(n) = s.max_iterations {
+        if n < 1 {
+            return Err(rule(
+                "solver.max-iterations",
+                format!("must be at least 1, got {n}"),
+            ));
+        }
+        newton.max_iterations = n as usize;
+    }
+    if let Some(t) = s.tolerance {
+        if !(t > 0.0) || !(t < 1e-2) {
+            return Err(rule(
+                "solver.tolerance",
+                format!("must be in (0, 1e-2), got {t}"),
+            ));
+        }
+        newton.tolerance = t;
+    }
+    Ok((cavitation, grid, newton))
+}
+
+fn grid(g: &RawGrid) -> Result<GridSpec, ConfigError> {
+    if g.circumferential < MIN_CIRCUMFERENTIAL as i64 {
+        return Err(rule(
+            "solver.grid.circumferential",
+            format!(
+                "must be at least {MIN_CIRCUMFERENTIAL} nodes, got {}",
+                g.circumferential
+            ),
+        ));
+    }
+    if g.axial < MIN_AXIAL as i64 {
+        return Err(rule(
+            "solver.grid.axial",
+            format!("must be at least {MIN_AXIAL} nodes, got {}", g.axial),
+        ));
+    }
+    if (g.circumferential as u128) * (g.axial as u128) > MAX_NODES as u128 {
+        return Err(rule(
+            "solver.grid",
+            format!("at most {MAX_NODES} nodes per domain"),
+        ));
+    }
+    for (key, v) in [
+        (
+            "solver.grid.circumferential-clustering",
+            g.circumferential_clustering,
+        ),
+        ("solver.grid.axial-clustering", g.axial_clustering),
+    ] {
+        if !(0.0..=10.0).contains(&v) {
+            return Err(rule(key, format!("must be in [0, 10], got {v}")));
+        }
+    }
+    Ok(GridSpec {
+        circumferential: g.circumferential as usize,
+        axial: g.axial as usize,
+        circumferential_clustering: g.circumferential_clustering,
+        axial_clustering: g.axial_clustering,
+        mid_plane_symmetry: g.mid_plane_symmetry,
+    })
+}
+
+/// `output.name`: a plain file name.
+pub fn output_name(o: &RawOutput) -> Result<String, ConfigError> {
+    let name = o.name.clone();
+    if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
+        || name.starts_with('.')
+    {
+        return Err(rule(
+            "output.name",
+            format!("must be a plain file name of letters, digits, '_', '-', '.', got {name:?}"),
+        ));
+    }
+    Ok(name)
+}

@@ -1,0 +1,253 @@
+//! The TOML config: raw structs that mirror the file (kebab-case keys, unknown keys are
+//! errors), validated into a [`Plan`] that the sweep runs.
+//!
+//! The `[bearing]` table belongs to its family: [`FAMILIES`] maps each `bearing.type` to the
+//! module that reads that family's keys (each with its own raw struct, so a key of another
+//! family is an unknown key) and validates them into a [`Family`]. The sections every table
+//! has (`[sweep]` point and frequency axes, `[solver]`, `[output]`, `[operating]`) are read
+//! here and in [`common`] and [`operating`]; `[active]` in [`active`].
+//!
+//! ```
+//! let text = r#"
+//! [bearing]
+//! type = "plain"
+//! length-to-diameter = 1.0
+//! [sweep]
+//! eccentricity = [0.2, 0.6]
+//! [solver]
+//! grid = { circumferential = 36, axial = 11 }
+//! [output]
+//! name = "doc"
+//! "#;
+//! let plan = tablegen::config::parse(text).unwrap();
+//! assert_eq!(plan.points.len(), 2);
+//! ```
+
+pub mod active;
+pub mod common;
+pub mod journal;
+pub mod operating;
+pub mod tilting;
+
+pub use common::{
+    FrequencyAxis, PointAxis, DEFAULT_GRID, MAX_NODES, MIN_AXIAL, MIN_CIRCUMFERENTIAL,
+};
+pub use operating::{Operating, Rotation};
+
+use crate::family::Family;
+use bearing_geometry::{GridSpec, NewtonOptions};
+use reynolds_core::Cavitation;
+use serde::Deserialize;
+use std::sync::Arc;
+
+/// A config that cannot be used: the key (dotted path) and the rule it breaks.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    /// The file is not valid TOML or does not match the schema (unknown key, wrong type).
+    #[error("{0}")]
+    Parse(String),
+    /// A key holds a value outside its rule.
+    #[error("{key}: {rule}")]
+    Rule { key: String, rule: String },
+}
+
+/// The error of `key` breaking `rule`.
+pub fn rule(key: &str, rule: impl Into<String>) -> ConfigError {
+    ConfigError::Rule {
+        key: key.to_string(),
+        rule: rule.into(),
+    }
+}
+
+/// What a family's config module reads: its `[bearing]` table and the rest of the config.
+pub struct Section<'a> {
+    /// The `[bearing]` table (with its `type`).
+    pub bearing: &'a toml::Table,
+    pub raw: &'a RawConfig,
+    /// `[operating]`, validated (None without it).
+    pub operating: Option<&'a Operating>,
+}
+
+impl Section<'_> {
+    /// The `[bearing]` table as the family's raw struct (unknown keys are errors).
+    pub fn bearing_as<T: serde::de::DeserializeOwned>(&self) -> Result<T, ConfigError> {
+        toml::Value::Table(self.bearing.clone())
+            .try_into()
+            .map_err(|e: toml::de::Error| ConfigError::Parse(format!("[bearing]: {}", e.message())))
+    }
+}
+
+/// Reads one family's config into the family.
+pub type FamilyReader = fn(&Section) -> Result<Arc<dyn Family>, ConfigError>;
+
+/// The geometry families: `bearing.type` and the module that reads it. A new family adds
+/// one line here.
+pub const FAMILIES: &[(&str, FamilyReader)] = &[
+    ("plain", journal::read_plain),
+    ("lobed", journal::read_lobed),
+    ("tilting-pad", tilting::read),
+];
+
+/// Bearing types that the design names but that are not built yet.
+pub const PLANNED: &[&str] = &["multirecess", "thrust-pad"];
+
+/// The whole file, each section as written.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawConfig {
+    pub bearing: toml::Table,
+    pub operating: Option<operating::RawOperating>,
+    pub active: Option<active::RawActive>,
+    pub sweep: common::RawSweep,
+    #[serde(default)]
+    pub solver: common::RawSolver,
+    pub output: common::RawOutput,
+}
+
+/// A named gain set: proportional (V/m) and derivative (V s/m) gains per valve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GainSet {
+    pub name: String,
+    pub per_valve: Vec<bearing_geometry::Gains>,
+}
+
+/// A validated sweep: everything the solver needs, in the solver's types.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// Output name (`<name>.h5`, `<name>.csv`).
+    pub name: String,
+    /// The geometry family.
+    pub family: Arc<dyn Family>,
+    /// The config's `bearing.type`.
+    pub bearing_kind: String,
+    pub grid: GridSpec,
+    pub cavitation: Cavitation,
+    pub newton: NewtonOptions,
+    /// The equilibrium points.
+    pub points: PointAxis,
+    /// Excitation frequencies: ratios to the running speed, or hertz.
+    pub frequency: FrequencyAxis,
+    /// Controller gains (active lubrication): proportional (V/m) and derivative (V s/m)
+    /// axes; empty without active lubrication.
+    pub gain_p: Vec<f64>,
+    pub gain_d: Vec<f64>,
+    /// Pressure-feedback gains (V/Pa), an axis before the other gains; empty: the config's
+    /// `active.valve.pressure-gain-v-per-pa`, no axis.
+    pub gain_pressure: Vec<f64>,
+    /// Named gain sets (per valve), in place of the `gain_p` and `gain_d` axes (which are then
+    /// empty): the axis `gain_set` indexes them.
+    pub gain_sets: Vec<GainSet>,
+    /// The physical bearing (`[operating]`), None for a purely dimensionless table.
+    pub operating: Option<Operating>,
+    /// The config text the plan came from (stored in the tables).
+    pub config_text: String,
+}
+
+impl Plan {
+    /// Number of equilibrium points: the point axes times the family's axes.
+    pub fn n_equilibrium_points(&self) -> usize {
+        self.points.len() * self.n_family_points()
+    }
+
+    /// Number of points along the family's own equilibrium axes.
+    pub fn n_family_points(&self) -> usize {
+        self.family
+            .equilibrium_axes()
+            .iter()
+            .map(|a| a.values.len())
+            .product()
+    }
+
+    /// Number of table rows per equilibrium point: frequencies x gains.
+    pub fn n_algebra_points(&self) -> usize {
+        self.frequency.len() * crate::actuation::gain_points(self)
+    }
+
+    /// The distinct running speeds (rad/s) of a table over speed; empty otherwise.
+    pub fn speeds_rad_s(&self) -> Vec<f64> {
+        match &self.points {
+            PointAxis::SpeedLoad { speed_rpm, .. } => {
+                speed_rpm.iter().map(|n| operating::rad_s(*n)).collect()
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// L/D of the bearing.
+    pub fn length_to_diameter(&self) -> f64 {
+        self.family.length_to_diameter()
+    }
+}
+
+/// Parse and validate a config.
+pub fn parse(text: &str) -> Result<Plan, ConfigError> {
+    let raw: RawConfig = toml::from_str(text).map_err(|e| ConfigError::Parse(e.to_string()))?;
+    validate(&raw, text)
+}
+
+/// The family of the `[bearing]` table.
+fn family_of(
+    raw: &RawConfig,
+    op: Option<&Operating>,
+) -> Result<(String, Arc<dyn Family>), ConfigError> {
+    let kind = match raw.bearing.get("type") {
+        Some(toml::Value::String(s)) => s.clone(),
+        Some(_) => return Err(rule("bearing.type", "must be a string")),
+        None => return Err(ConfigError::Parse("[bearing]: missing field `type`".into())),
+    };
+    let names = || {
+        FAMILIES
+            .iter()
+            .map(|(n, _)| format!("\"{n}\""))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let Some((_, reader)) = FAMILIES.iter().find(|(n, _)| *n == kind) else {
+        if PLANNED.contains(&kind.as_str()) {
+            return Err(rule(
+                "bearing.type",
+                format!(
+                    "\"{kind}\" is not implemented yet (implemented: {})",
+                    names()
+                ),
+            ));
+        }
+        return Err(ConfigError::Parse(format!(
+            "[bearing]: unknown variant `{kind}` of `type`, expected one of {}",
+            names()
+        )));
+    };
+    let section = Section {
+        bearing: &raw.bearing,
+        raw,
+        operating: op,
+    };
+    Ok((kind, reader(&section)?))
+}
+
+fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
+    common::check_length_to_diameter(&raw.bearing)?;
+    let operating = operating::read(raw)?;
+    let (bearing_kind, family) = family_of(raw, operating.as_ref())?;
+    let points = common::points(&raw.sweep, operating.as_ref())?;
+    let frequency = common::frequency(&raw.sweep, operating.as_ref(), &points)?;
+    let gains = active::gains(raw, family.as_ref())?;
+    let (cavitation, grid, newton) = common::solver(&raw.solver)?;
+    let name = common::output_name(&raw.output)?;
+    Ok(Plan {
+        name,
+        family,
+        bearing_kind,
+        grid,
+        cavitation,
+        newton,
+        points,
+        frequency,
+        gain_p: gains.gain_p,
+        gain_d: gains.gain_d,
+        gain_pressure: gains.gain_pressure,
+        gain_sets: gains.gain_sets,
+        operating,
+        config_text: text.to_string(),
+    })
+}

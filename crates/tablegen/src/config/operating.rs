@@ -1,0 +1,129 @@
+//! `[operating]`: the physical bearing (diameter, clearance, viscosity, the length from
+//! L/D), an optional single running speed, and the direction of rotation.
+
+use super::{rule, ConfigError, RawConfig};
+use bearing_geometry::Physical;
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawOperating {
+    pub diameter_m: f64,
+    pub clearance_m: f64,
+    #[serde(default)]
+    pub pad_thickness_m: f64,
+    pub viscosity_pa_s: f64,
+    pub speed_rpm: Option<f64>,
+    #[serde(default)]
+    pub rotation: Rotation,
+}
+
+/// The direction in which the journal turns, seen in the tables' frame.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Rotation {
+    /// From x towards y: the tables' frame.
+    #[default]
+    XToY,
+    /// From y towards x: a machine turning the other way.
+    YToX,
+}
+
+/// A validated `[operating]` section (SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Operating {
+    pub diameter_m: f64,
+    /// Bearing length, from L/D.
+    pub length_m: f64,
+    /// Bearing (assembled) clearance C.
+    pub clearance_m: f64,
+    pub pad_thickness_m: f64,
+    pub viscosity_pa_s: f64,
+    /// The running speed where the table holds for one (rpm); None where the speed is an
+    /// axis or not given.
+    pub speed_rpm: Option<f64>,
+    pub rotation: Rotation,
+}
+
+/// rpm to rad/s.
+pub fn rad_s(rpm: f64) -> f64 {
+    rpm * std::f64::consts::PI / 30.0
+}
+
+impl Operating {
+    /// The Sommerfeld number `S = mu N L D (R/C)^2 / W` (N in rev/s) of a speed and a load.
+    pub fn sommerfeld(&self, speed_rpm: f64, load_n: f64) -> f64 {
+        let r_over_c = 0.5 * self.diameter_m / self.clearance_m;
+        self.viscosity_pa_s
+            * (speed_rpm / 60.0)
+            * self.length_m
+            * self.diameter_m
+            * r_over_c
+            * r_over_c
+            / load_n
+    }
+
+    /// The load (N) of a Sommerfeld number at a speed.
+    pub fn load_n(&self, speed_rpm: f64, sommerfeld: f64) -> f64 {
+        self.sommerfeld(speed_rpm, 1.0) / sommerfeld
+    }
+
+    /// The physical bearing at running speed `speed_rpm` (0 where none is given: a model
+    /// that needs one refuses it).
+    pub fn physical(&self, speed_rpm: Option<f64>) -> Physical {
+        Physical {
+            radius_m: 0.5 * self.diameter_m,
+            length_m: self.length_m,
+            clearance_m: self.clearance_m,
+            pad_thickness_m: self.pad_thickness_m,
+            viscosity_pa_s: self.viscosity_pa_s,
+            speed_rad_s: rad_s(speed_rpm.unwrap_or(0.0)),
+        }
+    }
+}
+
+/// The `[operating]` section (None without it).
+pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
+    let Some(o) = &raw.operating else {
+        return Ok(None);
+    };
+    for (key, v) in [
+        ("operating.diameter-m", o.diameter_m),
+        ("operating.clearance-m", o.clearance_m),
+        ("operating.viscosity-pa-s", o.viscosity_pa_s),
+        ("operating.speed-rpm", o.speed_rpm.unwrap_or(1.0)),
+    ] {
+        if !(v > 0.0) || !v.is_finite() {
+            return Err(rule(key, format!("must be positive and finite, got {v}")));
+        }
+    }
+    if !(o.pad_thickness_m >= 0.0) || !o.pad_thickness_m.is_finite() {
+        return Err(rule("operating.pad-thickness-m", "must be finite and >= 0"));
+    }
+    if !(o.clearance_m < 0.1 * o.diameter_m) {
+        return Err(rule(
+            "operating.clearance-m",
+            "must be well below the diameter",
+        ));
+    }
+    if o.rotation == Rotation::YToX {
+        return Err(rule(
+            "operating.rotation",
+            "\"y-to-x\" is not implemented yet (implemented: \"x-to-y\", the tables' frame)",
+        ));
+    }
+    let ld = match raw.bearing.get("length-to-diameter") {
+        Some(toml::Value::Float(x)) => *x,
+        Some(toml::Value::Integer(i)) => *i as f64,
+        _ => f64::NAN,
+    };
+    Ok(Some(Operating {
+        diameter_m: o.diameter_m,
+        length_m: ld * o.diameter_m,
+        clearance_m: o.clearance_m,
+        pad_thickness_m: o.pad_thickness_m,
+        viscosity_pa_s: o.viscosity_pa_s,
+        speed_rpm: o.speed_rpm,
+        rotation: o.rotation,
+    }))
+}

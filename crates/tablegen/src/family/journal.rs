@@ -1,0 +1,61 @@
+//! The fixed-geometry journal bearing family (plain 360-degree, axially grooved, partial
+//! arc, multi-lobe): one Reynolds model over its lands; the coefficients do not depend on
+//! the excitation frequency.
+
+use super::{Family, PointRow, PointSolver, PointSpec, Target};
+use crate::config::Plan;
+use bearing_geometry::{GeometryError, JournalBearing, Model};
+
+/// A validated fixed-geometry bearing.
+#[derive(Debug, Clone)]
+pub struct Journal {
+    pub bearing: JournalBearing,
+    pub description: String,
+}
+
+impl Journal {
+    /// The fixed-geometry family of a plan, if it is one.
+    pub fn of(plan: &Plan) -> Option<&Journal> {
+        plan.family.as_any().downcast_ref::<Journal>()
+    }
+}
+
+impl Family for Journal {
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+
+    fn description(&self) -> &str {
+        &self.description
+    }
+
+    fn length_to_diameter(&self) -> f64 {
+        self.bearing.length_to_diameter
+    }
+
+    fn solver<'a>(&'a self, plan: &'a Plan) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
+        Ok(Box::new(JournalSolver {
+            model: Model::new(&self.bearing, &plan.grid, plan.cavitation)?,
+            plan,
+        }))
+    }
+}
+
+struct JournalSolver<'a> {
+    model: Model,
+    plan: &'a Plan,
+}
+
+impl PointSolver for JournalSolver<'_> {
+    fn solve(&self, point: &PointSpec) -> Result<(PointRow, usize), GeometryError> {
+        let newton = &self.plan.newton;
+        let sol = match point.target {
+            Target::Eccentricity(e) => self.model.at_eccentricity(e, newton)?,
+            Target::Sommerfeld(s) => self.model.at_sommerfeld(s, newton)?,
+        };
+        Ok((
+            PointRow::statics_only(sol.dimensionless()),
+            sol.factorizations,
+        ))
+    }
+}

@@ -1,0 +1,133 @@
+//! Bearing families as the sweep sees them.
+//!
+//! A table combines four choices that do not know about each other (DESIGN.md): the
+//! geometry family (this module), the film model (isoviscous), the cavitation model
+//! ([`reynolds_core::Cavitation`]) and the actuation ([`crate::actuation`]). A family
+//! declares what the sweep needs through [`Family`]: its own equilibrium axes (after the
+//! point axes that every table has), its root attributes, whether its dimensionless
+//! coefficients hold for one running speed only, and how an equilibrium point is solved
+//! ([`PointSolver`]). The sweep ([`crate::sweep`]), the table builder ([`crate::assemble`])
+//! and the readers work from those declarations and never match on the family.
+//!
+//! Adding a family: a module here (its solver), a module in [`crate::config`] (its config
+//! section, validated into the family), and one registration line in
+//! [`crate::config::FAMILIES`].
+
+pub mod journal;
+pub mod tilting;
+pub mod whirl;
+
+use crate::config::Plan;
+use crate::table::Axis;
+use bearing_geometry::stability::Stability;
+use bearing_geometry::{Dimensionless, GeometryError};
+
+/// Stiffness `K = k C / W` and damping `B = b C Omega / W` (row i, column j; axes x, y).
+pub type Coefficients = ([[f64; 2]; 2], [[f64; 2]; 2]);
+
+/// A value written to HDF5 only: name, unit, description, value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Extra {
+    pub name: String,
+    pub unit: String,
+    pub description: String,
+    pub value: f64,
+}
+
+impl Extra {
+    pub fn new(name: String, unit: &str, description: String, value: f64) -> Extra {
+        Extra {
+            name,
+            unit: unit.to_string(),
+            description,
+            value,
+        }
+    }
+}
+
+/// One equilibrium point's values: the static row with the synchronous coefficients and
+/// the stability measures, the coefficients of each of the point's table rows (empty: the
+/// static row's, for every row), and values written to HDF5 only.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointRow {
+    pub statics: Dimensionless,
+    /// Per table row of the point (row-major over the algebra axes, the frequency fastest);
+    /// empty: the static row's for every row.
+    pub per_frequency: Vec<Coefficients>,
+    /// Per table row: Lund's stability (empty: the static row's).
+    pub stability: Vec<Stability>,
+    /// Per table row: whether a valve saturated (empty: none).
+    pub saturated: Vec<bool>,
+    pub extras: Vec<Extra>,
+}
+
+impl PointRow {
+    /// A point whose every row holds the static row's values.
+    pub fn statics_only(statics: Dimensionless) -> PointRow {
+        PointRow {
+            statics,
+            per_frequency: Vec::new(),
+            stability: Vec::new(),
+            saturated: Vec::new(),
+            extras: Vec::new(),
+        }
+    }
+}
+
+/// What an equilibrium point prescribes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Target {
+    /// Eccentricity ratio e / C, load along x.
+    Eccentricity(f64),
+    /// Sommerfeld number (equilibrium for the load along x).
+    Sommerfeld(f64),
+}
+
+/// One equilibrium point as a family solves it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointSpec {
+    pub target: Target,
+    /// Running speed (rad/s) where the table is physical (`[operating]`): the point's speed.
+    pub speed_rad_s: Option<f64>,
+    /// Index along the family's own equilibrium axes (row-major).
+    pub family_index: usize,
+    /// Frequency ratios (excitation / running speed) of the point's rows.
+    pub frequency_ratio: Vec<f64>,
+}
+
+/// A geometry family, validated from a config (see the module doc).
+pub trait Family: Send + Sync + std::fmt::Debug {
+    /// The family as `Any`, for code that needs its concrete type (see
+    /// [`tilting::TiltingPad::of`]).
+    fn as_any(&self) -> &dyn std::any::Any;
+    /// Human-readable description of the bearing (root attribute `bearing_type`).
+    fn description(&self) -> &str;
+    /// L/D.
+    fn length_to_diameter(&self) -> f64;
+    /// Whether the dimensionless coefficients hold for one running speed (and the
+    /// `[operating]` bearing) only: pad inertia, pivots or valves in physical units.
+    fn speed_bound(&self) -> bool {
+        false
+    }
+    /// The family's own equilibrium axes, after the point axes (each value needs its own
+    /// equilibrium).
+    fn equilibrium_axes(&self) -> Vec<Axis> {
+        Vec::new()
+    }
+    /// Root attributes the family adds to its tables.
+    fn attributes(&self, _plan: &Plan) -> Vec<(String, String)> {
+        Vec::new()
+    }
+    /// The actuation the family carries (active lubrication on its pads), if any.
+    fn active(&self) -> Option<&bearing_geometry::ActiveLubrication> {
+        None
+    }
+    /// The solver of the plan's points, built once per sweep.
+    fn solver<'a>(&'a self, plan: &'a Plan) -> Result<Box<dyn PointSolver + 'a>, GeometryError>;
+}
+
+/// Solves the equilibrium points of one sweep (shared by the worker threads).
+pub trait PointSolver: Sync {
+    /// The point's row and the factorizations it took.
+    fn solve(&self, point: &PointSpec) -> Result<(PointRow, usize), GeometryError>;
+}

@@ -1,0 +1,284 @@
+//! The tilting-pad journal bearing family: rigid, flexible or chamber pivots, pad inertia,
+//! coefficients reduced over the pad coordinates at each excitation frequency; with
+//! `[active]`, the actuation of [`crate::actuation`] on its pads. Grooved and lobed bearings
+//! with `[active]` come here too, their lands as locked pads (the actuation acts on pads).
+
+use super::whirl::whirl_fixed_point;
+use super::{Extra, Family, PointRow, PointSolver, PointSpec, Target};
+use crate::config::Plan;
+use crate::table::Axis;
+use bearing_geometry::groups;
+use bearing_geometry::stability::{lund_stability, Stability};
+use bearing_geometry::{
+    Dimensionless, GeometryError, Pivot, TiltingPadBearing, TiltingPadModel, TiltingPadSolution,
+};
+
+/// A validated tilting-pad bearing with its own equilibrium axes.
+#[derive(Debug, Clone)]
+pub struct TiltingPad {
+    pub bearing: TiltingPadBearing,
+    /// Static chamber pressures (Pa), an axis (empty: the pressure of the pivot table).
+    pub chamber_pressure_pa: Vec<f64>,
+    /// Which pads' chambers the chamber-pressure axis pressurizes.
+    pub pressurized: Vec<bool>,
+    /// Supply pressures of the valves (Pa), an axis (empty: no axis).
+    pub supply_pressure_pa: Vec<f64>,
+    pub description: String,
+}
+
+impl TiltingPad {
+    /// The tilting-pad family of a plan, if it is one.
+    pub fn of(plan: &Plan) -> Option<&TiltingPad> {
+        plan.family.as_any().downcast_ref::<TiltingPad>()
+    }
+
+    /// One bearing per chamber pressure (the pressure is part of the bearing).
+    fn chamber_variants(&self) -> Vec<TiltingPadBearing> {
+        if self.chamber_pressure_pa.is_empty() {
+            return vec![self.bearing.clone()];
+        }
+        self.chamber_pressure_pa
+            .iter()
+            .map(|&pc| {
+                let mut b = self.bearing.clone();
+                for (pad, &on) in b.pads.iter_mut().zip(&self.pressurized) {
+                    if let Pivot::Chamber { pressure_pa, .. } = &mut pad.pivot {
+                        *pressure_pa = if on { pc } else { 0.0 };
+                    }
+                }
+                b
+            })
+            .collect()
+    }
+
+    /// The models of one running speed: per chamber pressure, per supply pressure (sharing
+    /// the grids), in the order of the family's axes.
+    fn models_at(
+        &self,
+        plan: &Plan,
+        speed_rad_s: Option<f64>,
+    ) -> Result<Vec<TiltingPadModel>, GeometryError> {
+        let mut models = Vec::new();
+        for mut b in self.chamber_variants() {
+            if let (Some(ph), Some(w)) = (&mut b.physical, speed_rad_s) {
+                ph.speed_rad_s = w;
+            }
+            let m = TiltingPadModel::new(&b, &plan.grid, plan.cavitation)?;
+            if self.supply_pressure_pa.is_empty() {
+                models.push(m);
+            } else {
+                for &ps in &self.supply_pressure_pa {
+                    models.push(m.with_supply_pressure(ps)?);
+                }
+            }
+        }
+        Ok(models)
+    }
+}
+
+impl Family for TiltingPad {
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+
+    fn description(&self) -> &str {
+        &self.description
+    }
+
+    fn length_to_diameter(&self) -> f64 {
+        self.bearing.length_to_diameter
+    }
+
+    fn speed_bound(&self) -> bool {
+        self.bearing.active.is_some()
+            || self
+                .bearing
+                .pads
+                .iter()
+                .any(|p| p.moves_radially() || p.mass_kg > 0.0 || p.inertia_kg_m2 > 0.0)
+    }
+
+    fn active(&self) -> Option<&bearing_geometry::ActiveLubrication> {
+        self.bearing.active.as_ref()
+    }
+
+    fn equilibrium_axes(&self) -> Vec<Axis> {
+        let mut axes = Vec::new();
+        if !self.chamber_pressure_pa.is_empty() {
+            axes.push(Axis {
+                name: "chamber_pressure".into(),
+                unit: "Pa".into(),
+                description: "static pressure of the hydraulic chambers under the pads (gauge)"
+                    .into(),
+                values: self.chamber_pressure_pa.clone(),
+            });
+        }
+        if !self.supply_pressure_pa.is_empty() {
+            axes.push(Axis {
+                name: "supply_pressure".into(),
+                unit: "Pa".into(),
+                description: "supply pressure of the servo valves (gauge); the static injection comes from the leakage of the centred under-lapped spools".into(),
+                values: self.supply_pressure_pa.clone(),
+            });
+        }
+        axes
+    }
+
+    fn attributes(&self, _plan: &Plan) -> Vec<(String, String)> {
+        let mut attributes = crate::actuation::attributes(&self.bearing);
+        attributes.push((
+            "full_matrix_coordinates".to_string(),
+            format!(
+                "{} (journal x, y in C; pad tilt as (R_p + t) delta / C; radial pivot displacement in C, outwards); k_full, c_full, m_full hold (film + pivot) stiffness, damping and pad inertia, divided by W/C, W/(C Omega), W/(C Omega^2); the reduced coefficients are Z_jj - Z_jp (Z_pp - w^2 M_p)^-1 Z_pj",
+                self.bearing.dof_names().join(",")
+            ),
+        ));
+        attributes
+    }
+
+    fn solver<'a>(&'a self, plan: &'a Plan) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
+        // Speed-bound bearings get their models per running speed of the table; the others
+        // one set (their dimensionless solution depends on S only).
+        let speeds: Vec<Option<f64>> = match (self.speed_bound(), plan.speeds_rad_s()) {
+            (true, list) if !list.is_empty() => list.into_iter().map(Some).collect(),
+            _ => vec![None],
+        };
+        let mut models = Vec::new();
+        for &w in &speeds {
+            models.push(self.models_at(plan, w)?);
+        }
+        Ok(Box::new(TiltingSolver {
+            speeds,
+            models,
+            plan,
+        }))
+    }
+}
+
+struct TiltingSolver<'a> {
+    speeds: Vec<Option<f64>>,
+    /// Per speed, per family index.
+    models: Vec<Vec<TiltingPadModel>>,
+    plan: &'a Plan,
+}
+
+impl PointSolver for TiltingSolver<'_> {
+    fn solve(&self, point: &PointSpec) -> Result<(PointRow, usize), GeometryError> {
+        let at_speed = match self.speeds.iter().position(|&w| w == point.speed_rad_s) {
+            Some(k) => &self.models[k],
+            None => &self.models[0],
+        };
+        let model = &at_speed[point.family_index];
+        let newton = &self.plan.newton;
+        let sol = match point.target {
+            Target::Eccentricity(e) => model.at_eccentricity(e, newton)?,
+            Target::Sommerfeld(s) => model.at_sommerfeld(s, newton)?,
+        };
+        let mut row = tilting_row(model, &sol, &point.frequency_ratio);
+        if sol.ports.is_some() {
+            crate::actuation::active_rows(
+                model,
+                &sol,
+                self.plan,
+                &point.frequency_ratio,
+                &mut row,
+            )?;
+        }
+        Ok((row, sol.factorizations))
+    }
+}
+
+/// The table row of a tilting-pad equilibrium: reduced coefficients per frequency, the
+/// synchronous ones as the headline, Lund's stability at the whirl frequency found by
+/// fixed-point iteration (PHYSICS.md), and the full matrices and pad states for HDF5.
+fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64]) -> PointRow {
+    let w = sol.load();
+    let scale = |m: [[f64; 2]; 2]| m.map(|r| r.map(|v| v / w));
+    let per_frequency = freqs
+        .iter()
+        .map(|&f| {
+            let r = sol.reduced(f);
+            (scale(r.k), scale(r.b))
+        })
+        .collect();
+    let sync = sol.reduced(1.0);
+    let (k, c) = (scale(sync.k), scale(sync.b));
+    // Whirl frequency ratio: the coefficients at w = wfr Omega, to a fixed point.
+    let stability = whirl_fixed_point(lund_stability(&k, &c), &mut |f| {
+        let r = sol.reduced(f);
+        Ok(lund_stability(&scale(r.k), &scale(r.b)))
+    })
+    .unwrap_or(Stability {
+        wfr: f64::NAN,
+        mcrit: f64::NAN,
+    });
+    let statics = Dimensionless {
+        sommerfeld: groups::sommerfeld_of_load(w),
+        eccentricity: sol.x.hypot(sol.y),
+        attitude_deg: sol.y.atan2(sol.x).to_degrees(),
+        hmin: sol.min_film,
+        pmax: 4.0 * sol.peak_pressure / w,
+        friction: sol.friction / w,
+        flow_in: std::f64::consts::PI * sol.flow_in,
+        flow_side: sol.flow_side / sol.flow_in,
+        k,
+        c,
+        stability,
+    };
+    let names = model.bearing().dof_names();
+    let mut extras = Vec::new();
+    for (i, t) in sol.tilts.iter().enumerate() {
+        extras.push(Extra::new(
+            format!("tilt_{}", i + 1),
+            "1",
+            format!("tilt of pad {} as (R_p + t) delta / C", i + 1),
+            *t,
+        ));
+    }
+    for (i, (p, r)) in model.bearing().pads.iter().zip(&sol.radial).enumerate() {
+        if p.moves_radially() {
+            extras.push(Extra::new(
+                format!("radial_{}", i + 1),
+                "1",
+                format!("radial pivot displacement of pad {} / C (outwards)", i + 1),
+                *r,
+            ));
+        }
+    }
+    let full = [
+        (
+            "k_full",
+            "stiffness (film + pivot) over the coordinates, k C / W",
+            &(&sol.film_stiffness + &sol.support_stiffness),
+        ),
+        (
+            "c_full",
+            "damping (film + pivot) over the coordinates, b C Omega / W",
+            &(&sol.film_damping + &sol.support_damping),
+        ),
+        (
+            "m_full",
+            "pad inertia over the coordinates, m C Omega^2 / W",
+            &sol.inertia,
+        ),
+    ];
+    for (name, desc, m) in full {
+        for (a, na) in names.iter().enumerate() {
+            for (b, nb) in names.iter().enumerate() {
+                extras.push(Extra::new(
+                    format!("{name}_{na}_{nb}"),
+                    "1",
+                    format!("{desc}: row {na}, column {nb}"),
+                    m[(a, b)] / w,
+                ));
+            }
+        }
+    }
+    PointRow {
+        statics,
+        per_frequency,
+        stability: Vec::new(),
+        saturated: Vec::new(),
+        extras,
+    }
+}
