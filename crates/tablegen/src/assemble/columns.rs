@@ -4,6 +4,17 @@
 
 use bearing_geometry::Dimensionless;
 
+/// The `wfr` column: Lund's whirl frequency ratio, and 0 where there is no instability
+/// threshold (`wfr^2 <= 0`, `mcrit = inf`: stable for any rotor mass). 0 is the limit
+/// that `mcrit = K_eq / wfr^2 = inf` implies, and it keeps NaN for failed points only.
+pub fn wfr(s: &bearing_geometry::stability::Stability) -> f64 {
+    if s.wfr.is_nan() && s.mcrit == f64::INFINITY {
+        0.0
+    } else {
+        s.wfr
+    }
+}
+
 /// A column computed from a point's dimensionless row.
 pub struct Column {
     pub name: &'static str,
@@ -63,8 +74,8 @@ pub const COEFF_COLUMNS: &[Column] = &[
     },
     Column {
         name: "wfr",
-        description: "Lund's whirl frequency ratio at the stability threshold (NaN: no threshold)",
-        get: |d| d.stability.wfr,
+        description: "Lund's whirl frequency ratio at the stability threshold (0 with mcrit = inf: no instability threshold, stable for any rotor mass; NaN only for a failed point)",
+        get: |d| wfr(&d.stability),
     },
     Column {
         name: "mcrit",
