@@ -5,7 +5,7 @@
 //! depend on the number of threads or on the order in which points finish: the output is
 //! bit-for-bit the same for any thread count.
 
-use crate::config::{Plan, PointAxis};
+use crate::config::{Plan, PointAxis, Rotation};
 use crate::family::{PointRow, PointSpec, Target};
 use crate::table::Table;
 use bearing_geometry::GeometryError;
@@ -93,7 +93,13 @@ pub fn run_shard(
     let results: Vec<(usize, Result<PointRow, GeometryError>, usize)> = owned
         .par_iter()
         .map(|&i| {
-            let r = solver.solve(&point_spec(plan, i));
+            let r = solver.solve(&point_spec(plan, i)).map(|(row, f)| {
+                // A machine turning from y towards x was solved as its mirror image.
+                match plan.operating.map(|o| o.rotation) {
+                    Some(Rotation::YToX) => (row.mirrored(), f),
+                    _ => (row, f),
+                }
+            });
             progress();
             match r {
                 Ok((row, f)) => (i, Ok(row), f),

@@ -569,6 +569,7 @@ pub fn on_pads(
     bearing: &mut TiltingPadBearing,
     arc_deg: f64,
 ) -> Result<Vec<f64>, ConfigError> {
+    super::operating::no_y_to_x(s.operating, "active lubrication")?;
     let has_speed =
         s.operating.is_some_and(|o| o.speed_rpm.is_some()) || s.raw.sweep.speed_rpm.is_some();
     let ph = match (bearing.physical, has_speed) {

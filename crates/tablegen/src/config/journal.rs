@@ -2,7 +2,7 @@
 //! axially grooved or partial arc) and `type = "lobed"`. With `[active]`, the lands become
 //! locked pads that carry the actuation ([`super::active::on_lands`]).
 
-use super::{active, rule, ConfigError, Section};
+use super::{active, operating, rule, ConfigError, Section};
 use crate::family::journal::Journal;
 use crate::family::Family;
 use bearing_geometry::JournalBearing;
@@ -133,6 +133,10 @@ fn family(
     lands: Option<(Grooves, f64, f64)>,
 ) -> Result<Arc<dyn Family>, ConfigError> {
     no_tilting_pad_axes(s)?;
+    let mut bearing = bearing;
+    if operating::turns_y_to_x(s.operating) {
+        crate::family::journal::mirror(&mut bearing);
+    }
     match (&s.raw.active, lands) {
         (None, _) => {
             active::no_gain_axes(s.raw)?;

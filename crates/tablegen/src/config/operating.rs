@@ -25,7 +25,10 @@ pub enum Rotation {
     /// From x towards y: the tables' frame.
     #[default]
     XToY,
-    /// From y towards x: a machine turning the other way.
+    /// From y towards x: a machine turning the other way. The bearing's layout stays
+    /// where the config puts it (angles from x towards y); it is solved as its mirror image
+    /// y -> -y turning from x towards y, and the table is mirrored back: the tables' frame
+    /// is the same for both directions.
     YToX,
 }
 
@@ -106,12 +109,6 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
             "must be well below the diameter",
         ));
     }
-    if o.rotation == Rotation::YToX {
-        return Err(rule(
-            "operating.rotation",
-            "\"y-to-x\" is not implemented yet (implemented: \"x-to-y\", the tables' frame)",
-        ));
-    }
     let ld = match raw.bearing.get("length-to-diameter") {
         Some(toml::Value::Float(x)) => *x,
         Some(toml::Value::Integer(i)) => *i as f64,
@@ -126,4 +123,20 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
         speed_rpm: o.speed_rpm,
         rotation: o.rotation,
     }))
+}
+
+/// Whether a config asks for the other direction of rotation (`operating.rotation = "y-to-x"`).
+pub fn turns_y_to_x(op: Option<&Operating>) -> bool {
+    op.is_some_and(|o| o.rotation == Rotation::YToX)
+}
+
+/// `y-to-x` with a feature that does not mirror yet.
+pub fn no_y_to_x(op: Option<&Operating>, what: &str) -> Result<(), ConfigError> {
+    if turns_y_to_x(op) {
+        return Err(rule(
+            "operating.rotation",
+            format!("\"y-to-x\" is not implemented for {what} yet (use \"x-to-y\")"),
+        ));
+    }
+    Ok(())
 }

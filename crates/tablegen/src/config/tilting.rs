@@ -342,6 +342,9 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
             Vec::new()
         }
     };
+    if super::operating::turns_y_to_x(s.operating) {
+        crate::family::tilting::mirror(&mut bearing);
+    }
     bearing
         .validate()
         .map_err(|e| rule("bearing", e.to_string()))?;

@@ -4,7 +4,19 @@
 
 use super::{Family, PointRow, PointSolver, PointSpec, Target};
 use crate::config::Plan;
-use bearing_geometry::{GeometryError, JournalBearing, Model};
+use bearing_geometry::{GeometryError, JournalBearing, Layout, Model};
+
+/// The mirror image y -> -y of a bearing's layout (each land keeps its number): a land
+/// from `a` to `b` becomes one from `-b` to `-a`, a lobe's offset direction `t` becomes `-t`.
+/// A 360-degree film is its own mirror image.
+pub fn mirror(b: &mut JournalBearing) {
+    if let Layout::Lands(lands) = &mut b.layout {
+        for l in lands {
+            (l.start, l.end) = (-l.end, -l.start);
+            l.offset_angle = -l.offset_angle;
+        }
+    }
+}
 
 /// A validated fixed-geometry bearing.
 #[derive(Debug, Clone)]

@@ -32,16 +32,27 @@ pub struct Extra {
     pub unit: String,
     pub description: String,
     pub value: f64,
+    /// The factor the value takes under the mirror y -> -y (a machine turning the other
+    /// way): -1 for a value odd in y (a pad tilt, a cross term of y with x), else 1.
+    pub mirror: f64,
 }
 
 impl Extra {
+    /// A value even under the mirror y -> -y.
     pub fn new(name: String, unit: &str, description: String, value: f64) -> Extra {
         Extra {
             name,
             unit: unit.to_string(),
             description,
             value,
+            mirror: 1.0,
         }
+    }
+
+    /// The same value with its factor under the mirror.
+    pub fn odd_if(mut self, odd: bool) -> Extra {
+        self.mirror = if odd { -1.0 } else { 1.0 };
+        self
     }
 }
 
@@ -61,7 +72,31 @@ pub struct PointRow {
     pub extras: Vec<Extra>,
 }
 
+/// A 2x2 matrix seen in the mirrored frame y -> -y: the cross terms change sign.
+fn mirror_matrix(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
+    [[m[0][0], -m[0][1]], [-m[1][0], m[1][1]]]
+}
+
 impl PointRow {
+    /// The row of the mirror image y -> -y: a bearing of mirrored geometry turning from y
+    /// towards x, solved as its mirror image turning from x towards y. The attitude angle
+    /// and the cross terms change sign; direct terms, loads, films, flows and Lund's
+    /// stability do not; HDF5-only values take their own factor.
+    pub fn mirrored(mut self) -> PointRow {
+        let d = &mut self.statics;
+        d.attitude_deg = -d.attitude_deg;
+        d.k = mirror_matrix(d.k);
+        d.c = mirror_matrix(d.c);
+        for (k, c) in &mut self.per_frequency {
+            *k = mirror_matrix(*k);
+            *c = mirror_matrix(*c);
+        }
+        for e in &mut self.extras {
+            e.value *= e.mirror;
+        }
+        self
+    }
+
     /// A point whose every row holds the static row's values.
     pub fn statics_only(statics: Dimensionless) -> PointRow {
         PointRow {

@@ -13,6 +13,15 @@ use bearing_geometry::{
     Dimensionless, GeometryError, Pivot, TiltingPadBearing, TiltingPadModel, TiltingPadSolution,
 };
 
+/// The mirror image y -> -y of a bearing's pads (each pad keeps its number): a pad from `a`
+/// to `b` with its pivot at `p` becomes one from `-b` to `-a` with its pivot at `-p`.
+pub fn mirror(b: &mut TiltingPadBearing) {
+    for pad in &mut b.pads {
+        (pad.start, pad.end) = (-pad.end, -pad.start);
+        pad.pivot_angle = -pad.pivot_angle;
+    }
+}
+
 /// A validated tilting-pad bearing with its own equilibrium axes.
 #[derive(Debug, Clone)]
 pub struct TiltingPad {
@@ -188,6 +197,12 @@ impl PointSolver for TiltingSolver<'_> {
     }
 }
 
+/// Whether a coordinate of the full matrices changes sign under the mirror y -> -y: y and
+/// the pad tilts do, x and the radial pivot displacements do not.
+fn odd(coordinate: &str) -> bool {
+    coordinate == "y" || coordinate.starts_with("tilt")
+}
+
 /// The table row of a tilting-pad equilibrium: reduced coefficients per frequency, the
 /// synchronous ones as the headline, Lund's stability at the whirl frequency found by
 /// fixed-point iteration (PHYSICS.md), and the full matrices and pad states for HDF5.
@@ -228,12 +243,15 @@ fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64])
     let names = model.bearing().dof_names();
     let mut extras = Vec::new();
     for (i, t) in sol.tilts.iter().enumerate() {
-        extras.push(Extra::new(
-            format!("tilt_{}", i + 1),
-            "1",
-            format!("tilt of pad {} as (R_p + t) delta / C", i + 1),
-            *t,
-        ));
+        extras.push(
+            Extra::new(
+                format!("tilt_{}", i + 1),
+                "1",
+                format!("tilt of pad {} as (R_p + t) delta / C", i + 1),
+                *t,
+            )
+            .odd_if(true),
+        );
     }
     for (i, (p, r)) in model.bearing().pads.iter().zip(&sol.radial).enumerate() {
         if p.moves_radially() {
@@ -265,12 +283,15 @@ fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64])
     for (name, desc, m) in full {
         for (a, na) in names.iter().enumerate() {
             for (b, nb) in names.iter().enumerate() {
-                extras.push(Extra::new(
-                    format!("{name}_{na}_{nb}"),
-                    "1",
-                    format!("{desc}: row {na}, column {nb}"),
-                    m[(a, b)] / w,
-                ));
+                extras.push(
+                    Extra::new(
+                        format!("{name}_{na}_{nb}"),
+                        "1",
+                        format!("{desc}: row {na}, column {nb}"),
+                        m[(a, b)] / w,
+                    )
+                    .odd_if(odd(na) != odd(nb)),
+                );
             }
         }
     }
