@@ -11,8 +11,7 @@
 //! - inlet flow `Q / (R C N L) = pi Q*` with `Q* = int q_theta dzbar`;
 //! - side-flow ratio `Qs / Q = Qs* / Q*`.
 
-use crate::model::PointSolution;
-use crate::stability::{lund_stability, Stability};
+use crate::stability::Stability;
 use std::f64::consts::PI;
 
 /// One row of a journal-bearing table (frame of DESIGN.md; `k[i][j]` is the force along
@@ -42,25 +41,27 @@ pub fn load_of_sommerfeld(s: f64) -> f64 {
     2.0 / (PI * s)
 }
 
-impl Dimensionless {
-    /// Convert a solution at a journal position.
-    pub fn from_solution(s: &PointSolution) -> Dimensionless {
-        let w = s.force[0].hypot(s.force[1]);
-        let scale = |m: [[f64; 2]; 2]| [[m[0][0] / w, m[0][1] / w], [m[1][0] / w, m[1][1] / w]];
-        let k = scale(s.stiffness);
-        let c = scale(s.damping);
-        Dimensionless {
-            sommerfeld: sommerfeld_of_load(w),
-            eccentricity: s.x.hypot(s.y),
-            attitude_deg: s.y.atan2(s.x).to_degrees(),
-            hmin: s.min_film,
-            pmax: 4.0 * s.peak_pressure / w,
-            friction: s.friction / w,
-            flow_in: PI * s.flow_in,
-            flow_side: s.flow_side / s.flow_in,
-            k,
-            c,
-            stability: lund_stability(&k, &c),
-        }
-    }
+/// Stiffness `K = K* / F*` or damping `B = B* / F*` of the solver's coefficients and load `w`.
+pub fn coefficient_group(m: [[f64; 2]; 2], w: f64) -> [[f64; 2]; 2] {
+    [[m[0][0] / w, m[0][1] / w], [m[1][0] / w, m[1][1] / w]]
+}
+
+/// Peak pressure `p_max L D / W = 4 p*_max / F*`.
+pub fn peak_pressure_group(peak: f64, w: f64) -> f64 {
+    4.0 * peak / w
+}
+
+/// Friction `(R/C) f = I* / F*`.
+pub fn friction_group(friction: f64, w: f64) -> f64 {
+    friction / w
+}
+
+/// Inlet flow `Q / (R C N L) = pi Q*`.
+pub fn inlet_flow_group(flow_in: f64) -> f64 {
+    PI * flow_in
+}
+
+/// Side-flow ratio `Qs / Q = Qs* / Q*`.
+pub fn side_flow_ratio(flow_side: f64, flow_in: f64) -> f64 {
+    flow_side / flow_in
 }

@@ -13,36 +13,13 @@
 //! The starting point is the short-bearing (Ocvirk) solution for the same load, with the
 //! eccentricity capped at 0.8: cheap and in the right quadrant for any L/D.
 
+use super::coefficients::PointSolution;
+use super::model::{Model, WarmStart};
 use crate::error::GeometryError;
 use crate::groups::load_of_sommerfeld;
-use crate::model::{Model, PointSolution, WarmStart};
+use crate::newton::{retarget, NewtonOptions};
 use reynolds_core::LcpOptions;
 use std::f64::consts::PI;
-
-/// Options of the equilibrium iterations.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NewtonOptions {
-    /// Most Newton iterations.
-    pub max_iterations: usize,
-    /// Relative force residual (prescribed S) or attitude residual in radians (prescribed
-    /// eccentricity) at which the iteration stops.
-    pub tolerance: f64,
-    /// Largest eccentricity a Newton iterate may reach.
-    pub max_eccentricity: f64,
-    /// Most step halvings per Newton iteration.
-    pub max_halvings: usize,
-}
-
-impl Default for NewtonOptions {
-    fn default() -> Self {
-        NewtonOptions {
-            max_iterations: 30,
-            tolerance: 1e-9,
-            max_eccentricity: 0.995,
-            max_halvings: 8,
-        }
-    }
-}
 
 /// Short-bearing (Ocvirk) eccentricity for Ocvirk number `ss`, by bisection on the
 /// monotone relation `Ss = (1 - e^2)^2 / (e sqrt(16 e^2 + pi^2 (1 - e^2)))`.
@@ -177,26 +154,9 @@ impl Model {
                 Ok(sol)
             }
             Err(_) => {
-                let mut sol =
-                    self.newton_load(w, q0, opts, true, &mut fact)
-                        .map_err(|e| match e {
-                            GeometryError::NotConverged {
-                                residual,
-                                iterations,
-                                ..
-                            } => GeometryError::NotConverged {
-                                target: format!("Sommerfeld number {s}"),
-                                residual,
-                                iterations,
-                            },
-                            GeometryError::OutsideClearance { eccentricity, .. } => {
-                                GeometryError::OutsideClearance {
-                                    target: format!("Sommerfeld number {s}"),
-                                    eccentricity,
-                                }
-                            }
-                            e => e,
-                        })?;
+                let mut sol = self
+                    .newton_load(w, q0, opts, true, &mut fact)
+                    .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))?;
                 sol.factorizations = fact;
                 Ok(sol)
             }

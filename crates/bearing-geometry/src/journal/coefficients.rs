@@ -1,0 +1,172 @@
+//! Dynamic coefficients of a fixed-geometry bearing at a journal position: the film force,
+//! Lund's perturbation responses to the two journal coordinates (stiffness
+//! `K_ij = -dF_i/dq_j`, damping `B_ij = -dF_i/dq'_j`), friction, flows and peak pressure.
+
+use super::bearing::Layout;
+use super::kinematics::{angle_dist, journal_derivatives, max_film_angle};
+use super::model::{warm_of, Domain, Model, WarmStart};
+use crate::error::GeometryError;
+use crate::groups::{
+    coefficient_group, friction_group, inlet_flow_group, peak_pressure_group, side_flow_ratio,
+    sommerfeld_of_load, Dimensionless,
+};
+use crate::stability::lund_stability;
+use reynolds_core::{integrate, LcpOptions, StaticSolution};
+
+/// The solution at one journal position, in the solver's dimensionless variables (pressure
+/// `p C^2/(mu Omega R^2)`, lengths in `C`, areas in `dtheta dzbar`); convert to the tables'
+/// groups with [`PointSolution::dimensionless`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointSolution {
+    /// Journal centre (units of C), frame of the tables.
+    pub x: f64,
+    pub y: f64,
+    /// Film force on the journal.
+    pub force: [f64; 2],
+    /// Stiffness `-dF_i/dq_j` and damping `-dF_i/dq'_j` (q' = dq/dtau), row i, column j.
+    pub stiffness: [[f64; 2]; 2],
+    pub damping: [[f64; 2]; 2],
+    /// Friction integral (see `reynolds_core::integrate::friction`).
+    pub friction: f64,
+    /// Largest film pressure.
+    pub peak_pressure: f64,
+    /// Flow entering the film (`int q_theta dzbar`), and the total side flow (both ends).
+    pub flow_in: f64,
+    pub flow_side: f64,
+    /// Smallest film thickness (units of C).
+    pub min_film: f64,
+    /// L/D of the bearing.
+    pub length_to_diameter: f64,
+    /// Factorizations used for this position.
+    pub factorizations: usize,
+    /// Whether every domain's cavitation set satisfied the complementarity conditions (an
+    /// equilibrium iteration may stop a solve early; a returned equilibrium is settled).
+    pub settled: bool,
+}
+
+impl PointSolution {
+    /// The tables' dimensionless groups (DESIGN.md), computed in [`crate::groups`].
+    pub fn dimensionless(&self) -> Dimensionless {
+        Dimensionless::from_solution(self)
+    }
+}
+
+impl Dimensionless {
+    /// Convert a solution at a journal position (the groups of [`crate::groups`]).
+    pub fn from_solution(s: &PointSolution) -> Dimensionless {
+        let w = s.force[0].hypot(s.force[1]);
+        let k = coefficient_group(s.stiffness, w);
+        let c = coefficient_group(s.damping, w);
+        Dimensionless {
+            sommerfeld: sommerfeld_of_load(w),
+            eccentricity: s.x.hypot(s.y),
+            attitude_deg: s.y.atan2(s.x).to_degrees(),
+            hmin: s.min_film,
+            pmax: peak_pressure_group(s.peak_pressure, w),
+            friction: friction_group(s.friction, w),
+            flow_in: inlet_flow_group(s.flow_in),
+            flow_side: side_flow_ratio(s.flow_side, s.flow_in),
+            k,
+            c,
+            stability: lund_stability(&k, &c),
+        }
+    }
+}
+
+impl Model {
+    /// Full solution at journal position `(x, y)`: force, stiffness, damping, friction,
+    /// flows, peak pressure and minimum film.
+    pub fn at_position(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&WarmStart>,
+    ) -> Result<(PointSolution, WarmStart), GeometryError> {
+        self.at_position_with(x, y, warm, &LcpOptions::default())
+    }
+
+    /// [`Model::at_position`] with explicit cavitation-set options (an equilibrium iteration
+    /// asks for one active-set step per position).
+    pub fn at_position_with(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&WarmStart>,
+        lcp: &LcpOptions,
+    ) -> Result<(PointSolution, WarmStart), GeometryError> {
+        let sols = self.static_solve(x, y, warm, lcp)?;
+        let mut out = PointSolution {
+            x,
+            y,
+            force: [0.0; 2],
+            stiffness: [[0.0; 2]; 2],
+            damping: [[0.0; 2]; 2],
+            friction: 0.0,
+            peak_pressure: f64::NEG_INFINITY,
+            flow_in: 0.0,
+            flow_side: 0.0,
+            min_film: self.bearing.min_film(x, y),
+            length_to_diameter: self.bearing.length_to_diameter,
+            factorizations: 0,
+            settled: sols.iter().all(|s| s.settled),
+        };
+        for (d, s) in self.domains.iter().zip(&sols) {
+            self.add_domain(&mut out, d, s)?;
+        }
+        Ok((out, warm_of(&sols)))
+    }
+
+    /// Add one domain's force, coefficients, friction, peak pressure and flows to `out`.
+    fn add_domain(
+        &self,
+        out: &mut PointSolution,
+        d: &Domain,
+        s: &StaticSolution,
+    ) -> Result<(), GeometryError> {
+        let grid = s.grid();
+        let fs = s.force();
+        out.force[0] += fs[0];
+        out.force[1] += fs[1];
+        let [dhx, dhy] = journal_derivatives(grid);
+        let pert = s.perturb(&[&dhx, &dhy])?;
+        for (j, pj) in pert.iter().enumerate() {
+            // k_ij = -dF_i/dq_j = sum (dp/dq_j) n_i dA, n = (cos, sin).
+            let fd = integrate::force(grid, &pj.displacement);
+            let fv = integrate::force(grid, &pj.velocity);
+            for i in 0..2 {
+                out.stiffness[i][j] -= fd[i];
+                out.damping[i][j] -= fv[i];
+            }
+        }
+        out.friction += integrate::friction(grid, s.film(), &s.p);
+        out.peak_pressure = out.peak_pressure.max(integrate::peak(&s.p));
+        let [lo, hi] = integrate::side_flow(grid, s.film(), &s.p, d.solver.axial_coeff());
+        out.flow_side += lo + hi;
+        out.flow_in += self.inflow(s, out.x, out.y);
+        out.factorizations += s.factorizations;
+        Ok(())
+    }
+
+    /// Flow entering a domain's film: through the section of largest film for an ungrooved
+    /// 360-degree film, through the leading edge otherwise.
+    fn inflow(&self, s: &StaticSolution, x: f64, y: f64) -> f64 {
+        let grid = s.grid();
+        match self.bearing.layout {
+            Layout::Full => {
+                // Raimondi and Boyd: the section of largest film, opposite the minimum.
+                let tmax = max_film_angle(x, y);
+                let face = (0..grid.n_theta_faces())
+                    .min_by(|&a, &b| {
+                        let da = angle_dist(grid.theta_face(a), tmax);
+                        let db = angle_dist(grid.theta_face(b), tmax);
+                        da.total_cmp(&db)
+                    })
+                    .unwrap_or(0);
+                integrate::theta_flow(grid, s.film(), &s.p, face)
+            }
+            Layout::Lands(_) | Layout::FullFromMaxFilm => {
+                integrate::leading_edge_inflow(grid, s.film(), &s.p)
+            }
+        }
+    }
+}

@@ -1,0 +1,179 @@
+//! A fixed-geometry bearing discretized for solving: one Reynolds domain per land (or one
+//! periodic domain), and the static film solves at a journal position.
+
+use super::bearing::{JournalBearing, Layout};
+use super::kinematics::{land_film, max_film_turn};
+use crate::error::GeometryError;
+use crate::grid_spec::GridSpec;
+use crate::land::Land;
+use reynolds_core::grid::Nodes;
+use reynolds_core::{Cavitation, Edges, LcpOptions, Reynolds, StaticSolution};
+use std::f64::consts::PI;
+
+/// A coarse model (for the equilibrium's starting point) needs at least this many nodes.
+const COARSE_MIN_T: usize = 16;
+const COARSE_MIN_Z: usize = 8;
+
+/// One film domain of a bearing.
+#[derive(Debug, Clone)]
+pub(super) struct Domain {
+    pub(super) land: Land,
+    pub(super) solver: Reynolds,
+    pub(super) edges: Edges,
+}
+
+/// A bearing ready to solve: the Reynolds solvers of its domains (built once, shared by every
+/// operating point; `Model` is `Send + Sync`).
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub(super) bearing: JournalBearing,
+    pub(super) domains: Vec<Domain>,
+    pub(super) cavitation: Cavitation,
+    /// The same bearing on a grid of half the nodes each way (when the grid is large enough):
+    /// its equilibrium is the starting point of this one's (see `Model::at_sommerfeld`).
+    pub(crate) coarse: Option<Box<Model>>,
+}
+
+/// Active sets of the domains, to warm-start a nearby solve.
+pub type WarmStart = Vec<Vec<bool>>;
+
+/// The land over one full turn from angle 0 (a plain 360-degree film).
+fn full_turn() -> Land {
+    Land {
+        start: 0.0,
+        end: 2.0 * PI,
+        preload: 0.0,
+        offset_angle: 0.0,
+    }
+}
+
+/// The film domains of `bearing` on `grid`, with `a = (D/L)^2`.
+fn domains(
+    bearing: &JournalBearing,
+    grid: &GridSpec,
+    a: f64,
+) -> Result<Vec<Domain>, GeometryError> {
+    Ok(match &bearing.layout {
+        Layout::Full => {
+            let nt = grid.circumferential;
+            let theta =
+                Nodes::from_vec((0..nt).map(|k| 2.0 * PI * k as f64 / nt as f64).collect())?;
+            let g = grid.grid(theta, true)?;
+            vec![Domain {
+                land: full_turn(),
+                solver: Reynolds::new(g, a)?,
+                edges: Edges::ambient(),
+            }]
+        }
+        Layout::FullFromMaxFilm => {
+            // A land over one full turn from angle 0; turned to the section of largest
+            // film at every journal position (see `static_solve`).
+            let theta = Nodes::uniform(0.0, 2.0 * PI, grid.circumferential)?;
+            let g = grid.grid(theta, false)?;
+            vec![Domain {
+                land: full_turn(),
+                solver: Reynolds::new(g, a)?,
+                edges: Edges::ambient(),
+            }]
+        }
+        Layout::Lands(lands) => lands
+            .iter()
+            .map(|land| {
+                let theta = Nodes::clustered(
+                    land.start,
+                    land.end,
+                    grid.circumferential,
+                    grid.circumferential_clustering,
+                )?;
+                let g = grid.grid(theta, false)?;
+                Ok(Domain {
+                    land: *land,
+                    solver: Reynolds::new(g, a)?,
+                    edges: Edges {
+                        z_low: 0.0,
+                        z_high: 0.0,
+                        leading: bearing.groove_pressure,
+                        trailing: bearing.groove_pressure,
+                    },
+                })
+            })
+            .collect::<Result<Vec<_>, GeometryError>>()?,
+    })
+}
+
+impl Model {
+    /// Discretize `bearing` with `grid` per land.
+    pub fn new(
+        bearing: &JournalBearing,
+        grid: &GridSpec,
+        cavitation: Cavitation,
+    ) -> Result<Model, GeometryError> {
+        let a = bearing.length_to_diameter.powi(-2);
+        let domains = domains(bearing, grid, a)?;
+        let coarse = if grid.circumferential >= 2 * COARSE_MIN_T && grid.axial >= 2 * COARSE_MIN_Z {
+            let g = GridSpec {
+                circumferential: grid.circumferential / 2,
+                axial: grid.axial / 2,
+                ..*grid
+            };
+            Some(Box::new(Model::new(bearing, &g, cavitation)?))
+        } else {
+            None
+        };
+        Ok(Model {
+            bearing: bearing.clone(),
+            domains,
+            cavitation,
+            coarse,
+        })
+    }
+
+    /// The bearing this model discretizes.
+    pub fn bearing(&self) -> &JournalBearing {
+        &self.bearing
+    }
+
+    /// The cavitation condition of the model.
+    pub fn cavitation(&self) -> Cavitation {
+        self.cavitation
+    }
+
+    /// Static solutions of every domain at journal position `(x, y)`.
+    pub(crate) fn static_solve(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&WarmStart>,
+        lcp: &LcpOptions,
+    ) -> Result<Vec<StaticSolution>, GeometryError> {
+        let min = self.bearing.min_film(x, y);
+        if !(min > 0.0) {
+            return Err(GeometryError::OutsideClearance {
+                target: format!("journal at ({x:.4}, {y:.4})"),
+                eccentricity: x.hypot(y),
+            });
+        }
+        self.domains
+            .iter()
+            .enumerate()
+            .map(|(k, d)| {
+                let land = d.land;
+                let w = warm.and_then(|w| w.get(k)).map(|v| v.as_slice());
+                if self.bearing.layout == Layout::FullFromMaxFilm {
+                    // The film starts at the section of largest film: the domain turns with
+                    // the journal (sharing the symbolic analysis).
+                    let solver = d.solver.shifted(max_film_turn(x, y));
+                    let h = land_film(solver.grid(), land, x, y);
+                    return Ok(solver.solve_with(&h, self.cavitation, &d.edges, w, lcp)?);
+                }
+                let h = land_film(d.solver.grid(), land, x, y);
+                Ok(d.solver.solve_with(&h, self.cavitation, &d.edges, w, lcp)?)
+            })
+            .collect()
+    }
+}
+
+/// The warm start of a nearby solve: each domain's active set.
+pub(super) fn warm_of(sols: &[StaticSolution]) -> WarmStart {
+    sols.iter().map(|s| s.active_set().to_vec()).collect()
+}
