@@ -196,65 +196,6 @@ impl Coarse {
         }))
     }
 
-    /// An injection on the coarse grid: each fine footprint weight spread bilinearly to the
-    /// coarse nodes around it (coarse edge nodes dropped, weights renormalized); the same
-    /// conductances and ports. `None` when an orifice keeps no coarse interior node.
-    pub fn restrict_injection(
-        &self,
-        fine: &Grid,
-        inj: &crate::inject::Injection,
-    ) -> Option<crate::inject::Injection> {
-        let cs = &self.solver;
-        let cg = cs.grid();
-        let frac = |x: f64, a: f64, b: f64| -> f64 {
-            if b > a {
-                ((x - a) / (b - a)).clamp(0.0, 1.0)
-            } else {
-                0.5
-            }
-        };
-        let mut orifices = Vec::with_capacity(inj.orifices.len());
-        for o in &inj.orifices {
-            let mut acc: std::collections::BTreeMap<usize, f64> = Default::default();
-            for &(m, w) in &o.weights {
-                let (i, j) = (m % fine.nt(), m / fine.nt());
-                let (i0, i1) = self.bracket_t[i];
-                let (j0, j1) = self.bracket_z[j];
-                let ft = if i0 == i1 {
-                    0.0
-                } else {
-                    frac(fine.theta()[i], cg.theta()[i0], cg.theta()[i1])
-                };
-                let fz = if j0 == j1 {
-                    0.0
-                } else {
-                    frac(fine.z()[j], cg.z()[j0], cg.z()[j1])
-                };
-                for (ic, wt) in [(i0, 1.0 - ft), (i1, ft)] {
-                    for (jc, wz) in [(j0, 1.0 - fz), (j1, fz)] {
-                        let mc = cg.idx(ic, jc);
-                        if wt * wz > 0.0 && cs.pattern.unknown[mc] != usize::MAX {
-                            *acc.entry(mc).or_insert(0.0) += w * wt * wz;
-                        }
-                    }
-                }
-            }
-            let sum: f64 = acc.values().sum();
-            if !(sum > 0.0) {
-                return None;
-            }
-            orifices.push(crate::inject::Orifice {
-                weights: acc.into_iter().map(|(m, w)| (m, w / sum)).collect(),
-                conductance: o.conductance,
-                port: o.port,
-            });
-        }
-        Some(crate::inject::Injection {
-            orifices,
-            ports: inj.ports.clone(),
-        })
-    }
-
     /// The fine field on the coarse grid: nodal values are the fine nodal values (coarse
     /// nodes are fine nodes); a coarse face spanning one fine interval takes the fine face
     /// value, one spanning two takes the fine node between them (its midpoint on a uniform

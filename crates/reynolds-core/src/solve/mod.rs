@@ -1,0 +1,130 @@
+//! Static solves (Gumbel, Swift-Stieber) and Lund's perturbation solves.
+//!
+//! Swift-Stieber is the linear complementarity problem `p >= 0, w = A p - b >= 0, p w = 0`,
+//! solved by a primal-dual active-set method: with the cavitated set `C` fixed, solve the
+//! reduced SPD system (one Cholesky factorization with the shared symbolic analysis); then
+//! move free nodes with `p < -tol max|p|` into `C` and cavitated nodes with
+//! `w < -tol max|b|` out of it; stop when the set no longer changes. For an M-matrix this
+//! terminates in a few iterations; a warm start (the set of a nearby solution) usually needs
+//! one or two. (With injection the operator is symmetric positive definite but no longer an
+//! M-matrix; started from the full film the iteration still settles in a handful of steps.)
+//! On return every free node has `p >= -tol max|p|` and every cavitated node
+//! `w >= -tol max|b|` (`tol` = [`LcpOptions::tol`]).
+//!
+//! - [`lcp`]: the static solve (Gumbel, or the Swift-Stieber active-set iteration started
+//!   from a coarse grid's set);
+//! - [`perturb`]: Lund's perturbation solves and the port responses of an injected film;
+//! - [`dense`]: the perturbation problem as dense matrices, for independent checks.
+
+mod dense;
+#[cfg(test)]
+mod injection_tests;
+mod lcp;
+mod perturb;
+
+pub use dense::{DenseOrifice, DenseSystem};
+pub use lcp::factorizations_on_this_thread;
+pub use perturb::Perturbation;
+
+use crate::assembly::Pattern;
+use crate::grid::{Field, Grid};
+use crate::inject::Woodbury;
+use faer::sparse::linalg::solvers::Llt;
+use std::sync::Arc;
+
+/// Cavitation condition of a static solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Cavitation {
+    /// Half-Sommerfeld: solve the linear problem, then discard negative pressures.
+    Gumbel,
+    /// Reynolds (Swift-Stieber): `p >= 0` with zero gradient at rupture, as a complementarity
+    /// problem.
+    SwiftStieber,
+}
+
+/// Options of the Swift-Stieber active-set iteration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LcpOptions {
+    /// Most active-set iterations (each one factorization).
+    pub max_iterations: usize,
+    /// Relative tolerance of the complementarity conditions.
+    pub tol: f64,
+    /// When the set has not settled after `max_iterations`: return the last iterate
+    /// (with [`StaticSolution::settled`] false and the updated set as its warm start) instead
+    /// of an error. An outer Newton iteration uses this to update the journal position and the
+    /// active set together, one factorization per iteration.
+    pub return_unsettled: bool,
+}
+
+impl Default for LcpOptions {
+    fn default() -> Self {
+        LcpOptions {
+            max_iterations: 60,
+            tol: 1e-10,
+            return_unsettled: false,
+        }
+    }
+}
+
+/// A converged static solution on one domain, holding the factorization of its operator so
+/// that perturbation solves cost only triangular solves.
+#[derive(Debug, Clone)]
+pub struct StaticSolution {
+    pattern: Arc<Pattern>,
+    film: Field,
+    cavitation: Cavitation,
+    /// Pressure at every node (Dirichlet values on the edges; zero where cavitated).
+    pub p: Vec<f64>,
+    /// The linear solution before negative pressures were discarded (Gumbel); equal to `p`
+    /// for Swift-Stieber.
+    p_linear: Vec<f64>,
+    /// Cavitated flag per unknown: the active set to warm-start from (all false for Gumbel).
+    active: Vec<bool>,
+    /// The set the factorization was made with (equal to `active` once settled).
+    factored: Vec<bool>,
+    /// Cavitated (zero-pressure, non-Dirichlet) flag per node.
+    pub cavitated: Vec<bool>,
+    /// Factorizations of this grid that this solve performed.
+    pub factorizations: usize,
+    /// Factorizations of the coarser grids used to find the starting cavitation set (each
+    /// a quarter or half the size of the next finer one).
+    pub coarse_factorizations: usize,
+    /// Whether the active set satisfied the complementarity conditions (always true for
+    /// Gumbel and unless [`LcpOptions::return_unsettled`] was asked for).
+    pub settled: bool,
+    llt: Llt<usize, f64>,
+    /// Orifices and ports, with the Woodbury factors of the factored set.
+    woodbury: Option<Woodbury>,
+    /// Static port pressures (solver units), one per port of the injection.
+    pub port_pressures: Vec<f64>,
+    /// Static orifice flows into the film (solver flow units, whole film), one per orifice.
+    pub orifice_flows: Vec<f64>,
+}
+
+impl StaticSolution {
+    /// The grid of the solution.
+    pub fn grid(&self) -> &Grid {
+        &self.pattern.grid
+    }
+
+    /// The film thickness the solution was computed for.
+    pub fn film(&self) -> &Field {
+        &self.film
+    }
+
+    /// The cavitation condition used.
+    pub fn cavitation(&self) -> Cavitation {
+        self.cavitation
+    }
+
+    /// The active (cavitated) set per unknown, to warm-start a nearby solve.
+    pub fn active_set(&self) -> &[bool] {
+        &self.active
+    }
+
+    /// Film force on the journal `[Fx, Fy] = -sum p (cos, sin) dA` (dimensionless,
+    /// `dA = dtheta dzbar`).
+    pub fn force(&self) -> [f64; 2] {
+        crate::integrate::force(self.grid(), &self.p)
+    }
+}

@@ -1,0 +1,130 @@
+//! Lund's perturbation solves on the factorization of a converged static solution, and the
+//! film's responses to the port pressures of an injection.
+
+use super::StaticSolution;
+use crate::error::ReynoldsError;
+use crate::grid::Field;
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+
+/// Response of the film to one generalized coordinate `q` of the film thickness: pressure
+/// per unit displacement (`dp/dq`) and per unit velocity (`dp/dq'`, with `q' = dq/dtau`), at
+/// every node (zero on the edges and in the cavitated zone).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Perturbation {
+    pub displacement: Vec<f64>,
+    pub velocity: Vec<f64>,
+}
+
+impl StaticSolution {
+    /// Lund's perturbation solves for each generalized coordinate whose film derivative
+    /// `dh/dq` is given: displacement and velocity responses, with the factorization of the
+    /// converged operator (no new factorization).
+    ///
+    /// Displacement: `A p_q = -6 dz (dh_e - dh_w) - (dA/dq) p0`, where `dA/dq` has the face
+    /// conductances of `3 h^2 dh/dq`. Velocity: `A p_q' = -12 (dh/dq) dth dz`. With
+    /// Swift-Stieber both are zero on the cavitated nodes (the rupture boundary is held
+    /// fixed, as in the classical tables); with Gumbel they are solved on the whole domain
+    /// and discarded where the linear static pressure is negative.
+    pub fn perturb(&self, dh: &[&Field]) -> Result<Vec<Perturbation>, ReynoldsError> {
+        let pat = &*self.pattern;
+        let g = &pat.grid;
+        let n = pat.node.len();
+        let k = dh.len();
+        let mut rhs = Mat::<f64>::zeros(n, 2 * k);
+        for (c, d) in dh.iter().enumerate() {
+            pat.check_field(d, "film derivative")?;
+            let (dgt, dgz) = pat.conductances(&self.film, Some(d));
+            let dcouette = pat.couette(d);
+            let dap = pat.apply(&dgt, &dgz, &self.p_linear);
+            for u in 0..n {
+                if self.factored[u] {
+                    continue;
+                }
+                let m = pat.node[u];
+                let (i, j) = (m % g.nt(), m / g.nt());
+                rhs[(u, 2 * c)] = dcouette[u] - dap[u];
+                rhs[(u, 2 * c + 1)] = -12.0 * d.node[m] * g.area(i, j);
+            }
+        }
+        self.llt.solve_in_place(rhs.as_mut());
+        if let Some(wb) = &self.woodbury {
+            let c_held = wb.lumped.c_held();
+            for c in 0..2 * k {
+                let mut y: Vec<f64> = (0..n).map(|u| rhs[(u, c)]).collect();
+                wb.correct(&c_held, &mut y)?;
+                for u in 0..n {
+                    rhs[(u, c)] = y[u];
+                }
+            }
+        }
+        let out = (0..k)
+            .map(|c| {
+                let mut disp = vec![0.0; g.len()];
+                let mut vel = vec![0.0; g.len()];
+                for u in 0..n {
+                    let m = pat.node[u];
+                    if !self.cavitated[m] {
+                        disp[m] = rhs[(u, 2 * c)];
+                        vel[m] = rhs[(u, 2 * c + 1)];
+                    }
+                }
+                Perturbation {
+                    displacement: disp,
+                    velocity: vel,
+                }
+            })
+            .collect();
+        Ok(out)
+    }
+}
+
+impl StaticSolution {
+    /// Number of orifices of the injection (0 without).
+    pub fn n_orifices(&self) -> usize {
+        self.woodbury.as_ref().map_or(0, |w| w.lumped.n())
+    }
+
+    /// Flow-weighted mean `w_o^T f` of a node field over each orifice's footprint.
+    pub fn orifice_means(&self, f: &[f64]) -> Vec<f64> {
+        let Some(wb) = &self.woodbury else {
+            return Vec::new();
+        };
+        let pat = &*self.pattern;
+        let fu: Vec<f64> = pat.node.iter().map(|&m| f[m]).collect();
+        wb.lumped.means(&fu)
+    }
+
+    /// Film response to a unit pressure at each port (the others held at zero), with the
+    /// factorization of the converged operator: one field per port (zero on the edges and
+    /// in the cavitated zone). Together with [`StaticSolution::perturb`] (port pressures
+    /// held) these are the responses that the port balances combine.
+    pub fn port_responses(&self) -> Result<Vec<Vec<f64>>, ReynoldsError> {
+        let Some(wb) = &self.woodbury else {
+            return Ok(Vec::new());
+        };
+        let pat = &*self.pattern;
+        let n = pat.node.len();
+        let l = &wb.lumped;
+        let c_held = l.c_held();
+        (0..l.d.len())
+            .map(|k| {
+                let mut y = vec![0.0; n];
+                for o in (0..l.n()).filter(|&o| l.port[o] == k) {
+                    let s = 12.0 * l.g[o];
+                    for (yi, zi) in y.iter_mut().zip(&wb.z[o]) {
+                        *yi += s * zi;
+                    }
+                }
+                wb.correct(&c_held, &mut y)?;
+                let mut f = vec![0.0; pat.grid.len()];
+                for (&m, &yu) in pat.node.iter().zip(&y) {
+                    if !self.cavitated[m] {
+                        f[m] = yu;
+                    }
+                }
+                Ok(f)
+            })
+            .collect()
+    }
+}
