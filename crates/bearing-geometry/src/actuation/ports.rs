@@ -20,8 +20,9 @@ pub struct PortLinearization {
 
 /// A bearing family's linearized solution at an equilibrium, as the actuation sees it: its
 /// lumped port responses and its full mechanical impedance over every coordinate (journal
-/// `x`, `y` first, then the family's own coordinates).
-pub trait ActuatedSolution: std::fmt::Debug {
+/// `x`, `y` first, then the family's own coordinates). `Send + Sync` so that an
+/// [`super::ActiveDynamics`] can be shared between threads.
+pub trait ActuatedSolution: std::fmt::Debug + Send + Sync {
     /// The lumped port responses, when the solution carries them.
     fn port_linearization(&self) -> Option<&PortLinearization>;
     /// Full impedance `Z(w) = K + K_s + j w (B + B_s) - w^2 M` at frequency ratio `w`.

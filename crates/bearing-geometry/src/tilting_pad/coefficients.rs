@@ -29,7 +29,8 @@ pub struct TiltingPadSolution {
     pub radial: Vec<f64>,
     /// Film force on the journal.
     pub force: [f64; 2],
-    /// Generalized film forces on every coordinate (order of [`TiltingPadBearing::dof_names`]).
+    /// Generalized film forces on every coordinate (order of
+    /// [`super::TiltingPadBearing::dof_names`]).
     pub generalized_force: Vec<f64>,
     /// Film stiffness and damping over all coordinates, without the pivots.
     pub film_stiffness: DMatrix<f64>,
