@@ -10,7 +10,11 @@
 //!   and a whole table given as a shard;
 //! - `plot` writes a well-formed SVG with the axis labels and legend, and a PNG of the
 //!   requested size, for golden tables; NaN values break the line, and points are joined in
-//!   increasing x whatever the order of the axis; unknown names exit 2 naming the valid ones.
+//!   increasing x whatever the order of the axis; unknown names exit 2 naming the valid ones;
+//!   a point is failed by its status (a gap), never by its value (`mcrit = inf` of a valid row
+//!   is not "failed"); saturated rows get hollow markers and a legend entry; more than ten
+//!   curves keep distinct colours; numbers in titles carry SI prefixes and units; long
+//!   titles wrap instead of being cut.
 
 mod support;
 
@@ -21,6 +25,7 @@ use support::*;
 
 use tablegen::io::{read_hdf5_table, write_hdf5};
 use tablegen::sweep::{run as run_sweep, run_shard, Shard, SHARD_ATTRIBUTE};
+use tablegen::table::{Axis, Quantity, Table};
 
 /// A small config: prescribed eccentricity (eps = 0 fails with "no load", so the tables
 /// hold a failed point), three frequencies, 7 equilibrium points, a coarse grid.
@@ -747,4 +752,181 @@ fn xml_checker_rejects_broken_documents() {
     assert!(check_xml("<svg><text>a</text>").is_err());
     assert!(check_xml("<svg>a & b</svg>").is_err());
     assert!(check_xml("<svg/><svg/>").is_err());
+}
+
+/// The stroke colours of the SVG's polylines, in order of first appearance.
+fn stroke_colours(svg: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for el in svg.split("<polyline").skip(1) {
+        let el = &el[..el.find("/>").unwrap_or(el.len())];
+        if let Some(i) = el.find("stroke=\"") {
+            let c = el[i + 8..].split('"').next().unwrap_or("").to_string();
+            if !out.contains(&c) {
+                out.push(c);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn plot_marks_saturated_rows_and_numbers_in_titles_carry_units() {
+    let tmp = temp_dir();
+    let out = tmp.path().join("active.svg");
+    let r = plot(
+        &golden("active_tpjb_4pad_lbp.h5"),
+        &[
+            "--x",
+            "gain_p",
+            "--y",
+            "kxx",
+            "--series",
+            "freq_ratio",
+            "--at",
+            "sommerfeld=1",
+            "--at",
+            "supply_pressure=5e6",
+            "--at",
+            "gain_d=0",
+            "-o",
+            out.to_str().unwrap(),
+        ],
+    );
+    r.expect_code(0);
+    assert!(
+        r.stdout.contains("16 saturated points drawn hollow"),
+        "{}",
+        r.stdout
+    );
+    assert!(!r.stdout.contains("failed"), "{}", r.stdout);
+    let svg = fs::read_to_string(&out).unwrap();
+    check_xml(&svg).unwrap();
+    for text in [
+        "hollow marker: saturated row",
+        "supply_pressure = 5 MPa",
+        "gain_d = 0 V s/m",
+    ] {
+        assert!(svg.contains(text), "the SVG has no text {text:?}");
+    }
+    assert!(!svg.contains("5000000"), "raw number in the title");
+}
+
+#[test]
+fn plot_counts_failed_points_by_status_never_by_value() {
+    let tmp = temp_dir();
+    let source = golden("lund_thomsen_ld05.h5");
+    let mut t = {
+        let _no_fork = FORK_GUARD.write().unwrap_or_else(|e| e.into_inner());
+        read_hdf5_table(&source).unwrap()
+    };
+    // Valid rows without an instability threshold: wfr = 0 and mcrit = inf (status ok).
+    for q in t.quantities.iter_mut() {
+        match q.name.as_str() {
+            "mcrit" => q.values.iter_mut().for_each(|v| *v = f64::INFINITY),
+            "wfr" => q.values.iter_mut().for_each(|v| *v = 0.0),
+            _ => {}
+        }
+    }
+    // One failed row whose value is finite: a gap all the same.
+    t.status[3] = "not converged".to_string();
+    let path = tmp.path().join("thresholds.h5");
+    {
+        let _no_fork = FORK_GUARD.write().unwrap_or_else(|e| e.into_inner());
+        write_hdf5(&t, &path).unwrap();
+    }
+    let out = tmp.path().join("wfr.svg");
+    let o = out.to_str().unwrap();
+    let r = plot(&path, &["--x", "sommerfeld", "--y", "wfr", "-o", o]);
+    r.expect_code(0);
+    assert!(
+        r.stdout.contains("1 failed point (by status) left as gaps"),
+        "{}",
+        r.stdout
+    );
+    assert!(!r.stdout.contains("NaN"), "{}", r.stdout);
+    let lines = polylines(&fs::read_to_string(&out).unwrap(), FIRST_CURVE);
+    let lens: Vec<usize> = lines.iter().map(Vec::len).collect();
+    assert_eq!(
+        lens.iter().sum::<usize>(),
+        15,
+        "the failed row is a gap: {lens:?}"
+    );
+    assert_eq!(lens.len(), 2, "{lens:?}");
+    // mcrit = inf at every valid row: nothing to draw, but nothing "failed" either.
+    let r = plot(&path, &["--x", "sommerfeld", "--y", "mcrit", "-o", o]);
+    r.expect_code(EXIT_BAD_INPUT).expect_stderr(&[
+        "nothing to plot",
+        "NaN or infinite",
+        "1 of the 16 selected points failed",
+    ]);
+}
+
+#[test]
+fn plot_keeps_many_curves_apart_and_long_titles_whole() {
+    let tmp = temp_dir();
+    let n_series = 14;
+    let x: Vec<f64> = vec![1.0, 2.0, 3.0, 4.0];
+    let s: Vec<f64> = (0..n_series).map(f64::from).collect();
+    let values: Vec<f64> = s
+        .iter()
+        .flat_map(|&si| x.iter().map(move |&xi| xi * (1.0 + si)))
+        .collect();
+    let axis = |name: &str, values: &[f64]| Axis {
+        name: name.to_string(),
+        unit: "1".to_string(),
+        description: String::new(),
+        values: values.to_vec(),
+    };
+    let table = Table {
+        name: "many".to_string(),
+        axes: vec![axis("series_axis", &s), axis("x_axis", &x)],
+        quantities: vec![Quantity {
+            name: "q".to_string(),
+            unit: "1".to_string(),
+            description: "a quantity".to_string(),
+            values,
+        }],
+        status: vec!["ok".to_string(); x.len() * s.len()],
+        csv_columns: vec!["series_axis".into(), "x_axis".into(), "q".into()],
+        attributes: Vec::new(),
+    };
+    let path = tmp.path().join("many.h5");
+    {
+        let _no_fork = FORK_GUARD.write().unwrap_or_else(|e| e.into_inner());
+        write_hdf5(&table, &path).unwrap();
+    }
+    let out = tmp.path().join("many.svg");
+    let title = "a very long title that names every condition of the plot, one after \
+                 the other, until it is far wider than the image could ever show on one line";
+    plot(
+        &path,
+        &[
+            "--x",
+            "x_axis",
+            "--y",
+            "q",
+            "--series",
+            "series_axis",
+            "--title",
+            title,
+            "-o",
+            out.to_str().unwrap(),
+        ],
+    )
+    .expect_code(0);
+    let svg = fs::read_to_string(&out).unwrap();
+    check_xml(&svg).unwrap();
+    let colours = stroke_colours(&svg);
+    let curve_colours: Vec<&String> = colours.iter().filter(|c| c.as_str() != "#000000").collect();
+    assert!(
+        curve_colours.len() >= n_series as usize,
+        "{} curves, {} distinct colours: {colours:?}",
+        n_series,
+        curve_colours.len()
+    );
+    // The title wraps: every word is in the SVG, none cut off.
+    for word in title.split_whitespace() {
+        assert!(svg.contains(word), "the SVG lacks {word:?} of the title");
+    }
+    assert!(svg.contains("far wider than the image"), "{svg:.0}");
 }

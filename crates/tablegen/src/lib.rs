@@ -7,6 +7,7 @@ pub mod compare;
 pub mod interp;
 pub mod io;
 pub mod merge;
+pub mod plot;
 pub mod ross;
 pub mod table;
 

@@ -411,6 +411,52 @@ fn sweep_attribute_order(config: &str) -> Option<Vec<String>> {
     )
 }
 
+/// What a merged table holds, for the command's summary.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MergeSummary {
+    /// Equilibrium points (rows of the table's leading equilibrium axes).
+    pub points: usize,
+    pub rows: usize,
+    /// Failed equilibrium points by reason (the status of a point's first row).
+    pub failures: BTreeMap<String, usize>,
+}
+
+impl MergeSummary {
+    /// The number of failed equilibrium points.
+    pub fn failed(&self) -> usize {
+        self.failures.values().sum()
+    }
+}
+
+/// The equilibrium points of `merged` and its failed points by reason: the first `E`
+/// axes (root attribute [`EQUILIBRIUM_AXES_ATTRIBUTE`], 0 when absent) span the points.
+pub fn summary(merged: &Table) -> MergeSummary {
+    let rows = merged.len();
+    let eq_axes = merged
+        .attribute(EQUILIBRIUM_AXES_ATTRIBUTE)
+        .and_then(|v| v.trim().parse::<usize>().ok())
+        .unwrap_or(0)
+        .min(merged.axes.len());
+    let per_point: usize = merged.axes[eq_axes..]
+        .iter()
+        .map(|a| a.values.len())
+        .product();
+    let per_point = per_point.max(1);
+    let points = rows / per_point;
+    let mut failures: BTreeMap<String, usize> = BTreeMap::new();
+    for p in 0..points {
+        let s = merged.status[p * per_point].as_str();
+        if crate::table::is_failure(s) {
+            *failures.entry(s.to_string()).or_insert(0) += 1;
+        }
+    }
+    MergeSummary {
+        points,
+        rows,
+        failures,
+    }
+}
+
 /// Merge the shards of one sharded sweep (in any order) into the table of the whole sweep;
 /// see the module documentation for the checks. The result equals the table of the
 /// unsharded sweep field by field.
