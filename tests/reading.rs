@@ -943,8 +943,13 @@ fn export_ross_writes_speed_by_frequency_tables() {
         kyy * W_OVER_C
     );
 
-    // A frequency outside the table's ratios at some speed.
-    let r = export(&table, &out, &["--speed-rpm", "3000,4000"]);
+    // A frequency outside the table's ratios at some speed, given explicitly: refused,
+    // naming the frequencies that suit every speed.
+    let r = export(
+        &table,
+        &out,
+        &["--speed-rpm", "3000,4000", "--frequency-rad-s", "100,400"],
+    );
     r.expect_code(2);
     assert!(
         r.stderr
@@ -953,6 +958,274 @@ fn export_ross_writes_speed_by_frequency_tables() {
         "{}",
         r.stderr
     );
+}
+
+#[test]
+fn export_ross_over_a_speed_range_defaults_to_synchronous_whirl() {
+    // Issue 9: every freq_ratio times every speed fell outside the table for any two
+    // speeds, so the default export of a speed range failed. Now: synchronous whirl
+    // (freq_ratio = 1) at each speed, over speed only.
+    let tmp = tempfile::tempdir().unwrap();
+    let table = golden("three_lobe_ld05.h5");
+    let out = tmp.path().join("sync.toml");
+    let r = export(&table, &out, &["--speed-rpm-range", "1000:6000:6"]);
+    r.expect_code(0);
+    assert!(r.stdout.contains("synchronous"), "{}", r.stdout);
+    let text = fs::read_to_string(&out).unwrap();
+    assert!(!text.contains("frequency ="), "{text}");
+    assert!(
+        text.contains("synchronous whirl (freq_ratio = 1)"),
+        "{text}"
+    );
+    let brg = RossBearing::from_toml(&text).unwrap();
+    assert!(brg.frequency_rad_s.is_none());
+    assert_eq!(brg.speed_rpm.len(), 6);
+    let grid = open(&table);
+    for (i, rpm) in [1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 6000.0]
+        .iter()
+        .enumerate()
+    {
+        let s = 0.03 * (rpm / 60.0) * 0.05 * 0.1 * 500.0f64.powi(2) / 2000.0;
+        let kyy = grid
+            .interpolate("kyy", &[("sommerfeld", s), ("freq_ratio", 1.0)], &linear())
+            .unwrap();
+        let got = brg.coefficient("kxx").unwrap()[i][0];
+        assert!(
+            (got - kyy * W_OVER_C).abs() <= 1e-9 * got.abs(),
+            "{rpm} rpm: {got} vs {}",
+            kyy * W_OVER_C
+        );
+    }
+    // An explicit --at freq_ratio=1 (once "coordinate freq_ratio is given twice") gives the
+    // same file, for one speed as for several.
+    let explicit = tmp.path().join("explicit.toml");
+    export(
+        &table,
+        &explicit,
+        &["--speed-rpm-range", "1000:6000:6", "--at", "freq_ratio=1"],
+    )
+    .expect_code(0);
+    assert_eq!(fs::read_to_string(&explicit).unwrap(), text);
+    let one = tmp.path().join("one.toml");
+    export(
+        &table,
+        &one,
+        &["--speed-rpm", "3000", "--at", "freq_ratio=1"],
+    )
+    .expect_code(0);
+    let brg = RossBearing::from_toml(&fs::read_to_string(&one).unwrap()).unwrap();
+    assert!(brg.frequency_rad_s.is_none());
+    // Another ratio at every speed; a ratio outside the table; both ways at once.
+    export(
+        &table,
+        &one,
+        &["--speed-rpm", "3000,4000", "--at", "freq_ratio=2"],
+    )
+    .expect_code(0);
+    let r = export(
+        &table,
+        &one,
+        &["--speed-rpm", "3000", "--at", "freq_ratio=3"],
+    );
+    r.expect_code(2);
+    assert!(r.stderr.contains("freq_ratio 3 is outside"), "{}", r.stderr);
+    let r = export(
+        &table,
+        &one,
+        &[
+            "--speed-rpm",
+            "3000",
+            "--at",
+            "freq_ratio=1",
+            "--frequency-rad-s",
+            "300",
+        ],
+    );
+    r.expect_code(2);
+    assert!(r.stderr.contains("not both"), "{}", r.stderr);
+}
+
+/// `interp` of `table` for [`BEARING`] with load `load` at `rpm`, with `extra` options.
+fn interp_physical(table: &Path, load: &str, rpm: &str, extra: &[&str]) -> Run {
+    let mut args: Vec<&str> = vec!["interp", table.to_str().unwrap()];
+    for (k, v) in BEARING {
+        args.extend([k, if k == "--load-n" { load } else { v }]);
+    }
+    args.extend(["--speed-rpm", rpm]);
+    args.extend(extra);
+    run(&args)
+}
+
+#[test]
+fn interp_of_a_physical_bearing_defaults_to_synchronous_whirl() {
+    let table = golden("three_lobe_ld05.h5");
+    // Once "no coordinate for axis freq_ratio": now freq_ratio = 1, said in one line.
+    let r = interp_physical(&table, "2000", "3000", &[]);
+    r.expect_code(0);
+    let notes: Vec<&str> = r
+        .stdout
+        .lines()
+        .filter(|l| l.contains("synchronous"))
+        .collect();
+    assert_eq!(notes.len(), 1, "{}", r.stdout);
+    assert!(notes[0].starts_with("note"), "{}", r.stdout);
+    assert!(r.stdout.contains("freq_ratio = 1"), "{}", r.stdout);
+    let s = 0.03 * 50.0 * 0.05 * 0.1 * 500.0f64.powi(2) / 2000.0;
+    let want = open(&table)
+        .interpolate("kxx", &[("sommerfeld", s), ("freq_ratio", 1.0)], &linear())
+        .unwrap();
+    let got = text_value(&r.stdout, "kxx");
+    assert!((got - want).abs() <= 1e-6 * want.abs(), "{got} vs {want}");
+    // A given freq_ratio is kept, without the note.
+    let r = interp_physical(&table, "2000", "3000", &["--at", "freq_ratio=2"]);
+    r.expect_code(0);
+    assert!(!r.stdout.contains("synchronous"), "{}", r.stdout);
+    // JSON: the note is in "notes".
+    let r = interp_physical(&table, "2000", "3000", &["--format", "json"]);
+    r.expect_code(0);
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(v["point"]["freq_ratio"].as_f64(), Some(1.0));
+    assert!(
+        v["notes"].to_string().contains("synchronous"),
+        "{}",
+        r.stdout
+    );
+}
+
+/// The golden active chamber table holds for 2400 rpm (root attribute
+/// operating_speed_rpm); with W = 1500 N, 2400 rpm is S = 1 and 3000 rpm S = 1.25, both
+/// inside its Sommerfeld axis.
+const CHAMBER_AT: [&str; 6] = [
+    "--at",
+    "gain_pressure=0",
+    "--at",
+    "gain_p=0",
+    "--at",
+    "gain_d=0",
+];
+
+#[test]
+fn reading_an_active_table_at_another_speed_is_refused() {
+    let table = golden("active_tpjb_4pad_chamber.h5");
+    let r = interp_physical(&table, "1500", "2400", &CHAMBER_AT);
+    r.expect_code(0);
+    let r = interp_physical(&table, "1500", "3000", &CHAMBER_AT);
+    r.expect_code(2);
+    let want = "the table holds for 2400 rpm only (root attribute operating_speed_rpm); \
+                --speed-rpm asks for 3000";
+    assert!(r.stderr.contains(want), "{}", r.stderr);
+    // export ross: the same check, the same message.
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("x.toml");
+    let mut args: Vec<&str> = vec!["export", "ross", table.to_str().unwrap()];
+    for (k, v) in BEARING {
+        args.extend([k, if k == "--load-n" { "1500" } else { v }]);
+    }
+    args.extend(["--speed-rpm", "2400,3000", "-o", out.to_str().unwrap()]);
+    args.extend(CHAMBER_AT);
+    let r = run(&args);
+    r.expect_code(2);
+    assert!(r.stderr.contains(want), "{}", r.stderr);
+    assert!(!out.exists());
+}
+
+#[test]
+fn reading_a_table_for_another_physical_bearing_is_refused() {
+    // A table that records the physical bearing it holds for (as the sweep writes them
+    // when the config's [operating] gives it): the Lund & Thomsen golden table with the
+    // attributes of BEARING added.
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("recorded.h5");
+    {
+        let _no_fork = FORK_GUARD.write().unwrap_or_else(|e| e.into_inner());
+        let mut t = read_hdf5_table(&golden("lund_thomsen_ld05.h5")).unwrap();
+        for (k, v) in [
+            ("diameter_m", "0.1"),
+            ("clearance_m", "0.0001"),
+            ("viscosity_pa_s", "0.03"),
+            ("length_m", "0.05"),
+        ] {
+            t.attributes.push((k.to_string(), v.to_string()));
+        }
+        tablegen::io::write_hdf5(&t, &path).unwrap();
+    }
+    // The recorded bearing: read as before (and within 1e-9 relative).
+    interp_physical(&path, "2000", "3000", &[]).expect_code(0);
+    let cases: [(&str, &str, &str); 3] = [
+        (
+            "--clearance-m",
+            "1.2e-4",
+            "C = 0.0001 m only (root attribute clearance_m); --clearance-m asks for 0.00012",
+        ),
+        (
+            "--viscosity-pa-s",
+            "0.02",
+            "mu = 0.03 Pa s only (root attribute viscosity_pa_s); --viscosity-pa-s asks for 0.02",
+        ),
+        (
+            "--diameter-m",
+            "0.2",
+            "D = 0.1 m only (root attribute diameter_m); --diameter-m asks for 0.2",
+        ),
+    ];
+    for (option, value, message) in cases {
+        let mut args: Vec<&str> = vec!["interp", path.to_str().unwrap()];
+        for (k, v) in BEARING {
+            let v = if k == option { value } else { v };
+            // Keep L/D at the table's 0.5 when D changes.
+            let v = if option == "--diameter-m" && k == "--length-m" {
+                "0.1"
+            } else {
+                v
+            };
+            args.extend([k, v]);
+        }
+        args.extend(["--speed-rpm", "3000"]);
+        let r = run(&args);
+        r.expect_code(2);
+        assert!(r.stderr.contains(message), "{option}: {}", r.stderr);
+        // export ross refuses the same bearing with the same message.
+        let out = tmp.path().join("x.toml");
+        args[0] = "ross";
+        let mut export_args = vec!["export"];
+        export_args.extend(args.iter().copied());
+        export_args.extend(["-o", out.to_str().unwrap()]);
+        let r = run(&export_args);
+        r.expect_code(2);
+        assert!(r.stderr.contains(message), "export {option}: {}", r.stderr);
+    }
+}
+
+#[test]
+fn a_diameter_in_millimetres_gets_a_hint_on_the_units() {
+    let table = golden("lund_thomsen_ld05.h5");
+    let r = run(&[
+        "interp",
+        table.to_str().unwrap(),
+        "--diameter-m",
+        "100",
+        "--length-m",
+        "50",
+        "--clearance-m",
+        "1e-4",
+        "--viscosity-pa-s",
+        "0.03",
+        "--load-n",
+        "2000",
+        "--speed-rpm",
+        "3000",
+    ]);
+    r.expect_code(2);
+    assert!(r.stderr.contains("0.0 to 0.0 rpm"), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("D, L and C are in metres"),
+        "{}",
+        r.stderr
+    );
+    // A plausible bearing outside the table gets no such hint.
+    let r = interp_physical(&table, "2000", "30000", &[]);
+    r.expect_code(2);
+    assert!(!r.stderr.contains("metres"), "{}", r.stderr);
 }
 
 #[test]

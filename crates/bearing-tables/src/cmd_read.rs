@@ -1,15 +1,16 @@
 //! `interp`, `info` and `export ross`: reading tables (issue 5). The work is done by
-//! `tablegen::interp` and `tablegen::ross`; this module parses options and prints.
+//! `tablegen::read`, `tablegen::interp` and `tablegen::ross`; this module parses options
+//! and prints.
 
-use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use anyhow::{anyhow, bail, Context};
+use anyhow::{anyhow, bail};
 use clap::{Args, Subcommand, ValueEnum};
-use tablegen::interp::{GridTable, InterpError, Method, Options, Source, ECCENTRICITY, SOMMERFELD};
+use tablegen::interp::{GridTable, InterpError, Method, Options, Source};
 use tablegen::io::{self, IoError};
+use tablegen::read::{self, Answer, Query, ReadError};
 use tablegen::ross::{self, ExportOptions, PhysicalBearing, RossError};
 
 /// The physical bearing (all SI), shared by `interp` and `export ross`.
@@ -234,35 +235,6 @@ fn sig_digits(x: f64, n: usize) -> String {
     }
 }
 
-/// A JSON number (shortest round-trip), `null` for NaN and infinities.
-fn json_num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x:?}")
-    } else {
-        "null".to_string()
-    }
-}
-
-fn json_str(s: &str) -> String {
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\r' => out.push_str("\\r"),
-            '\t' => out.push_str("\\t"),
-            c if (c as u32) < 0x20 => {
-                let _ = write!(out, "\\u{:04x}", c as u32);
-            }
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
-
 /// Parse `NAME=VALUE` options.
 fn parse_at(specs: &[String]) -> anyhow::Result<Vec<(String, f64)>> {
     specs
@@ -280,318 +252,135 @@ fn parse_at(specs: &[String]) -> anyhow::Result<Vec<(String, f64)>> {
         .collect()
 }
 
-/// Open a table; `point_axis` picks a CSV's point axis, or re-reads any table over it.
+/// Open a table (`tablegen::read::open`).
 fn open(path: &Path, point_axis: Option<&str>) -> anyhow::Result<GridTable> {
-    if let Some(a) = point_axis {
-        if a != SOMMERFELD && a != ECCENTRICITY {
-            bail!("--point-axis must be {SOMMERFELD} or {ECCENTRICITY}, got {a:?}");
-        }
-    }
-    let is_csv = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
-    let table = if is_csv && point_axis.is_some() {
-        let flat = io::read_csv(path)?;
-        let name = path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        GridTable::from_flat(&flat, &name, point_axis)
-            .with_context(|| format!("cannot read {}", path.display()))?
-    } else {
-        GridTable::open(path)?
-    };
-    match point_axis {
-        Some(a) if table.axis(a).is_none() => reread_over(&table, a),
-        _ => Ok(table),
-    }
+    read::open(path, point_axis).map_err(read_error)
 }
 
-/// The table read over `axis` (a quantity of it) instead of its other point axis.
-fn reread_over(table: &GridTable, axis: &str) -> anyhow::Result<GridTable> {
-    let from = if axis == SOMMERFELD {
-        ECCENTRICITY
-    } else {
-        SOMMERFELD
-    };
-    Ok(table.reaxis(from, axis)?)
-}
-
-fn source_name(s: Source) -> &'static str {
-    match s {
-        Source::Hdf5 => "HDF5",
-        Source::Csv => "CSV",
-        Source::Memory => "memory",
-    }
-}
-
-/// An interpolation error with the command-line hint.
-fn interp_error(e: InterpError) -> anyhow::Error {
+/// A reading error with the command-line hint.
+fn read_error(e: ReadError) -> anyhow::Error {
     match e {
-        InterpError::OutsideAxis { .. } | InterpError::SingleValue { .. } => {
+        ReadError::Interp(
+            e @ (InterpError::OutsideAxis { .. } | InterpError::SingleValue { .. }),
+        ) => anyhow!("{e}; pass --extrapolate to extrapolate"),
+        ReadError::Ross(
+            e @ (RossError::SpeedOutside { .. } | RossError::FrequencyOutside { .. }),
+        ) => {
             anyhow!("{e}; pass --extrapolate to extrapolate")
         }
+        ReadError::Interp(e) => e.into(),
+        ReadError::Ross(e) => e.into(),
         other => other.into(),
+    }
+}
+
+fn options(cubic: bool, extrapolate: bool) -> Options {
+    Options {
+        method: if cubic {
+            Method::MonotoneCubic
+        } else {
+            Method::Linear
+        },
+        allow_extrapolation: extrapolate,
     }
 }
 
 /// `bearing-tables interp`.
 pub fn interp(args: InterpArgs) -> anyhow::Result<()> {
     let bearing = args.bearing.bearing(args.speed_rpm.is_some())?;
-    let mut table = open(&args.table, args.point_axis.as_deref())?;
-    let mut notes = Vec::new();
-    let mut at = parse_at(&args.at)?;
-    if let (Some(b), Some(rpm)) = (&bearing, args.speed_rpm) {
-        if !(rpm > 0.0) || !rpm.is_finite() {
-            bail!("--speed-rpm must be positive and finite, got {rpm}");
-        }
-        if at.iter().any(|(n, _)| n == SOMMERFELD) {
-            bail!(
-                "--at sommerfeld and a physical bearing both set the Sommerfeld number: give one"
-            );
-        }
-        if !b.check_table(&table)? {
-            notes.push(format!(
-                "the table does not record its L/D: check that it is for L/D = {}",
-                b.length_to_diameter()
-            ));
-        }
-        at.insert(0, (SOMMERFELD.to_string(), b.sommerfeld(rpm)));
-    }
-    // A coordinate that is a quantity of the table (sommerfeld of an eccentricity table,
-    // or the reverse) reads the table over it.
-    for name in [SOMMERFELD, ECCENTRICITY] {
-        if at.iter().any(|(n, _)| n == name) && table.axis(name).is_none() {
-            if table.quantity(name).is_none() {
-                continue;
-            }
-            table = reread_over(&table, name)?;
-            notes.push(format!(
-                "{name} is a quantity of this table: read over its values at the table's points"
-            ));
-        }
-    }
-    let opts = Options {
-        method: if args.cubic {
-            Method::MonotoneCubic
-        } else {
-            Method::Linear
-        },
-        allow_extrapolation: args.extrapolate,
+    let table = open(&args.table, args.point_axis.as_deref())?;
+    let query = Query {
+        at: parse_at(&args.at)?,
+        quantities: args.quantity.clone(),
+        all_quantities: args.all_quantities,
+        options: options(args.cubic, args.extrapolate),
+        bearing: bearing.zip(args.speed_rpm),
     };
-    let point: Vec<(&str, f64)> = at.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-    let loc = match (table.locate(&point, &opts), &bearing, args.speed_rpm) {
-        (Ok(loc), _, _) => loc,
-        (Err(InterpError::OutsideAxis { axis, value, .. }), Some(b), Some(rpm))
-            if axis == SOMMERFELD =>
-        {
-            let s = &table
-                .axis(SOMMERFELD)
-                .map(|a| a.values.clone())
-                .unwrap_or_default();
-            let (min, max) = (s[0], s[s.len() - 1]);
-            return Err(anyhow!(
-                "{}; pass --extrapolate to extrapolate",
-                RossError::SpeedOutside {
-                    rpm,
-                    sommerfeld: value,
-                    min,
-                    max,
-                    rpm_min: b.speed_rpm_at(min),
-                    rpm_max: b.speed_rpm_at(max),
-                }
-            ));
-        }
-        (Err(e), _, _) => return Err(interp_error(e)),
-    };
-    let names: Vec<String> = if args.quantity.is_empty() {
-        let t = table.table();
-        // The headline quantities are the CSV columns (the HDF5 file may hold more).
-        let in_csv = |n: &str| t.csv_columns.is_empty() || t.csv_columns.iter().any(|c| c == n);
-        t.quantities
-            .iter()
-            .filter(|q| args.all_quantities || in_csv(&q.name))
-            .map(|q| q.name.clone())
-            .collect()
-    } else {
-        args.quantity.iter().map(|q| q.trim().to_string()).collect()
-    };
-    let mut rows = Vec::with_capacity(names.len());
-    for name in &names {
-        let value = table.eval(name, &loc).map_err(interp_error)?;
-        let unit = table
-            .quantity(name)
-            .map(|q| q.unit.clone())
-            .unwrap_or_default();
-        let physical = match (&bearing, args.speed_rpm) {
-            (Some(b), Some(rpm)) => b.dimensional(name, value, rpm),
-            _ => None,
-        };
-        rows.push((name.clone(), value, unit, physical));
-    }
-    let failed = table.failed_nodes(&loc);
-    let method = if args.cubic {
-        "linear in ln S along sommerfeld; monotone cubic (PCHIP) along the other axes"
-    } else {
-        "linear in ln S along sommerfeld; linear along the other axes"
-    };
-    let mut out = String::new();
+    let source = args.table.display().to_string();
+    let answer = read::interpolate(table, &source, &query).map_err(read_error)?;
     match args.format {
-        Format::Text => {
-            let _ = writeln!(
-                out,
-                "table     {} ({}, {})",
-                args.table.display(),
-                source_name(table.source()),
-                table.table().name
-            );
-            let coords: Vec<String> = loc
-                .coordinates()
-                .iter()
-                .map(|(n, v)| format!("{n} = {}", sig_digits(*v, 12)))
-                .collect();
-            let _ = writeln!(
-                out,
-                "point     {}{}",
-                coords.join(", "),
-                if loc.is_node() {
-                    " (a table point)"
-                } else {
-                    ""
-                }
-            );
-            if let (Some(b), Some(rpm)) = (&bearing, args.speed_rpm) {
+        Format::Text => print(&interp_text(&answer)),
+        Format::Json => print(&format!("{}\n", read::json::to_line(&answer))),
+    }
+    Ok(())
+}
+
+/// The text output of `interp`.
+fn interp_text(a: &Answer) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "table     {} ({}, {})", a.table, a.format, a.name);
+    let coords: Vec<String> = a
+        .point
+        .iter()
+        .map(|(n, v)| format!("{n} = {}", sig_digits(*v, 12)))
+        .collect();
+    let node = if a.is_node { " (a table point)" } else { "" };
+    let _ = writeln!(out, "point     {}{node}", coords.join(", "));
+    if let Some(b) = &a.bearing {
+        let _ = writeln!(
+            out,
+            "bearing   D = {} m, L = {} m, C = {} m, mu = {} Pa s, W = {} N, N = {} rpm \
+             (Omega = {} rad/s): S = {}",
+            b.diameter_m,
+            b.length_m,
+            b.clearance_m,
+            b.viscosity_pa_s,
+            b.load_n,
+            b.speed_rpm,
+            sig(b.speed_rad_s),
+            sig(b.sommerfeld)
+        );
+    }
+    let _ = writeln!(out, "method    {}", a.method);
+    let _ = writeln!(
+        out,
+        "frame     table frame: x along the load (down), y horizontal, rotation from x to y"
+    );
+    for n in &a.notes {
+        let _ = writeln!(out, "note      {n}");
+    }
+    out.push('\n');
+    let w = a
+        .dimensionless
+        .iter()
+        .map(|r| r.0.len())
+        .max()
+        .unwrap_or(8)
+        .max(8);
+    if a.physical.is_empty() {
+        let _ = writeln!(out, "{:<w$}  {:>15}  unit", "quantity", "value");
+    } else {
+        let _ = writeln!(
+            out,
+            "{:<w$}  {:>15}  {:<5}  {:>15}  unit",
+            "quantity", "dimensionless", "unit", "physical"
+        );
+    }
+    for (name, v) in &a.dimensionless {
+        let unit = &v.unit;
+        match a.physical(name) {
+            Some(p) => {
                 let _ = writeln!(
                     out,
-                    "bearing   D = {} m, L = {} m, C = {} m, mu = {} Pa s, W = {} N, N = {} rpm \
-                     (Omega = {} rad/s): S = {}",
-                    b.diameter_m,
-                    b.length_m,
-                    b.clearance_m,
-                    b.viscosity_pa_s,
-                    b.load_n,
-                    rpm,
-                    sig(ross::rad_per_s(rpm)),
-                    sig(b.sommerfeld(rpm))
+                    "{name:<w$}  {:>15}  {unit:<5}  {:>15}  {}",
+                    sig(v.value),
+                    sig(p.value),
+                    p.unit
                 );
             }
-            let _ = writeln!(out, "method    {method}");
-            let _ = writeln!(out, "frame     table frame: x along the load (down), y horizontal, rotation from x to y");
-            for n in &notes {
-                let _ = writeln!(out, "note      {n}");
+            None => {
+                let _ = writeln!(out, "{name:<w$}  {:>15}  {unit}", sig(v.value));
             }
-            out.push('\n');
-            let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(8).max(8);
-            let physical = rows.iter().any(|r| r.3.is_some());
-            if physical {
-                let _ = writeln!(
-                    out,
-                    "{:<w$}  {:>15}  {:<5}  {:>15}  unit",
-                    "quantity", "dimensionless", "unit", "physical"
-                );
-            } else {
-                let _ = writeln!(out, "{:<w$}  {:>15}  unit", "quantity", "value");
-            }
-            for (name, value, unit, phys) in &rows {
-                match phys {
-                    Some((pv, pu)) => {
-                        let _ = writeln!(
-                            out,
-                            "{name:<w$}  {:>15}  {unit:<5}  {:>15}  {pu}",
-                            sig(*value),
-                            sig(*pv)
-                        );
-                    }
-                    None => {
-                        let _ = writeln!(out, "{name:<w$}  {:>15}  {unit}", sig(*value));
-                    }
-                }
-            }
-            if !failed.is_empty() {
-                let _ = writeln!(
-                    out,
-                    "\nnote: the point touches failed table points ({}); their NaN values reach it",
-                    failed.join("; ")
-                );
-            }
-        }
-        Format::Json => {
-            let _ = write!(
-                out,
-                "{{\"table\": {}, \"format\": {}, \"name\": {}, \"point\": {{",
-                json_str(&args.table.display().to_string()),
-                json_str(source_name(table.source())),
-                json_str(&table.table().name)
-            );
-            let coords: Vec<String> = loc
-                .coordinates()
-                .iter()
-                .map(|(n, v)| format!("{}: {}", json_str(n), json_num(*v)))
-                .collect();
-            let _ = write!(
-                out,
-                "{}}}, \"method\": {}",
-                coords.join(", "),
-                json_str(method)
-            );
-            match (&bearing, args.speed_rpm) {
-                (Some(b), Some(rpm)) => {
-                    let _ = write!(
-                        out,
-                        ", \"bearing\": {{\"diameter_m\": {}, \"length_m\": {}, \"clearance_m\": {}, \
-                         \"viscosity_pa_s\": {}, \"load_n\": {}, \"speed_rpm\": {}, \
-                         \"speed_rad_s\": {}, \"sommerfeld\": {}}}",
-                        json_num(b.diameter_m),
-                        json_num(b.length_m),
-                        json_num(b.clearance_m),
-                        json_num(b.viscosity_pa_s),
-                        json_num(b.load_n),
-                        json_num(rpm),
-                        json_num(ross::rad_per_s(rpm)),
-                        json_num(b.sommerfeld(rpm))
-                    );
-                }
-                _ => out.push_str(", \"bearing\": null"),
-            }
-            let dimless: Vec<String> = rows
-                .iter()
-                .map(|(n, v, u, _)| {
-                    format!(
-                        "{}: {{\"value\": {}, \"unit\": {}}}",
-                        json_str(n),
-                        json_num(*v),
-                        json_str(u)
-                    )
-                })
-                .collect();
-            let _ = write!(out, ", \"dimensionless\": {{{}}}", dimless.join(", "));
-            let phys: Vec<String> = rows
-                .iter()
-                .filter_map(|(n, _, _, p)| {
-                    p.map(|(v, u)| {
-                        format!(
-                            "{}: {{\"value\": {}, \"unit\": {}}}",
-                            json_str(n),
-                            json_num(v),
-                            json_str(u)
-                        )
-                    })
-                })
-                .collect();
-            let _ = write!(out, ", \"physical\": {{{}}}", phys.join(", "));
-            let f: Vec<String> = failed.iter().map(|s| json_str(s)).collect();
-            let n: Vec<String> = notes.iter().map(|s| json_str(s)).collect();
-            let _ = writeln!(
-                out,
-                ", \"failed_nodes\": [{}], \"notes\": [{}]}}",
-                f.join(", "),
-                n.join(", ")
-            );
         }
     }
-    print(&out);
-    Ok(())
+    if !a.failed_nodes.is_empty() {
+        let _ = writeln!(
+            out,
+            "\nnote: the point touches failed table points ({}); their NaN values reach it",
+            a.failed_nodes.join("; ")
+        );
+    }
+    out
 }
 
 /// The values of an axis for `info`: all, or the first and last few.
@@ -621,7 +410,7 @@ pub fn info(args: InfoArgs) -> anyhow::Result<()> {
         "{:<12} {} ({})",
         "table",
         args.table.display(),
-        source_name(table.source())
+        read::source_name(table.source())
     );
     let _ = writeln!(out, "{:<12} {}", "name", t.name);
     if csv {
@@ -711,11 +500,7 @@ pub fn info(args: InfoArgs) -> anyhow::Result<()> {
     }
     let failed = t.failed_points();
     let _ = writeln!(out, "\nfailed points: {failed} of {}", t.len());
-    let mut reasons: BTreeMap<&str, usize> = BTreeMap::new();
-    for s in t.status.iter().filter(|s| tablegen::table::is_failure(s)) {
-        *reasons.entry(s.as_str()).or_insert(0) += 1;
-    }
-    for (reason, count) in &reasons {
+    for (reason, count) in &read::failure_reasons(t) {
         let _ = writeln!(out, "  {count} x {reason}");
     }
     if !csv {
@@ -784,82 +569,75 @@ fn parse_range(spec: &str) -> anyhow::Result<Vec<f64>> {
         .collect())
 }
 
-fn export_ross(a: RossArgs) -> anyhow::Result<()> {
-    let speeds = match &a.speed_rpm_range {
-        Some(spec) => parse_range(spec)?,
-        None => a.speed_rpm.clone(),
-    };
-    if speeds.is_empty() {
-        bail!("give the speeds: --speed-rpm RPM[,RPM...] or --speed-rpm-range MIN:MAX:COUNT");
+/// Numbers in full for the file's comment.
+fn list(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// At most 8 numbers on a summary line.
+fn brief(v: &[f64]) -> String {
+    let s: Vec<String> = v.iter().map(|x| sig(*x)).collect();
+    if s.len() <= 8 {
+        s.join(", ")
+    } else {
+        format!(
+            "{}, ... ({} in all), {}",
+            s[..3].join(", "),
+            s.len(),
+            s[s.len() - 2..].join(", ")
+        )
     }
-    let bearing = a
-        .bearing
-        .bearing(true)?
-        .ok_or_else(|| anyhow!("export ross needs {BEARING_OPTIONS}"))?;
-    let table = open(&a.table, a.point_axis.as_deref())?;
-    let tag = match &a.tag {
-        Some(t) => t.clone(),
-        None => {
-            let t: String = table
-                .table()
-                .name
-                .chars()
-                .map(|c| {
-                    if c.is_ascii_alphanumeric() || c == '-' {
-                        c
-                    } else {
-                        '_'
-                    }
-                })
-                .collect();
-            if t.is_empty() {
-                "bearing".to_string()
-            } else {
-                t
-            }
-        }
-    };
-    let opts = ExportOptions {
-        node: a.node,
-        tag,
-        frequencies_rad_s: (!a.frequency_rad_s.is_empty()).then(|| a.frequency_rad_s.clone()),
-        at: parse_at(&a.at)?,
-        interp: Options {
-            method: if a.cubic {
-                Method::MonotoneCubic
-            } else {
-                Method::Linear
-            },
-            allow_extrapolation: a.extrapolate,
-        },
-    };
-    let ld_recorded = bearing.check_table(&table)?;
-    let export = ross::ross_bearing(&table, &bearing, &speeds, &opts).map_err(|e| match e {
-        RossError::SpeedOutside { .. } | RossError::FrequencyOutside { .. } => {
-            anyhow!("{e}; pass --extrapolate to extrapolate")
-        }
-        other => other.into(),
-    })?;
-    let list = |v: &[f64]| {
-        v.iter()
-            .map(|x| format!("{x}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    // At most 8 numbers on a summary line.
-    let brief = |v: &[f64]| {
-        let s: Vec<String> = v.iter().map(|x| sig(*x)).collect();
-        if s.len() <= 8 {
-            s.join(", ")
-        } else {
+}
+
+/// How the coefficients depend on frequency, for the file's comment and the summary.
+fn frequency_text(export: &ross::RossBearing, table: &GridTable) -> (String, String) {
+    match (&export.frequency_rad_s, export.freq_ratio) {
+        (Some(f), _) => (
+            "coefficients: len(speed) x len(frequency), each at freq_ratio = frequency / speed"
+                .to_string(),
+            format!("  frequencies {} rad/s", brief(f)),
+        ),
+        (None, Some(r)) if r == 1.0 => (
+            "coefficients: over speed only, at synchronous whirl (freq_ratio = 1) at each speed; \
+             ROSS holds them constant in frequency"
+                .to_string(),
+            "  over speed only, synchronous (freq_ratio = 1 at each speed; give \
+             --frequency-rad-s for a frequency axis)"
+                .to_string(),
+        ),
+        (None, Some(r)) => (
             format!(
-                "{}, ... ({} in all), {}",
-                s[..3].join(", "),
-                s.len(),
-                s[s.len() - 2..].join(", ")
+                "coefficients: over speed only, at freq_ratio = {r} at each speed; ROSS holds \
+                 them constant in frequency"
+            ),
+            format!("  over speed only, at freq_ratio = {r}"),
+        ),
+        (None, None) => {
+            let r = table
+                .axis(ross::FREQ_RATIO)
+                .map(|a| a.values[0])
+                .unwrap_or(1.0);
+            (
+                format!(
+                    "coefficients: over speed only (the table has the single freq_ratio {r}; \
+                     ROSS holds them constant in frequency)"
+                ),
+                "  over speed only (one freq_ratio in the table)".to_string(),
             )
         }
-    };
+    }
+}
+
+/// The comment at the top of the ROSS file.
+fn ross_comment(
+    a: &RossArgs,
+    table: &GridTable,
+    bearing: &PhysicalBearing,
+    export: &ross::RossBearing,
+) -> String {
     let mut comment = String::new();
     let _ = writeln!(
         comment,
@@ -895,25 +673,37 @@ fn export_ross(a: RossArgs) -> anyhow::Result<()> {
         comment,
         "  x_t = -y, y_t = x: kxx = kyy_t, kxy = -kyx_t, kyx = -kxy_t, kyy = kxx_t (damping alike)"
     );
-    match &export.frequency_rad_s {
-        Some(_) => {
-            let _ = writeln!(
-                comment,
-                "coefficients: len(speed) x len(frequency), each at freq_ratio = frequency / speed"
-            );
-        }
-        None => {
-            let r = table
-                .axis(ross::FREQ_RATIO)
-                .map(|a| a.values[0])
-                .unwrap_or(1.0);
-            let _ = writeln!(
-                comment,
-                "coefficients: over speed only (the table has the single freq_ratio {r}; ROSS holds them constant in frequency)"
-            );
-        }
+    let _ = writeln!(comment, "{}", frequency_text(export, table).0);
+    comment
+}
+
+fn export_ross(a: RossArgs) -> anyhow::Result<()> {
+    let speeds = match &a.speed_rpm_range {
+        Some(spec) => parse_range(spec)?,
+        None => a.speed_rpm.clone(),
+    };
+    if speeds.is_empty() {
+        bail!("give the speeds: --speed-rpm RPM[,RPM...] or --speed-rpm-range MIN:MAX:COUNT");
     }
-    let text = export.to_toml(&comment);
+    let bearing = a
+        .bearing
+        .bearing(true)?
+        .ok_or_else(|| anyhow!("export ross needs {BEARING_OPTIONS}"))?;
+    let table = open(&a.table, a.point_axis.as_deref())?;
+    let opts = ExportOptions {
+        node: a.node,
+        tag: a
+            .tag
+            .clone()
+            .unwrap_or_else(|| ross::default_tag(&table.table().name)),
+        frequencies_rad_s: (!a.frequency_rad_s.is_empty()).then(|| a.frequency_rad_s.clone()),
+        at: parse_at(&a.at)?,
+        interp: options(a.cubic, a.extrapolate),
+    };
+    let ld_recorded = bearing.check_table(&table)?;
+    let export = ross::ross_bearing(&table, &bearing, &speeds, &opts)
+        .map_err(|e| read_error(ReadError::Ross(e)))?;
+    let text = export.to_toml(&ross_comment(&a, &table, &bearing, &export));
     let path = &a.output;
     io::write_atomically(path, |tmp| {
         std::fs::write(tmp, &text).map_err(|e| IoError::Write {
@@ -932,14 +722,7 @@ fn export_ross(a: RossArgs) -> anyhow::Result<()> {
         brief(&export.speed_rpm),
         brief(&export.sommerfeld),
     );
-    match &export.frequency_rad_s {
-        Some(f) => {
-            let _ = writeln!(out, "  frequencies {} rad/s", brief(f));
-        }
-        None => {
-            let _ = writeln!(out, "  over speed only (one freq_ratio in the table)");
-        }
-    }
+    let _ = writeln!(out, "{}", frequency_text(&export, &table).1);
     if !ld_recorded {
         let _ = writeln!(
             out,

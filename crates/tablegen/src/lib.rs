@@ -8,6 +8,7 @@ pub mod interp;
 pub mod io;
 pub mod merge;
 pub mod plot;
+pub mod read;
 pub mod ross;
 pub mod table;
 

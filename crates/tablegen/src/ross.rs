@@ -27,6 +27,7 @@
 //! ```
 
 use crate::interp::{GridTable, InterpError, Location, Options, SOMMERFELD};
+use crate::table::Table;
 use std::f64::consts::PI;
 
 /// Name of the frequency-ratio axis.
@@ -48,11 +49,13 @@ pub enum RossError {
     LengthToDiameter { bearing: f64, table: f64 },
     #[error("{0}")]
     BadSpeeds(String),
-    /// A speed whose Sommerfeld number is outside the table (extrapolation off).
+    /// A speed whose Sommerfeld number is outside the table (extrapolation off); `hint`
+    /// (empty or starting with "; ") names the units when the bearing's values look like
+    /// the wrong ones ([`units_hint`]).
     #[error(
         "speed {rpm} rpm gives S = {sommerfeld:.6}, outside the table's Sommerfeld range \
          [{min}, {max}], which is {rpm_min:.1} to {rpm_max:.1} rpm for this bearing \
-         (extrapolation is off)"
+         (extrapolation is off){hint}"
     )]
     SpeedOutside {
         rpm: f64,
@@ -61,6 +64,18 @@ pub enum RossError {
         max: f64,
         rpm_min: f64,
         rpm_max: f64,
+        hint: String,
+    },
+    /// A physical value that differs from the one the table records it holds for
+    /// ([`PhysicalBearing::check_recorded`]).
+    #[error("the table holds for {held} only (root attribute {attribute}); {option} asks for {given}{why}")]
+    Recorded {
+        /// The recorded value with its unit, e.g. `2400 rpm`, `D = 0.1 m`.
+        held: String,
+        attribute: String,
+        option: String,
+        given: f64,
+        why: String,
     },
     /// An excitation frequency whose ratio to a speed is outside the table.
     #[error(
@@ -89,6 +104,54 @@ pub enum RossError {
     /// A file that [`RossBearing::from_toml`] cannot read.
     #[error("not a ROSS bearing file: {0}")]
     BadToml(String),
+}
+
+/// Root attribute: the running speed (rpm) a table's coefficients hold for (active
+/// lubrication, pad mass, flexible or chamber pivots: parts that act in physical units).
+pub const SPEED_ATTRIBUTE: &str = crate::sweep::ACTIVE_SPEED_ATTRIBUTE;
+
+/// Root attributes of the physical bearing a table was computed for (when its config's
+/// `[operating]` gives one), with the option that sets each, its symbol and unit.
+pub const RECORDED_BEARING: [(&str, &str, &str, &str); 4] = [
+    ("diameter_m", "--diameter-m", "D", "m"),
+    ("length_m", "--length-m", "L", "m"),
+    ("clearance_m", "--clearance-m", "C", "m"),
+    ("viscosity_pa_s", "--viscosity-pa-s", "mu", "Pa s"),
+];
+
+/// Relative difference beyond which a value differs from a recorded one.
+pub const RECORDED_RTOL: f64 = 1e-9;
+
+/// "; check the units: ..." when a speed's Sommerfeld number `s` is absurdly far outside
+/// the table's range `[min, max]` (a factor of 1000) or the bearing's speed range for the
+/// table prints as 0.0 rpm: the usual slip is a diameter or clearance in millimetres.
+pub fn units_hint(s: f64, (min, max): (f64, f64), rpm_max: f64) -> String {
+    if s > 1e3 * max || s < 1e-3 * min || rpm_max < 0.05 {
+        "; check the units: D, L and C are in metres (100 mm is 0.1), mu in Pa s, W in N"
+            .to_string()
+    } else {
+        String::new()
+    }
+}
+
+/// The element tag of a table name: letters, digits and '-' kept, anything else '_'
+/// (`bearing` for an empty name).
+pub fn default_tag(name: &str) -> String {
+    let t: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if t.is_empty() {
+        "bearing".to_string()
+    } else {
+        t
+    }
 }
 
 /// A physical journal bearing and its load (SI).
@@ -200,6 +263,53 @@ impl PhysicalBearing {
         })
     }
 
+    /// Refuse a bearing or speed that differs (relative [`RECORDED_RTOL`]) from the
+    /// physical values the table records it holds for: the root attributes
+    /// [`SPEED_ATTRIBUTE`] (every speed of `speeds_rpm`) and [`RECORDED_BEARING`]. An
+    /// absent (or unreadable) attribute is not checked.
+    pub fn check_recorded(&self, table: &Table, speeds_rpm: &[f64]) -> Result<(), RossError> {
+        let recorded = |name: &str| {
+            table
+                .attribute(name)
+                .and_then(|t| t.trim().parse::<f64>().ok())
+        };
+        let differs = |a: f64, b: f64| (a - b).abs() > RECORDED_RTOL * a.abs().max(b.abs());
+        if let Some(rpm) = recorded(SPEED_ATTRIBUTE) {
+            if let Some(&v) = speeds_rpm.iter().find(|&&v| differs(v, rpm)) {
+                return Err(RossError::Recorded {
+                    held: format!("{rpm} rpm"),
+                    attribute: SPEED_ATTRIBUTE.to_string(),
+                    option: "--speed-rpm".to_string(),
+                    given: v,
+                    why: " (parts of the bearing act in physical units, so its coefficients \
+                          do not carry over to other speeds by the Sommerfeld number; sweep \
+                          the config at the other speed)"
+                        .to_string(),
+                });
+            }
+        }
+        let mine = [
+            self.diameter_m,
+            self.length_m,
+            self.clearance_m,
+            self.viscosity_pa_s,
+        ];
+        for ((attribute, option, symbol, unit), given) in RECORDED_BEARING.iter().zip(mine) {
+            if let Some(v) = recorded(attribute) {
+                if differs(v, given) {
+                    return Err(RossError::Recorded {
+                        held: format!("{symbol} = {v} {unit}"),
+                        attribute: attribute.to_string(),
+                        option: option.to_string(),
+                        given,
+                        why: String::new(),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Check the bearing against the table's `length_to_diameter` attribute (relative
     /// 1e-6). `Ok(false)` when the table does not record it (CSV).
     pub fn check_table(&self, table: &GridTable) -> Result<bool, RossError> {
@@ -254,9 +364,13 @@ pub struct ExportOptions {
     /// The element tag; the TOML section is `BearingElement_<tag>`.
     pub tag: String,
     /// Excitation frequencies (rad/s) of a table with several `freq_ratio` values;
-    /// `None`: every `freq_ratio` times every speed, sorted.
+    /// `None`: for one speed every `freq_ratio` times it; for several speeds (whose
+    /// products with the ratios rarely all lie inside the table) synchronous whirl,
+    /// `freq_ratio = 1` at each speed, over speed only ([`RossBearing::freq_ratio`]).
     pub frequencies_rad_s: Option<Vec<f64>>,
-    /// Coordinates of the table's other axes (beyond `sommerfeld` and `freq_ratio`).
+    /// Coordinates of the table's other axes (beyond `sommerfeld`). `freq_ratio = R`
+    /// here exports the coefficients at that ratio at each speed, over speed only (not
+    /// together with `frequencies_rad_s`).
     pub at: Vec<(String, f64)>,
     pub interp: Options,
 }
@@ -284,8 +398,12 @@ pub struct RossBearing {
     /// Sommerfeld number of each speed.
     pub sommerfeld: Vec<f64>,
     /// The frequency axis (rad/s, ascending) of a 2-D table; `None`: a table over speed
-    /// only (the coefficients do not depend on the excitation frequency).
+    /// only (ROSS holds the coefficients constant in frequency).
     pub frequency_rad_s: Option<Vec<f64>>,
+    /// For a table over speed only read at one frequency ratio of a table with several:
+    /// that ratio (1: synchronous whirl). `None` otherwise (a table with a single
+    /// `freq_ratio`, a 2-D export, or a file read back).
+    pub freq_ratio: Option<f64>,
     /// `stiffness[i][j][s][f]` (N/m): ROSS frame `i, j` (0 = x horizontal, 1 = y up), speed
     /// `s`, frequency `f` (one column without a frequency axis).
     pub stiffness: [[Vec<Vec<f64>>; 2]; 2],
@@ -334,17 +452,7 @@ pub fn ross_bearing(
         )));
     }
     bearing.check_table(table)?;
-    if let Some(rpm) = table
-        .table()
-        .attribute(crate::sweep::ACTIVE_SPEED_ATTRIBUTE)
-        .and_then(|t| t.trim().parse::<f64>().ok())
-    {
-        if let Some(v) = speeds.iter().find(|v| (**v - rpm).abs() > 1e-9 * rpm) {
-            return Err(RossError::BadSpeeds(format!(
-                "speed {v} rpm: this table is for an actively lubricated bearing at {rpm} rpm (its valves, orifices and controller act in physical units, so its coefficients do not carry over to other speeds by the Sommerfeld number); export it at --speed-rpm {rpm} only, or sweep the config at the other speed"
-            )));
-        }
-    }
+    bearing.check_recorded(table.table(), &speeds)?;
     let table = table.over_sommerfeld()?;
     let s_axis = table
         .axis(SOMMERFELD)
@@ -352,33 +460,13 @@ pub fn ross_bearing(
         .unwrap_or_default();
     let ratios = table.axis(FREQ_RATIO).map(|a| a.values.clone());
     let omegas: Vec<f64> = speeds.iter().map(|&r| rad_per_s(r)).collect();
-    let frequencies = match (&ratios, &opts.frequencies_rad_s) {
-        (Some(r), None) if r.len() > 1 => {
-            let mut f: Vec<f64> = omegas
-                .iter()
-                .flat_map(|&w| r.iter().map(move |&q| q * w))
-                .collect();
-            f.sort_by(f64::total_cmp);
-            f.dedup();
-            Some(f)
-        }
-        (_, Some(f)) => {
-            let mut f = f.clone();
-            if let Some(v) = f.iter().find(|v| !(**v >= 0.0) || !v.is_finite()) {
-                return Err(RossError::BadSpeeds(format!(
-                    "frequencies must be finite and >= 0, got {v} rad/s"
-                )));
-            }
-            f.sort_by(f64::total_cmp);
-            if f.windows(2).any(|w| w[0] == w[1]) || f.is_empty() {
-                return Err(RossError::BadSpeeds(
-                    "frequencies must be distinct (ROSS needs a strictly increasing axis)".into(),
-                ));
-            }
-            Some(f)
-        }
-        _ => None,
-    };
+    let (frequencies, fixed_ratio) = frequency_axis(&ratios, opts, &omegas)?;
+    let at: Vec<(&str, f64)> = opts
+        .at
+        .iter()
+        .filter(|(n, _)| n != FREQ_RATIO)
+        .map(|(n, v)| (n.as_str(), *v))
+        .collect();
     let n_f = frequencies.as_ref().map_or(1, Vec::len);
     let empty = || vec![vec![0.0; n_f]; speeds.len()];
     let mut stiffness = [[empty(), empty()], [empty(), empty()]];
@@ -390,10 +478,12 @@ pub fn ross_bearing(
         for fi in 0..n_f {
             let mut point: Vec<(&str, f64)> = vec![(SOMMERFELD, s)];
             let frequency = frequencies.as_ref().map(|f| f[fi]);
-            if let Some(f) = frequency {
-                point.push((FREQ_RATIO, f / omega));
+            match (frequency, fixed_ratio) {
+                (Some(f), _) => point.push((FREQ_RATIO, f / omega)),
+                (None, Some(r)) => point.push((FREQ_RATIO, r)),
+                (None, None) => {}
             }
-            point.extend(opts.at.iter().map(|(n, v)| (n.as_str(), *v)));
+            point.extend(at.iter().copied());
             let loc = locate(
                 &table, &point, opts, bearing, rpm, frequency, &s_axis, &ratios, &speeds,
             )?;
@@ -440,9 +530,71 @@ pub fn ross_bearing(
         speed_rpm: speeds,
         sommerfeld,
         frequency_rad_s: frequencies,
+        freq_ratio: fixed_ratio.filter(|_| ratios.as_ref().is_some_and(|r| r.len() > 1)),
         stiffness,
         damping,
     })
+}
+
+/// The frequency axis of an export and the frequency ratio of an export over speed only
+/// (see [`ExportOptions::frequencies_rad_s`]).
+#[allow(clippy::type_complexity)]
+fn frequency_axis(
+    ratios: &Option<Vec<f64>>,
+    opts: &ExportOptions,
+    omegas: &[f64],
+) -> Result<(Option<Vec<f64>>, Option<f64>), RossError> {
+    let given_ratio = opts
+        .at
+        .iter()
+        .filter(|(n, _)| n == FREQ_RATIO)
+        .map(|(_, v)| *v)
+        .collect::<Vec<_>>();
+    if given_ratio.len() > 1 {
+        return Err(RossError::BadSpeeds("freq_ratio is given twice".into()));
+    }
+    let given_ratio = given_ratio.first().copied();
+    let several = ratios.as_ref().is_some_and(|r| r.len() > 1);
+    match (&opts.frequencies_rad_s, given_ratio) {
+        (Some(_), Some(_)) => Err(RossError::BadSpeeds(
+            "give the frequencies or a freq_ratio, not both: the frequencies set the ratio \
+             of each (speed, frequency) pair"
+                .into(),
+        )),
+        (Some(f), None) => {
+            let mut f = f.clone();
+            if let Some(v) = f.iter().find(|v| !(**v >= 0.0) || !v.is_finite()) {
+                return Err(RossError::BadSpeeds(format!(
+                    "frequencies must be finite and >= 0, got {v} rad/s"
+                )));
+            }
+            f.sort_by(f64::total_cmp);
+            if f.windows(2).any(|w| w[0] == w[1]) || f.is_empty() {
+                return Err(RossError::BadSpeeds(
+                    "frequencies must be distinct (ROSS needs a strictly increasing axis)".into(),
+                ));
+            }
+            Ok((Some(f), None))
+        }
+        (None, Some(r)) => Ok((None, Some(r))),
+        (None, None) if !several => Ok((None, None)),
+        (None, None) if omegas.len() == 1 => {
+            let r = ratios.as_deref().unwrap_or_default();
+            Ok((Some(r.iter().map(|&q| q * omegas[0]).collect()), None))
+        }
+        (None, None) => {
+            let r = ratios.as_deref().unwrap_or_default();
+            let (min, max) = (r[0], r[r.len() - 1]);
+            if !(min <= 1.0 && 1.0 <= max) {
+                return Err(RossError::BadSpeeds(format!(
+                    "several speeds export synchronous whirl (freq_ratio = 1) by default, but \
+                     the table's freq_ratio values [{min}, {max}] do not include 1: give the \
+                     frequencies (rad/s) or a freq_ratio of the table"
+                )));
+            }
+            Ok((None, Some(1.0)))
+        }
+    }
 }
 
 /// Locate one (speed, frequency) point, turning axis errors into speed and frequency terms.
@@ -469,6 +621,7 @@ fn locate(
                 max,
                 rpm_min: bearing.speed_rpm_at(min),
                 rpm_max: bearing.speed_rpm_at(max),
+                hint: units_hint(value, (min, max), bearing.speed_rpm_at(max)),
             })
         }
         Err(
@@ -477,6 +630,11 @@ fn locate(
         ) if axis == FREQ_RATIO => {
             let r = ratios.clone().unwrap_or_default();
             let (min, max) = (r[0], r[r.len() - 1]);
+            if frequency.is_none() {
+                return Err(RossError::BadSpeeds(format!(
+                    "freq_ratio {value} is outside the table's freq_ratio values [{min}, {max}]"
+                )));
+            }
             // Frequencies that every speed can use: [min Omega_max, max Omega_min].
             let lo = min * rad_per_s(speeds[speeds.len() - 1]);
             let hi = max * rad_per_s(speeds[0]);
@@ -676,6 +834,7 @@ impl RossBearing {
             ],
             speed_rad_s,
             frequency_rad_s,
+            freq_ratio: None,
         })
     }
 }
