@@ -933,3 +933,48 @@ fn help_lists_every_command_and_option() {
         format!("bearing-tables {}", env!("CARGO_PKG_VERSION"))
     );
 }
+
+#[test]
+fn bench_help_describes_every_bench() {
+    let r = run(["bench", "--help"]);
+    r.expect_code(0);
+    for w in [
+        "Lund & Thomsen",
+        "5-pad tilting-pad",
+        "configs/active_tpjb_4pad_lbp.toml",
+        "40-point Sommerfeld sweep",
+        "extra excitation frequency",
+        "gain-frequency points",
+    ] {
+        assert!(
+            r.stdout.contains(w),
+            "bench --help lacks {w:?}:\n{}",
+            r.stdout
+        );
+    }
+}
+
+#[test]
+fn counts_in_messages_are_singular_for_one() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = tmp.path().join("one.toml");
+    fs::write(
+        &config,
+        "[bearing]\ntype = \"plain\"\nlength-to-diameter = 0.5\n[sweep]\neccentricity = [0.5]\n\
+         [solver]\ngrid = { circumferential = 24, axial = 7 }\n[output]\nname = \"one\"\n",
+    )
+    .unwrap();
+    let out = tmp.path().join("out");
+    let r = sweep(&config, &out, &["-j", "1"]);
+    r.expect_code(0);
+    for w in ["1 equilibrium point x", "x 1 frequency in", "1 thread)"] {
+        assert!(r.stdout.contains(w), "no {w:?} in {}", r.stdout);
+    }
+    for w in ["1 frequencies", "1 threads", "1 equilibrium points"] {
+        assert!(!r.stdout.contains(w), "{w:?} in {}", r.stdout);
+    }
+    // Plural from two.
+    let r = sweep(&config, &out, &["-j", "2"]);
+    r.expect_code(0);
+    assert!(r.stdout.contains("2 threads)"), "{}", r.stdout);
+}

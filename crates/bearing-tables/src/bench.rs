@@ -97,7 +97,10 @@ pub fn run(nt: usize, nz: usize, reps: usize) -> anyhow::Result<()> {
         rates.push(40.0 / secs);
         println!(
             "{:<58} {:>10.1} points/s ({:.3} s per sweep)",
-            format!("40-point Sommerfeld sweep, {threads} thread(s)"),
+            format!(
+                "40-point Sommerfeld sweep, {}",
+                crate::count(threads, "thread", "threads")
+            ),
             40.0 / secs,
             secs
         );
@@ -273,11 +276,15 @@ fn active(reps: usize) -> anyhow::Result<()> {
     let t = Instant::now();
     let res = tablegen::run(&plan, &|| {})?;
     println!(
-        "{:<58} {:>10.3} s    ({} rows, {} failed points; equilibrium, algebra, wfr/mcrit per gain point, table)",
+        "{:<58} {:>10.3} s    ({}, {}; equilibrium, algebra, wfr/mcrit per gain point, table)",
         "whole sweep in memory, all threads",
         t.elapsed().as_secs_f64(),
-        res.table.len(),
-        res.failures.values().sum::<usize>()
+        crate::count(res.table.len(), "row", "rows"),
+        crate::count(
+            res.failures.values().sum::<usize>(),
+            "failed point",
+            "failed points"
+        )
     );
     Ok(())
 }

@@ -84,9 +84,20 @@ enum Command {
     Plot(cmd_shard::PlotArgs),
     /// Join the shards of a sharded sweep into the table of the whole sweep.
     Merge(cmd_shard::MergeArgs),
-    /// Time one factorization, one equilibrium point (prescribed eccentricity and prescribed
-    /// Sommerfeld number) and a 40-point sweep on 1 and 2 threads, for the two-axial-groove
-    /// bearing of Lund & Thomsen (run it on an otherwise idle machine).
+    /// Time the solver on three bearings (run it on an otherwise idle machine).
+    ///
+    /// 1. Lund & Thomsen's two-axial-groove bearing (L/D = 0.5, the grid of
+    ///    --circumferential x --axial nodes per land): one factorization of a land, one
+    ///    equilibrium point at prescribed eccentricity and at prescribed Sommerfeld number,
+    ///    and a 40-point Sommerfeld sweep on 1 and 2 threads (points per second, speed-up).
+    ///
+    /// 2. A 5-pad tilting-pad bearing (LBP, 60 deg pads, preload 0.25, 30 x 30 nodes per
+    ///    pad): one equilibrium point at prescribed Sommerfeld number, its pad
+    ///    factorizations, and the cost of each extra excitation frequency.
+    ///
+    /// 3. The active example configs/active_tpjb_4pad_lbp.toml (4 pads, 2 servo valves): one
+    ///    equilibrium point, the port and pad algebra of 30 frequencies, the coefficients of
+    ///    264600 gain-frequency points, and the whole sweep in memory on all threads.
     Bench {
         /// Circumferential nodes per land.
         #[arg(long, default_value_t = 40)]
@@ -223,9 +234,9 @@ fn sweep(
     let failed: usize = result.failures.values().sum();
     let rows_per_point = plan.n_algebra_points();
     let per_point = if rows_per_point == plan.frequency_ratio.len() {
-        format!("{} frequencies", rows_per_point)
+        count(rows_per_point, "frequency", "frequencies")
     } else {
-        format!("{rows_per_point} frequency-gain rows")
+        count(rows_per_point, "frequency-gain row", "frequency-gain rows")
     };
     let saturated = result
         .table
@@ -234,20 +245,20 @@ fn sweep(
         .filter(|s| s.as_str() == tablegen::table::SATURATED)
         .count();
     say!(
-        "{}: {} equilibrium points x {} in {:.3} s ({:.2} ms per point, {} threads), {} failed",
+        "{}: {} x {} in {:.3} s ({:.2} ms per point, {}), {} failed",
         plan.name,
-        result.points,
+        count(result.points, "equilibrium point", "equilibrium points"),
         per_point,
         elapsed.as_secs_f64(),
         1e3 * elapsed.as_secs_f64() / result.points.max(1) as f64,
-        pool.current_num_threads(),
+        count(pool.current_num_threads(), "thread", "threads"),
         failed
     );
     if saturated > 0 {
         say!(
-            "{}: {saturated} of {} rows saturated (gain beyond the valves' linear range; status \"saturated\")",
+            "{}: {saturated} of {} saturated (gain beyond the valves' linear range; status \"saturated\")",
             plan.name,
-            result.table.len()
+            count(result.table.len(), "row", "rows")
         );
     }
     for (reason, count) in &result.failures {
@@ -257,6 +268,11 @@ fn sweep(
         say!("wrote {}", path.display());
     }
     Ok(())
+}
+
+/// `n` and the singular or plural noun: `1 thread`, `2 threads`.
+pub(crate) fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
 }
 
 /// Parse `K/N` with 0 <= K < N.
