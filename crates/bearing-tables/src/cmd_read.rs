@@ -470,6 +470,13 @@ pub fn info(args: InfoArgs) -> anyhow::Result<()> {
             );
         }
     }
+    info_quantities(&mut out, t, csv);
+    print(&out);
+    Ok(())
+}
+
+/// The quantities, failed points, attributes and config of `info`.
+fn info_quantities(out: &mut String, t: &tablegen::Table, csv: bool) {
     let only_h5 = t
         .quantities
         .iter()
@@ -529,8 +536,6 @@ pub fn info(args: InfoArgs) -> anyhow::Result<()> {
             }
         }
     }
-    print(&out);
-    Ok(())
 }
 
 /// `bearing-tables export`.
@@ -600,7 +605,7 @@ fn frequency_text(export: &ross::RossBearing, table: &GridTable) -> (String, Str
                 .to_string(),
             format!("  frequencies {} rad/s", brief(f)),
         ),
-        (None, Some(r)) if r == 1.0 => (
+        (None, Some(1.0)) => (
             "coefficients: over speed only, at synchronous whirl (freq_ratio = 1) at each speed; \
              ROSS holds them constant in frequency"
                 .to_string(),

@@ -457,13 +457,10 @@ pub fn summary(merged: &Table) -> MergeSummary {
     }
 }
 
-/// Merge the shards of one sharded sweep (in any order) into the table of the whole sweep;
-/// see the module documentation for the checks. The result equals the table of the
-/// unsharded sweep field by field.
-pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
-    if shards.is_empty() {
-        return Err(MergeError::NoShards);
-    }
+/// A shard that computed no point (more shards than points, or only failed points) lacks
+/// the HDF5-only quantities named after a computed point: give it the richest shard's
+/// extra quantities, all NaN, as the whole sweep writes for such rows.
+fn pad_shards(shards: &[Table]) -> Vec<Table> {
     // The HDF5-only quantities are named after a computed point: a shard that computed none
     // (more shards than points, or only failed points) has only the common ones. Give it the
     // richest shard's extra quantities, all NaN, as the whole sweep writes for such rows.
@@ -474,7 +471,7 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
             a
         }
     });
-    let padded: Vec<Table> = shards
+    shards
         .iter()
         .map(|t| {
             let n = t.quantities.len();
@@ -499,9 +496,11 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
                 t.clone()
             }
         })
-        .collect();
-    let shards = &padded[..];
-    // Every table is a shard.
+        .collect()
+}
+
+/// Every table is a shard: its `shard` attribute.
+fn shard_refs(shards: &[Table]) -> Result<Vec<ShardRef>, MergeError> {
     let mut refs = Vec::with_capacity(shards.len());
     for (position, t) in shards.iter().enumerate() {
         let value = t
@@ -521,18 +520,26 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
             count,
         });
     }
-    let required = |t: &Table, r: ShardRef, attribute: &str| -> Result<String, MergeError> {
-        t.attribute(attribute)
-            .map(str::to_string)
-            .ok_or_else(|| MergeError::MissingAttribute {
-                shard: r,
-                attribute: attribute.to_string(),
-            })
-    };
+    Ok(refs)
+}
+
+/// A root attribute the merge needs.
+fn required(t: &Table, r: ShardRef, attribute: &str) -> Result<String, MergeError> {
+    t.attribute(attribute)
+        .map(str::to_string)
+        .ok_or_else(|| MergeError::MissingAttribute {
+            shard: r,
+            attribute: attribute.to_string(),
+        })
+}
+
+/// The shards come from one sweep: tool version, config, shard count and layout. Returns
+/// the config.
+fn check_same_sweep(shards: &[Table], refs: &[ShardRef]) -> Result<String, MergeError> {
     let (t0, r0) = (&shards[0], refs[0]);
     let version0 = required(t0, r0, "tool_version")?;
     let config0 = required(t0, r0, "config")?;
-    for (t, &r) in shards.iter().zip(&refs).skip(1) {
+    for (t, &r) in shards.iter().zip(refs).skip(1) {
         let version = required(t, r, "tool_version")?;
         if version != version0 {
             return Err(MergeError::ToolVersionDiffers {
@@ -543,7 +550,7 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
             });
         }
     }
-    for (t, &r) in shards.iter().zip(&refs).skip(1) {
+    for (t, &r) in shards.iter().zip(refs).skip(1) {
         let config = required(t, r, "config")?;
         if config != config0 {
             let (line, first_line, other_line) = first_difference(&config0, &config);
@@ -564,14 +571,17 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
             });
         }
     }
-    for (t, &r) in shards.iter().zip(&refs).skip(1) {
+    for (t, &r) in shards.iter().zip(refs).skip(1) {
         check_same_layout(t0, r0, t, r)?;
     }
+    Ok(config0)
+}
 
-    // Shards 0 .. N-1, each exactly once.
-    let count = r0.count;
+/// The position of the table of each shard index, each index present exactly once.
+fn owner_tables(refs: &[ShardRef]) -> Result<Vec<usize>, MergeError> {
+    let count = refs[0].count;
     let mut by_index: Vec<Vec<usize>> = vec![Vec::new(); count];
-    for r in &refs {
+    for r in refs {
         by_index[r.index].push(r.position);
     }
     if let Some((index, positions)) = by_index.iter().enumerate().find(|(_, p)| p.len() > 1) {
@@ -590,9 +600,11 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
             present,
         });
     }
-    let owner_table: Vec<usize> = by_index.iter().map(|p| p[0]).collect();
+    Ok(by_index.iter().map(|p| p[0]).collect())
+}
 
-    // Rows per equilibrium point.
+/// Rows per equilibrium point: the product of the axes after the equilibrium axes.
+fn rows_per_point(t0: &Table, r0: ShardRef) -> Result<usize, MergeError> {
     let value = required(t0, r0, EQUILIBRIUM_AXES_ATTRIBUTE)?;
     let naxes = t0.axes.len();
     let eq_axes = value
@@ -605,11 +617,17 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
             value: value.clone(),
             axes: naxes,
         })?;
-    let rows_per_point: usize = t0.axes[eq_axes..].iter().map(|a| a.values.len()).product();
-    let rows = t0.len();
+    Ok(t0.axes[eq_axes..].iter().map(|a| a.values.len()).product())
+}
 
-    // Every point computed by its owner and by no other shard.
-    for (t, &r) in shards.iter().zip(&refs) {
+/// Every point computed by its owner and by no other shard.
+fn check_ownership(
+    shards: &[Table],
+    refs: &[ShardRef],
+    rows_per_point: usize,
+) -> Result<(), MergeError> {
+    let (rows, count) = (shards[0].len(), refs[0].count);
+    for (t, &r) in shards.iter().zip(refs) {
         let inconsistent = |what: &str, n: usize| MergeError::Inconsistent {
             shard: r,
             reason: format!("{what} has {n} entries, the table has {rows} rows"),
@@ -654,6 +672,26 @@ pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
             }
         }
     }
+
+    Ok(())
+}
+
+/// Merge the shards of one sharded sweep (in any order) into the table of the whole sweep;
+/// see the module documentation for the checks. The result equals the table of the
+/// unsharded sweep field by field.
+pub fn merge(shards: &[Table]) -> Result<Table, MergeError> {
+    if shards.is_empty() {
+        return Err(MergeError::NoShards);
+    }
+    let padded = pad_shards(shards);
+    let shards = &padded[..];
+    let refs = shard_refs(shards)?;
+    let config0 = check_same_sweep(shards, &refs)?;
+    let owner_table = owner_tables(&refs)?;
+    let (t0, r0) = (&shards[0], refs[0]);
+    let rows_per_point = rows_per_point(t0, r0)?;
+    check_ownership(shards, &refs, rows_per_point)?;
+    let (rows, count) = (t0.len(), r0.count);
 
     // Each point's rows from its owner.
     let template = &shards[owner_table[0]];

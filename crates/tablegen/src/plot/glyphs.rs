@@ -14,6 +14,10 @@ use plotters_backend::{
     FontFamily, FontStyle, FontTransform,
 };
 
+/// The font of every text of a plot: DejaVu Sans, bundled so that no system font or
+/// fontconfig is needed (assets/fonts/README.md).
+pub(super) static FONT: &[u8] = include_bytes!("../../../../assets/fonts/DejaVuSans.ttf");
+
 /// A backend whose text is drawn by [`draw_glyphs`].
 pub(super) struct StraightText<B> {
     inner: B,
@@ -203,7 +207,7 @@ mod tests {
 
     /// The lowest row a text covers (coverage above a quarter).
     fn bottom(text: &str, size: f64) -> i32 {
-        let font = FontRef::try_from_slice(super::super::render::FONT).unwrap();
+        let font = FontRef::try_from_slice(FONT).unwrap();
         let black = BackendColor {
             alpha: 1.0,
             rgb: (0, 0, 0),

@@ -2,6 +2,7 @@
 //!
 //! The work is split by responsibility:
 //!
+//! - [`figure`]: what is drawn, independent of the backend ([`Figure`], [`Curve`]);
 //! - [`select`]: which data a plot shows: the curves picked from a [`Table`](crate::Table)
 //!   by a [`PlotRequest`] (x axis, quantities, series axis, fixed axes), each point with
 //!   the kind of its row ([`PointKind`], from the table's `status` column);
@@ -23,150 +24,13 @@
 //! assert!(String::from_utf8(svg).unwrap().contains("stiffness kxx C / W [-]"));
 //! ```
 
+pub mod figure;
 pub mod format;
 mod glyphs;
 pub mod render;
 pub mod select;
 pub mod style;
 
+pub use figure::{Curve, Figure, PlotError, PointKind, Summary, MAX_SIDE, MIN_SIDE};
 pub use render::{render, ImageFormat};
 pub use select::{figure, PlotRequest};
-
-/// Smallest and largest image side accepted, in pixels.
-pub const MIN_SIDE: u32 = 100;
-pub const MAX_SIDE: u32 = 8000;
-
-/// Everything that can go wrong while building or drawing a plot. The messages name the
-/// command-line options (`--x`, `--y`, `--at`, ...) of `bearing-tables plot`.
-#[derive(Debug, thiserror::Error)]
-pub enum PlotError {
-    /// A request that does not fit the table (unknown name, axis not fixed, ...).
-    #[error("{0}")]
-    Request(String),
-    #[error("cannot draw the plot: {0}")]
-    Draw(String),
-    #[error("cannot encode the PNG image: {0}")]
-    Png(String),
-    #[error("the bundled font (DejaVu Sans) cannot be loaded")]
-    Font,
-}
-
-/// What a row of the table says about a plotted point (its `status` column).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PointKind {
-    /// A valid point (`"ok"`).
-    Ok,
-    /// A valid point whose valve voltage reached its limit (`"saturated"`): drawn with a
-    /// hollow marker.
-    Saturated,
-    /// A failed point (any other status): a gap in the line, whatever its value.
-    Failed,
-}
-
-impl PointKind {
-    /// The kind of a row of status `status`.
-    pub fn of_status(status: &str) -> PointKind {
-        if status == crate::table::SATURATED {
-            PointKind::Saturated
-        } else if crate::table::is_failure(status) {
-            PointKind::Failed
-        } else {
-            PointKind::Ok
-        }
-    }
-}
-
-/// One curve: points sorted by x. The line breaks at failed points and where y is NaN or
-/// infinite.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Curve {
-    pub label: String,
-    pub points: Vec<(f64, f64)>,
-    /// The kind of each point's row, parallel to `points`.
-    pub kinds: Vec<PointKind>,
-}
-
-impl Curve {
-    /// Whether point `i` is drawn (a valid row with a finite value).
-    pub fn drawn(&self, i: usize) -> bool {
-        self.kinds[i] != PointKind::Failed && self.points[i].1.is_finite()
-    }
-
-    /// The runs of consecutive drawn points (failed rows and NaN or infinite values break
-    /// the line).
-    pub fn segments(&self) -> Vec<Vec<(f64, f64)>> {
-        let mut out = Vec::new();
-        let mut run = Vec::new();
-        for (i, &p) in self.points.iter().enumerate() {
-            if self.drawn(i) {
-                run.push(p);
-            } else if !run.is_empty() {
-                out.push(std::mem::take(&mut run));
-            }
-        }
-        if !run.is_empty() {
-            out.push(run);
-        }
-        out
-    }
-}
-
-/// Everything drawn, independent of the backend.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Figure {
-    pub title: String,
-    pub x_label: String,
-    pub y_label: String,
-    pub curves: Vec<Curve>,
-    pub x_range: (f64, f64),
-    pub y_range: (f64, f64),
-    pub logx: bool,
-    pub logy: bool,
-    pub width: u32,
-    pub height: u32,
-    /// Whether a legend is drawn (several curves, or saturated points to explain).
-    pub legend: bool,
-}
-
-/// Counts of a figure's points for the command's summary line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Summary {
-    pub curves: usize,
-    pub points: usize,
-    /// Points of failed rows (by their status), left as gaps.
-    pub failed: usize,
-    /// Points of valid rows whose value is NaN or infinite (e.g. `mcrit = inf` where there
-    /// is no instability threshold), left as gaps.
-    pub not_finite: usize,
-    /// Points of saturated rows (hollow markers).
-    pub saturated: usize,
-}
-
-impl Figure {
-    /// Whether any drawn point is of a saturated row.
-    pub fn has_saturated(&self) -> bool {
-        self.curves
-            .iter()
-            .any(|c| (0..c.points.len()).any(|i| c.drawn(i) && c.kinds[i] == PointKind::Saturated))
-    }
-
-    /// The counts of the figure's points.
-    pub fn summary(&self) -> Summary {
-        let mut s = Summary {
-            curves: self.curves.len(),
-            ..Summary::default()
-        };
-        for c in &self.curves {
-            for (i, (&(_, y), &k)) in c.points.iter().zip(&c.kinds).enumerate() {
-                s.points += 1;
-                match k {
-                    PointKind::Failed => s.failed += 1,
-                    _ if !y.is_finite() => s.not_finite += 1,
-                    PointKind::Saturated if c.drawn(i) => s.saturated += 1,
-                    _ => {}
-                }
-            }
-        }
-        s
-    }
-}

@@ -16,14 +16,10 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::FontTransform;
 
+use super::figure::{Curve, Figure, PlotError, PointKind};
 use super::format::{fit_text, linear_ticks, log_ticks, tick_on, Fitted};
-use super::glyphs::StraightText;
+use super::glyphs::{StraightText, FONT};
 use super::style::{curve_style, Marker, Rgb};
-use super::{Curve, Figure, PlotError, PointKind};
-
-/// The font of every text of a plot: DejaVu Sans, bundled so that no system font or
-/// fontconfig is needed (assets/fonts/README.md).
-pub(super) static FONT: &[u8] = include_bytes!("../../../../assets/fonts/DejaVuSans.ttf");
 
 /// The legend's text for saturated rows.
 pub const SATURATED_LEGEND: &str = "hollow marker: saturated row (valve voltage at its limit)";

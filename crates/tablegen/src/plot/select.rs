@@ -1,7 +1,7 @@
 //! Which data a plot shows: the curves a [`PlotRequest`] picks from a table.
 
+use super::figure::{Curve, Figure, PlotError, PointKind};
 use super::format::{label, padded_range, unit_text, value_with_unit};
-use super::{Curve, Figure, PlotError, PointKind};
 use crate::table::{Axis, Quantity, Table};
 
 /// What to plot, as the options of `bearing-tables plot` give it.

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::json::ordered;
-use super::{reread_over, source_name, ReadError};
+use super::open::{reread_over, source_name, ReadError};
 use crate::interp::{GridTable, InterpError, Location, Method, Options, ECCENTRICITY, SOMMERFELD};
 use crate::ross::{self, units_hint, PhysicalBearing, RossError, FREQ_RATIO};
 
