@@ -202,6 +202,23 @@ fn marker_styles(c: RGBColor, hollow: bool, stroke: u32) -> (ShapeStyle, ShapeSt
     }
 }
 
+/// The outline of a legend marker of radius `r` (a circle as a 12-gon).
+fn legend_marker(marker: Marker, r: i32) -> Vec<(i32, i32)> {
+    let q = (r * 9) / 10;
+    match marker {
+        Marker::Circle => (0..12)
+            .map(|k| {
+                let a = std::f64::consts::PI * f64::from(k) / 6.0;
+                let rf = f64::from(r);
+                ((rf * a.cos()).round() as i32, (rf * a.sin()).round() as i32)
+            })
+            .collect(),
+        Marker::Square => vec![(-q, -q), (q, -q), (q, q), (-q, q)],
+        Marker::Triangle => vec![(0, -r - 1), (r + 1, r), (-r - 1, r)],
+        Marker::Diamond => vec![(0, -r - 1), (r + 1, 0), (0, r + 1), (-r - 1, 0)],
+    }
+}
+
 /// A closed outline through `pts`.
 fn closed(pts: &[(i32, i32)]) -> Vec<(i32, i32)> {
     let mut v = pts.to_vec();
@@ -276,11 +293,21 @@ where
     }
     .map_err(drawing_error)?;
     if f.legend {
+        // The curve's line (dashed: with a gap either side of the marker) and marker shape.
         let len = s.px(24.0) as i32;
+        let gap = if st.dashed { r + s.px(3.0) as i32 } else { 0 };
+        let outline = legend_marker(st.marker, r.max(2));
         anno.label(c.label.as_str()).legend(move |(lx, ly)| {
             EmptyElement::at((lx, ly))
-                + PathElement::new(vec![(0, 0), (len, 0)], line)
-                + Circle::new((len / 2, 0), r.max(2) as u32, color(st.color).filled())
+                + PathElement::new(vec![(0, 0), (len / 2 - gap, 0)], line)
+                + PathElement::new(vec![(len / 2 + gap, 0), (len, 0)], line)
+                + Polygon::new(
+                    outline
+                        .iter()
+                        .map(|&(x, y)| (x + len / 2, y))
+                        .collect::<Vec<_>>(),
+                    color(st.color).filled(),
+                )
         });
     }
     Ok(())
