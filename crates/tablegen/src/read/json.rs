@@ -1,6 +1,7 @@
 //! The one-line JSON of the reading commands: serde_json with `", "` and `": "` between
-//! items (the layout `interp --format json` has always printed), NaN and infinities as
-//! `null` (serde_json's rule for non-finite numbers).
+//! items and numbers in Rust's shortest round-trip form (`{:?}`: `2.0`, `1e-7`), the
+//! layout `interp --format json` has always printed; NaN and infinities as `null`
+//! (serde_json's rule for non-finite numbers).
 
 use serde::Serialize;
 use serde_json::ser::Formatter;
@@ -34,6 +35,10 @@ impl Formatter for OneLine {
     }
     fn begin_object_value<W: ?Sized + io::Write>(&mut self, w: &mut W) -> io::Result<()> {
         w.write_all(b": ")
+    }
+    /// Finite values only: serde_json writes `null` for the others itself.
+    fn write_f64<W: ?Sized + io::Write>(&mut self, w: &mut W, value: f64) -> io::Result<()> {
+        write!(w, "{value:?}")
     }
 }
 
@@ -85,5 +90,18 @@ mod tests {
             to_line(&t),
             r#"{"a": null, "b": ["x\"y", "z"], "c": {"z": 0.5, "a": null}, "d": null}"#
         );
+        for x in [
+            2.0,
+            1e-7,
+            1e-5,
+            123456.0,
+            1e15,
+            1e16,
+            1.5e300,
+            -0.0,
+            0.1 + 0.2,
+        ] {
+            assert_eq!(to_line(&x), format!("{x:?}"));
+        }
     }
 }
