@@ -9,6 +9,8 @@ pub mod compare;
 pub mod interp;
 pub mod io;
 pub mod merge;
+pub mod plot;
+pub mod read;
 pub mod ross;
 pub mod table;
 
