@@ -509,9 +509,9 @@ fn wfr_and_mcrit_follow_lunds_closed_forms() {
     let mut plan = tablegen::parse(&text).unwrap();
     plan.points = tablegen::config::PointAxis::Sommerfeld(vec![1.0]);
     plan.frequency = tablegen::config::FrequencyAxis::Ratio(vec![1.0]);
-    plan.gain_p = vec![1.0e4];
-    plan.gain_d = vec![0.0];
-    let mut tp = tablegen::family::tilting::TiltingPad::of(&plan)
+    plan.gains.gain_p = vec![1.0e4];
+    plan.gains.gain_d = vec![0.0];
+    let mut tp = tablegen::family::tilting::TiltingPad::of(plan.family.as_ref())
         .unwrap()
         .clone();
     tp.supply_pressure_pa.truncate(1);

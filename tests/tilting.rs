@@ -303,7 +303,7 @@ name = "x"
 "#;
     let plan = tablegen::parse(base).unwrap();
     let Some(tablegen::family::tilting::TiltingPad { bearing, .. }) =
-        tablegen::family::tilting::TiltingPad::of(&plan)
+        tablegen::family::tilting::TiltingPad::of(plan.family.as_ref())
     else {
         panic!("not a tilting-pad plan")
     };

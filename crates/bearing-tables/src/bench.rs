@@ -180,9 +180,9 @@ fn active(reps: usize) -> anyhow::Result<()> {
     plan.points = tablegen::config::PointAxis::Sommerfeld(som.clone());
     plan.frequency =
         tablegen::config::FrequencyAxis::Ratio((1..=30).map(|k| 0.25 * k as f64).collect());
-    plan.gain_p = (0..21).map(|k| -2.0e4 + 2.0e3 * k as f64).collect();
-    plan.gain_d = (0..21).map(|k| -40.0 + 4.0 * k as f64).collect();
-    let Some(tp) = tablegen::family::tilting::TiltingPad::of(&plan) else {
+    plan.gains.gain_p = (0..21).map(|k| -2.0e4 + 2.0e3 * k as f64).collect();
+    plan.gains.gain_d = (0..21).map(|k| -40.0 + 4.0 * k as f64).collect();
+    let Some(tp) = tablegen::family::tilting::TiltingPad::of(plan.family.as_ref()) else {
         anyhow::bail!("the active example is a tilting-pad bearing");
     };
     let mut tp = tp.clone();
@@ -212,10 +212,11 @@ fn active(reps: usize) -> anyhow::Result<()> {
     let lub = bearing.active.as_ref().expect("active");
     let ph = bearing.physical.as_ref().expect("physical");
     let gains: Vec<Gains> = plan
+        .gains
         .gain_p
         .iter()
         .flat_map(|&p| {
-            plan.gain_d.iter().map(move |&d| Gains {
+            plan.gains.gain_d.iter().map(move |&d| Gains {
                 p_v_per_m: p,
                 d_v_s_per_m: d,
             })

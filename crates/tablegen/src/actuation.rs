@@ -4,10 +4,9 @@
 //! superposition from each equilibrium's stored responses, no Reynolds solve) and the
 //! root attributes of actively lubricated tables, and evaluates an equilibrium's rows.
 
-use crate::config::Plan;
-use crate::family::whirl::whirl_fixed_point;
-use crate::family::{Extra, PointRow};
+use crate::row::{Extra, PointRow};
 use crate::table::Axis;
+use crate::whirl::whirl_fixed_point;
 use bearing_geometry::active::{ActiveDynamics, FrequencyTerms, Gains};
 use bearing_geometry::stability::lund_stability;
 use bearing_geometry::{GeometryError, TiltingPadBearing, TiltingPadModel, TiltingPadSolution};
@@ -16,8 +15,29 @@ use bearing_geometry::{GeometryError, TiltingPadBearing, TiltingPadModel, Tiltin
 /// speed (rpm).
 pub const SPEED_ATTRIBUTE: &str = "operating_speed_rpm";
 
-/// The gain axes of a plan, in the order of the table (before `freq_ratio`).
-pub fn gain_axes(plan: &Plan) -> Vec<Axis> {
+/// A named gain set: proportional (V/m) and derivative (V s/m) gains per valve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GainSet {
+    pub name: String,
+    pub per_valve: Vec<Gains>,
+}
+
+/// The gain axes of a table (empty without active lubrication).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct GainAxes {
+    /// Proportional (V/m) and derivative (V s/m) gains of every valve, two axes.
+    pub gain_p: Vec<f64>,
+    pub gain_d: Vec<f64>,
+    /// Pressure-feedback gains (V/Pa), an axis before the other gains; empty: the config's
+    /// `active.valve.pressure-gain-v-per-pa`, no axis.
+    pub gain_pressure: Vec<f64>,
+    /// Named gain sets (per valve), in place of the `gain_p` and `gain_d` axes (which are then
+    /// empty): the axis `gain_set` indexes them.
+    pub gain_sets: Vec<GainSet>,
+}
+
+/// The gain axes, in the order of the table (before the frequency).
+pub fn gain_axes(plan: &GainAxes) -> Vec<Axis> {
     let mut axes = Vec::new();
     if !plan.gain_pressure.is_empty() {
         axes.push(Axis {
@@ -69,7 +89,7 @@ pub fn gain_axes(plan: &Plan) -> Vec<Axis> {
 }
 
 /// Table rows per equilibrium point and frequency: the product of the gain axes.
-pub fn gain_points(plan: &Plan) -> usize {
+pub fn gain_points(plan: &GainAxes) -> usize {
     gain_axes(plan).iter().map(|a| a.values.len()).product()
 }
 
@@ -97,7 +117,7 @@ pub fn attributes(bearing: &TiltingPadBearing) -> Vec<(String, String)> {
 pub fn active_rows(
     model: &TiltingPadModel,
     sol: &TiltingPadSolution,
-    plan: &Plan,
+    plan: &GainAxes,
     freqs: &[f64],
     row: &mut PointRow,
 ) -> Result<(), GeometryError> {

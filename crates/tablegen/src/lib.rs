@@ -17,7 +17,9 @@ pub mod table;
 pub use table::{Axis, FlatTable, Quantity, Table};
 pub mod config;
 pub mod family;
+pub mod row;
 pub mod sweep;
+pub mod whirl;
 
 pub use config::{parse, ConfigError, Plan};
 pub use sweep::{run, SweepResult};

@@ -5,14 +5,16 @@
 //! depend on the number of threads or on the order in which points finish: the output is
 //! bit-for-bit the same for any thread count.
 
-use crate::config::{Plan, PointAxis, Rotation};
-use crate::family::{PointRow, PointSpec, Target};
+use crate::config::{Plan, Rotation};
+use crate::family::PointRow;
 use crate::table::Table;
 use bearing_geometry::GeometryError;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
-pub use crate::assemble::{build_table, DEFINITIONS, FRAME, FRICTION_MODEL};
+pub use crate::assemble::{
+    build_table, DEFINITIONS, EQUILIBRIUM_AXES_ATTRIBUTE, FRAME, FRICTION_MODEL,
+};
 pub use crate::family::Coefficients;
 pub use crate::table::SATURATED;
 
@@ -65,11 +67,6 @@ pub const ACTIVE_SPEED_ATTRIBUTE: &str = crate::actuation::SPEED_ATTRIBUTE;
 /// Root attribute naming the shard of a shard table (`"K/N"`); absent in a whole table.
 pub const SHARD_ATTRIBUTE: &str = "shard";
 
-/// Root attribute: how many leading axes of the table span its equilibrium points (the
-/// other axes are evaluated from each point's solution by small algebra). A flat row index
-/// `r` belongs to equilibrium point `r / (product of the lengths of the other axes)`.
-pub const EQUILIBRIUM_AXES_ATTRIBUTE: &str = "equilibrium_axes";
-
 /// Run the sweep. `progress` is called once per finished equilibrium point (from worker
 /// threads).
 pub fn run(plan: &Plan, progress: &(dyn Fn() + Sync)) -> Result<SweepResult, GeometryError> {
@@ -85,7 +82,8 @@ pub fn run_shard(
     shard: Option<Shard>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<SweepResult, GeometryError> {
-    let solver = plan.family.solver(plan)?;
+    let speeds = plan.speeds_rad_s();
+    let solver = plan.family.solver(plan.context(&speeds))?;
     let n = plan.n_equilibrium_points();
     let owned: Vec<usize> = (0..n)
         .filter(|&i| shard.is_none_or(|s| s.owns(i)))
@@ -93,7 +91,7 @@ pub fn run_shard(
     let results: Vec<(usize, Result<PointRow, GeometryError>, usize)> = owned
         .par_iter()
         .map(|&i| {
-            let r = solver.solve(&point_spec(plan, i)).map(|(row, f)| {
+            let r = solver.solve(&plan.point(i)).map(|(row, f)| {
                 // A machine turning from y towards x was solved as its mirror image.
                 match plan.operating.map(|o| o.rotation) {
                     Some(Rotation::YToX) => (row.mirrored(), f),
@@ -131,26 +129,4 @@ pub fn run_shard(
         failures,
         factorizations,
     })
-}
-
-/// Equilibrium point `i` of a plan (row-major over the point axes, then the family's axes).
-pub fn point_spec(plan: &Plan, i: usize) -> PointSpec {
-    let nf = plan.n_family_points();
-    let (ip, family_index) = (i / nf, i % nf);
-    let op = plan.operating.as_ref();
-    let (target, speed_rpm) = match &plan.points {
-        PointAxis::Eccentricity(e) => (Target::Eccentricity(e[ip]), op.and_then(|o| o.speed_rpm)),
-        PointAxis::Sommerfeld(s) => (Target::Sommerfeld(s[ip]), op.and_then(|o| o.speed_rpm)),
-        PointAxis::SpeedLoad { speed_rpm, load_n } => {
-            let (n, w) = (speed_rpm[ip / load_n.len()], load_n[ip % load_n.len()]);
-            let op = op.expect("a speed x load plan has [operating]");
-            (Target::Sommerfeld(op.sommerfeld(n, w)), Some(n))
-        }
-    };
-    PointSpec {
-        target,
-        speed_rad_s: speed_rpm.map(crate::config::operating::rad_s),
-        family_index,
-        frequency_ratio: plan.frequency.ratios(speed_rpm),
-    }
 }

@@ -10,7 +10,7 @@ pub mod dimensional;
 
 use crate::config::{FrequencyAxis, Plan, PointAxis};
 use crate::family::{Coefficients, PointRow};
-use crate::sweep::{point_spec, EQUILIBRIUM_AXES_ATTRIBUTE};
+
 use crate::table::{Axis, Quantity, Table, SATURATED};
 use bearing_geometry::Dimensionless;
 use columns::{COEFF_COLUMNS, STATIC_COLUMNS};
@@ -25,6 +25,11 @@ pub const DEFINITIONS: &str = "S = mu N L D (R/C)^2 / W (N rev/s); eccentricity 
 
 /// Friction model (stored as a root attribute).
 pub const FRICTION_MODEL: &str = "journal-surface shear mu U / h + (h / 2R) dp/dx; the Couette part counted over the whole film including the cavitated zone (full film of shear), the pressure part where the film is full";
+
+/// Root attribute: how many leading axes of the table span its equilibrium points (the
+/// other axes are evaluated from each point's solution by small algebra). A flat row index
+/// `r` belongs to equilibrium point `r / (product of the lengths of the other axes)`.
+pub const EQUILIBRIUM_AXES_ATTRIBUTE: &str = "equilibrium_axes";
 
 /// Root attributes naming the physical bearing a table holds for (with `[operating]`).
 pub const PHYSICAL_ATTRIBUTES: [&str; 4] =
@@ -208,7 +213,7 @@ fn frequency_ratios(plan: &Plan, r: &Rows) -> Option<Quantity> {
     };
     let nfreq = plan.frequency.len();
     let ratios: Vec<Vec<f64>> = (0..r.rows.len())
-        .map(|i| point_spec(plan, i).frequency_ratio)
+        .map(|i| plan.point(i).frequency_ratio)
         .collect();
     let mut values = Vec::with_capacity(r.rows.len() * r.nf);
     for point in &ratios {
@@ -232,7 +237,7 @@ fn dimensional_quantities(plan: &Plan, r: &Rows) -> Vec<Quantity> {
     };
     let speeds: Vec<Option<f64>> = (0..r.rows.len())
         .map(|i| {
-            point_spec(plan, i)
+            plan.point(i)
                 .speed_rad_s
                 .map(|w| w * 30.0 / std::f64::consts::PI)
         })
@@ -368,7 +373,7 @@ fn attributes(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, String)> {
             a.push((name.to_string(), format!("{v}")));
         }
     }
-    a.extend(plan.family.attributes(plan));
+    a.extend(plan.family.attributes());
     a
 }
 
@@ -379,7 +384,7 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
     let n_point_axes = axes.len();
     axes.extend(plan.family.equilibrium_axes());
     let n_equilibrium_axes = axes.len();
-    axes.extend(crate::actuation::gain_axes(plan));
+    axes.extend(crate::actuation::gain_axes(&plan.gains));
     axes.push(frequency_axis(plan));
     let r = Rows {
         rows,

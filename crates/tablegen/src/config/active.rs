@@ -3,24 +3,11 @@
 //! ([`on_pads`]; grooved and lobed bearings through their lands as locked pads,
 //! [`on_lands`]), and the gain axes of `[sweep]` ([`gains`]).
 
-use super::journal::Grooves;
-use super::{common, rule, ConfigError, GainSet, RawConfig, Section};
-use crate::family::tilting::TiltingPad;
+use super::{common, rule, ConfigError, GainAxes, GainSet, RawConfig, Section};
 use crate::family::Family;
 use bearing_geometry::active::{Mode, OrificeSite, ValveLine};
-use bearing_geometry::{ActiveLubrication, Physical, Pivot, TiltingPadBearing};
+use bearing_geometry::{ActiveLubrication, Physical, TiltingPadBearing};
 use serde::Deserialize;
-use std::sync::Arc;
-
-/// A named set of gains, one value per valve.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-pub struct RawGainSet {
-    name: String,
-    gain_p: Vec<f64>,
-    #[serde(default)]
-    gain_d: Option<Vec<f64>>,
-}
 
 /// Active lubrication (tilting pads): orifices, servo valves, mode.
 #[derive(Debug, Deserialize)]
@@ -593,59 +580,11 @@ pub fn on_pads(
     Ok(supply)
 }
 
-/// Active lubrication of a grooved or lobed bearing: its lands as locked pads (the same
-/// films: tests/tilting.rs shows locked pads equal the lobed bearing), with the orifices
-/// and valves on them.
-pub fn on_lands(
-    s: &Section,
-    a: &RawActive,
-    g: &Grooves,
-    preload: f64,
-    offset: f64,
-    ld: f64,
-    description: String,
-) -> Result<Arc<dyn Family>, ConfigError> {
-    if g.pressure != 0.0 {
-        return Err(rule(
-            "bearing.grooves.pressure",
-            "must be 0 with [active] (the lands are solved with ambient edges)",
-        ));
+impl RawActive {
+    /// Whether the valves feed the pads' hydraulic chambers (not orifices).
+    pub fn feeds_chambers(&self) -> bool {
+        self.actuator == RawActuator::Chambers
     }
-    if a.actuator == RawActuator::Chambers {
-        return Err(rule(
-            "active.actuator",
-            "\"chambers\" needs tilting pads on chamber pivots",
-        ));
-    }
-    let pitch = 360.0 / g.count as f64;
-    let arc = pitch - g.width_deg;
-    let first = g.first_center_deg + 0.5 * g.width_deg + offset * arc;
-    let mut pads = TiltingPadBearing::equal_pads(
-        ld,
-        g.count,
-        arc,
-        offset,
-        preload,
-        first,
-        Pivot::Rigid,
-        0.0,
-        0.0,
-    )
-    .map_err(|e| rule("bearing.grooves", e.to_string()))?;
-    pads.lock_tilt = true;
-    let supply_pressure_pa = on_pads(s, a, &mut pads, arc)?;
-    pads.validate()
-        .map_err(|e| rule("bearing", e.to_string()))?;
-    Ok(Arc::new(TiltingPad {
-        bearing: pads,
-        chamber_pressure_pa: Vec::new(),
-        pressurized: vec![false; g.count],
-        supply_pressure_pa,
-        description: format!(
-            "{description}; lands numbered from the first groove as pads 1..{} (solved as locked pads) with active lubrication",
-            g.count
-        ),
-    }))
 }
 
 /// Without `[active]`: no supply or gain axis.
@@ -663,14 +602,6 @@ pub fn no_gain_axes(raw: &RawConfig) -> Result<(), ConfigError> {
         }
     }
     Ok(())
-}
-
-/// The gain axes of a plan.
-pub struct GainAxes {
-    pub gain_p: Vec<f64>,
-    pub gain_d: Vec<f64>,
-    pub gain_pressure: Vec<f64>,
-    pub gain_sets: Vec<GainSet>,
 }
 
 /// The gain axes of `[sweep]`, checked against the family's actuation.

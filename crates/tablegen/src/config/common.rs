@@ -29,7 +29,17 @@ pub struct RawSweep {
     pub gain_p: Option<Vec<f64>>,
     pub gain_d: Option<Vec<f64>>,
     pub gain_pressure: Option<Vec<f64>>,
-    pub gain_sets: Option<Vec<super::active::RawGainSet>>,
+    pub gain_sets: Option<Vec<RawGainSet>>,
+}
+
+/// A named set of gains, one value per valve.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawGainSet {
+    pub name: String,
+    pub gain_p: Vec<f64>,
+    #[serde(default)]
+    pub gain_d: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]

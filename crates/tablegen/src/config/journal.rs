@@ -1,11 +1,12 @@
 //! The `[bearing]` table of fixed-geometry journal bearings: `type = "plain"` (360-degree,
 //! axially grooved or partial arc) and `type = "lobed"`. With `[active]`, the lands become
-//! locked pads that carry the actuation ([`super::active::on_lands`]).
+//! locked pads that carry the actuation (`on_lands`).
 
 use super::{active, operating, rule, ConfigError, Section};
 use crate::family::journal::Journal;
+use crate::family::tilting::TiltingPad;
 use crate::family::Family;
-use bearing_geometry::JournalBearing;
+use bearing_geometry::{JournalBearing, Pivot, TiltingPadBearing};
 use serde::Deserialize;
 use std::sync::Arc;
 
@@ -150,7 +151,7 @@ fn family(
             "active lubrication of a fixed-geometry bearing needs its lands: give bearing.grooves (an ungrooved 360-degree or partial-arc bearing is not supported)",
         )),
         (Some(a), Some((g, preload, offset))) => {
-            active::on_lands(s, a, &g, preload, offset, bearing.length_to_diameter, description)
+            on_lands(s, a, &g, preload, offset, bearing.length_to_diameter, description)
         }
     }
 }
@@ -262,4 +263,59 @@ pub fn read_lobed(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
         g.count, l.preload, l.offset
     );
     family(s, bearing, description, Some((g, l.preload, l.offset)))
+}
+
+/// Active lubrication of a grooved or lobed bearing: its lands as locked pads (the same
+/// films: tests/tilting.rs shows locked pads equal the lobed bearing), with the orifices
+/// and valves on them.
+fn on_lands(
+    s: &Section,
+    a: &active::RawActive,
+    g: &Grooves,
+    preload: f64,
+    offset: f64,
+    ld: f64,
+    description: String,
+) -> Result<Arc<dyn Family>, ConfigError> {
+    if g.pressure != 0.0 {
+        return Err(rule(
+            "bearing.grooves.pressure",
+            "must be 0 with [active] (the lands are solved with ambient edges)",
+        ));
+    }
+    if a.feeds_chambers() {
+        return Err(rule(
+            "active.actuator",
+            "\"chambers\" needs tilting pads on chamber pivots",
+        ));
+    }
+    let pitch = 360.0 / g.count as f64;
+    let arc = pitch - g.width_deg;
+    let first = g.first_center_deg + 0.5 * g.width_deg + offset * arc;
+    let mut pads = TiltingPadBearing::equal_pads(
+        ld,
+        g.count,
+        arc,
+        offset,
+        preload,
+        first,
+        Pivot::Rigid,
+        0.0,
+        0.0,
+    )
+    .map_err(|e| rule("bearing.grooves", e.to_string()))?;
+    pads.lock_tilt = true;
+    let supply_pressure_pa = active::on_pads(s, a, &mut pads, arc)?;
+    pads.validate()
+        .map_err(|e| rule("bearing", e.to_string()))?;
+    Ok(Arc::new(TiltingPad {
+        bearing: pads,
+        chamber_pressure_pa: Vec::new(),
+        pressurized: vec![false; g.count],
+        supply_pressure_pa,
+        description: format!(
+            "{description}; lands numbered from the first groove as pads 1..{} (solved as locked pads) with active lubrication",
+            g.count
+        ),
+    }))
 }

@@ -29,12 +29,13 @@ pub mod journal;
 pub mod operating;
 pub mod tilting;
 
+pub use crate::actuation::{GainAxes, GainSet};
 pub use common::{
     FrequencyAxis, PointAxis, DEFAULT_GRID, MAX_NODES, MIN_AXIAL, MIN_CIRCUMFERENTIAL,
 };
 pub use operating::{Operating, Rotation};
 
-use crate::family::Family;
+use crate::family::{Family, PointSpec, SolveContext, Target};
 use bearing_geometry::{GridSpec, NewtonOptions};
 use reynolds_core::Cavitation;
 use serde::Deserialize;
@@ -104,13 +105,6 @@ pub struct RawConfig {
     pub output: common::RawOutput,
 }
 
-/// A named gain set: proportional (V/m) and derivative (V s/m) gains per valve.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GainSet {
-    pub name: String,
-    pub per_valve: Vec<bearing_geometry::Gains>,
-}
-
 /// A validated sweep: everything the solver needs, in the solver's types.
 #[derive(Debug, Clone)]
 pub struct Plan {
@@ -127,16 +121,8 @@ pub struct Plan {
     pub points: PointAxis,
     /// Excitation frequencies: ratios to the running speed, or hertz.
     pub frequency: FrequencyAxis,
-    /// Controller gains (active lubrication): proportional (V/m) and derivative (V s/m)
-    /// axes; empty without active lubrication.
-    pub gain_p: Vec<f64>,
-    pub gain_d: Vec<f64>,
-    /// Pressure-feedback gains (V/Pa), an axis before the other gains; empty: the config's
-    /// `active.valve.pressure-gain-v-per-pa`, no axis.
-    pub gain_pressure: Vec<f64>,
-    /// Named gain sets (per valve), in place of the `gain_p` and `gain_d` axes (which are then
-    /// empty): the axis `gain_set` indexes them.
-    pub gain_sets: Vec<GainSet>,
+    /// The actuation's gain axes (empty without active lubrication).
+    pub gains: GainAxes,
     /// The physical bearing (`[operating]`), None for a purely dimensionless table.
     pub operating: Option<Operating>,
     /// The config text the plan came from (stored in the tables).
@@ -160,7 +146,7 @@ impl Plan {
 
     /// Number of table rows per equilibrium point: frequencies x gains.
     pub fn n_algebra_points(&self) -> usize {
-        self.frequency.len() * crate::actuation::gain_points(self)
+        self.frequency.len() * crate::actuation::gain_points(&self.gains)
     }
 
     /// The distinct running speeds (rad/s) of a table over speed; empty otherwise.
@@ -176,6 +162,42 @@ impl Plan {
     /// L/D of the bearing.
     pub fn length_to_diameter(&self) -> f64 {
         self.family.length_to_diameter()
+    }
+
+    /// What the family's solver needs of the plan (`speeds_rad_s` from
+    /// [`Plan::speeds_rad_s`]).
+    pub fn context<'a>(&'a self, speeds_rad_s: &'a [f64]) -> SolveContext<'a> {
+        SolveContext {
+            grid: &self.grid,
+            cavitation: self.cavitation,
+            newton: &self.newton,
+            speeds_rad_s,
+            gains: &self.gains,
+        }
+    }
+
+    /// Equilibrium point `i` (row-major over the point axes, then the family's axes).
+    pub fn point(&self, i: usize) -> PointSpec {
+        let nf = self.n_family_points();
+        let (ip, family_index) = (i / nf, i % nf);
+        let op = self.operating.as_ref();
+        let (target, speed_rpm) = match &self.points {
+            PointAxis::Eccentricity(e) => {
+                (Target::Eccentricity(e[ip]), op.and_then(|o| o.speed_rpm))
+            }
+            PointAxis::Sommerfeld(s) => (Target::Sommerfeld(s[ip]), op.and_then(|o| o.speed_rpm)),
+            PointAxis::SpeedLoad { speed_rpm, load_n } => {
+                let (n, w) = (speed_rpm[ip / load_n.len()], load_n[ip % load_n.len()]);
+                let op = op.expect("a speed x load plan has [operating]");
+                (Target::Sommerfeld(op.sommerfeld(n, w)), Some(n))
+            }
+        };
+        PointSpec {
+            target,
+            speed_rad_s: speed_rpm.map(operating::rad_s),
+            family_index,
+            frequency_ratio: self.frequency.ratios(speed_rpm),
+        }
     }
 }
 
@@ -243,10 +265,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         newton,
         points,
         frequency,
-        gain_p: gains.gain_p,
-        gain_d: gains.gain_d,
-        gain_pressure: gains.gain_pressure,
-        gain_sets: gains.gain_sets,
+        gains,
         operating,
         config_text: text.to_string(),
     })

@@ -2,8 +2,7 @@
 //! arc, multi-lobe): one Reynolds model over its lands; the coefficients do not depend on
 //! the excitation frequency.
 
-use super::{Family, PointRow, PointSolver, PointSpec, Target};
-use crate::config::Plan;
+use super::{Family, PointRow, PointSolver, PointSpec, SolveContext, Target};
 use bearing_geometry::{GeometryError, JournalBearing, Layout, Model};
 
 /// The mirror image y -> -y of a bearing's layout (each land keeps its number): a land
@@ -26,9 +25,9 @@ pub struct Journal {
 }
 
 impl Journal {
-    /// The fixed-geometry family of a plan, if it is one.
-    pub fn of(plan: &Plan) -> Option<&Journal> {
-        plan.family.as_any().downcast_ref::<Journal>()
+    /// The family as a fixed-geometry bearing, if it is one.
+    pub fn of(family: &dyn Family) -> Option<&Journal> {
+        family.as_any().downcast_ref::<Journal>()
     }
 }
 
@@ -45,22 +44,25 @@ impl Family for Journal {
         self.bearing.length_to_diameter
     }
 
-    fn solver<'a>(&'a self, plan: &'a Plan) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
+    fn solver<'a>(
+        &'a self,
+        ctx: SolveContext<'a>,
+    ) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
         Ok(Box::new(JournalSolver {
-            model: Model::new(&self.bearing, &plan.grid, plan.cavitation)?,
-            plan,
+            model: Model::new(&self.bearing, ctx.grid, ctx.cavitation)?,
+            ctx,
         }))
     }
 }
 
 struct JournalSolver<'a> {
     model: Model,
-    plan: &'a Plan,
+    ctx: SolveContext<'a>,
 }
 
 impl PointSolver for JournalSolver<'_> {
     fn solve(&self, point: &PointSpec) -> Result<(PointRow, usize), GeometryError> {
-        let newton = &self.plan.newton;
+        let newton = self.ctx.newton;
         let sol = match point.target {
             Target::Eccentricity(e) => self.model.at_eccentricity(e, newton)?,
             Target::Sommerfeld(s) => self.model.at_sommerfeld(s, newton)?,

@@ -11,123 +11,29 @@
 //!
 //! Adding a family: a module here (its solver), a module in [`crate::config`] (its config
 //! section, validated into the family), and one registration line in
-//! [`crate::config::FAMILIES`].
+//! [`crate::config::FAMILIES`]. A family never sees the config or the plan: its solver gets a
+//! [`SolveContext`], its points a [`PointSpec`].
 
 pub mod journal;
 pub mod tilting;
-pub mod whirl;
 
-use crate::config::Plan;
+pub use crate::row::{Coefficients, Extra, PointRow, PointSpec, Target};
+
+use crate::actuation::GainAxes;
 use crate::table::Axis;
-use bearing_geometry::stability::Stability;
-use bearing_geometry::{Dimensionless, GeometryError};
+use bearing_geometry::{GeometryError, GridSpec, NewtonOptions};
+use reynolds_core::Cavitation;
 
-/// Stiffness `K = k C / W` and damping `B = b C Omega / W` (row i, column j; axes x, y).
-pub type Coefficients = ([[f64; 2]; 2], [[f64; 2]; 2]);
-
-/// A value written to HDF5 only: name, unit, description, value.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Extra {
-    pub name: String,
-    pub unit: String,
-    pub description: String,
-    pub value: f64,
-    /// The factor the value takes under the mirror y -> -y (a machine turning the other
-    /// way): -1 for a value odd in y (a pad tilt, a cross term of y with x), else 1.
-    pub mirror: f64,
-}
-
-impl Extra {
-    /// A value even under the mirror y -> -y.
-    pub fn new(name: String, unit: &str, description: String, value: f64) -> Extra {
-        Extra {
-            name,
-            unit: unit.to_string(),
-            description,
-            value,
-            mirror: 1.0,
-        }
-    }
-
-    /// The same value with its factor under the mirror.
-    pub fn odd_if(mut self, odd: bool) -> Extra {
-        self.mirror = if odd { -1.0 } else { 1.0 };
-        self
-    }
-}
-
-/// One equilibrium point's values: the static row with the synchronous coefficients and
-/// the stability measures, the coefficients of each of the point's table rows (empty: the
-/// static row's, for every row), and values written to HDF5 only.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PointRow {
-    pub statics: Dimensionless,
-    /// Per table row of the point (row-major over the algebra axes, the frequency fastest);
-    /// empty: the static row's for every row.
-    pub per_frequency: Vec<Coefficients>,
-    /// Per table row: Lund's stability (empty: the static row's).
-    pub stability: Vec<Stability>,
-    /// Per table row: whether a valve saturated (empty: none).
-    pub saturated: Vec<bool>,
-    pub extras: Vec<Extra>,
-}
-
-/// A 2x2 matrix seen in the mirrored frame y -> -y: the cross terms change sign.
-fn mirror_matrix(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
-    [[m[0][0], -m[0][1]], [-m[1][0], m[1][1]]]
-}
-
-impl PointRow {
-    /// The row of the mirror image y -> -y: a bearing of mirrored geometry turning from y
-    /// towards x, solved as its mirror image turning from x towards y. The attitude angle
-    /// and the cross terms change sign; direct terms, loads, films, flows and Lund's
-    /// stability do not; HDF5-only values take their own factor.
-    pub fn mirrored(mut self) -> PointRow {
-        let d = &mut self.statics;
-        d.attitude_deg = -d.attitude_deg;
-        d.k = mirror_matrix(d.k);
-        d.c = mirror_matrix(d.c);
-        for (k, c) in &mut self.per_frequency {
-            *k = mirror_matrix(*k);
-            *c = mirror_matrix(*c);
-        }
-        for e in &mut self.extras {
-            e.value *= e.mirror;
-        }
-        self
-    }
-
-    /// A point whose every row holds the static row's values.
-    pub fn statics_only(statics: Dimensionless) -> PointRow {
-        PointRow {
-            statics,
-            per_frequency: Vec::new(),
-            stability: Vec::new(),
-            saturated: Vec::new(),
-            extras: Vec::new(),
-        }
-    }
-}
-
-/// What an equilibrium point prescribes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Target {
-    /// Eccentricity ratio e / C, load along x.
-    Eccentricity(f64),
-    /// Sommerfeld number (equilibrium for the load along x).
-    Sommerfeld(f64),
-}
-
-/// One equilibrium point as a family solves it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PointSpec {
-    pub target: Target,
-    /// Running speed (rad/s) where the table is physical (`[operating]`): the point's speed.
-    pub speed_rad_s: Option<f64>,
-    /// Index along the family's own equilibrium axes (row-major).
-    pub family_index: usize,
-    /// Frequency ratios (excitation / running speed) of the point's rows.
-    pub frequency_ratio: Vec<f64>,
+/// What a family's solver needs of the plan.
+#[derive(Debug, Clone, Copy)]
+pub struct SolveContext<'a> {
+    pub grid: &'a GridSpec,
+    pub cavitation: Cavitation,
+    pub newton: &'a NewtonOptions,
+    /// The distinct running speeds (rad/s) of a table over speed; empty otherwise.
+    pub speeds_rad_s: &'a [f64],
+    /// The actuation's gain axes.
+    pub gains: &'a GainAxes,
 }
 
 /// A geometry family, validated from a config (see the module doc).
@@ -150,7 +56,7 @@ pub trait Family: Send + Sync + std::fmt::Debug {
         Vec::new()
     }
     /// Root attributes the family adds to its tables.
-    fn attributes(&self, _plan: &Plan) -> Vec<(String, String)> {
+    fn attributes(&self) -> Vec<(String, String)> {
         Vec::new()
     }
     /// The actuation the family carries (active lubrication on its pads), if any.
@@ -158,7 +64,10 @@ pub trait Family: Send + Sync + std::fmt::Debug {
         None
     }
     /// The solver of the plan's points, built once per sweep.
-    fn solver<'a>(&'a self, plan: &'a Plan) -> Result<Box<dyn PointSolver + 'a>, GeometryError>;
+    fn solver<'a>(
+        &'a self,
+        ctx: SolveContext<'a>,
+    ) -> Result<Box<dyn PointSolver + 'a>, GeometryError>;
 }
 
 /// Solves the equilibrium points of one sweep (shared by the worker threads).

@@ -3,10 +3,9 @@
 //! `[active]`, the actuation of [`crate::actuation`] on its pads. Grooved and lobed bearings
 //! with `[active]` come here too, their lands as locked pads (the actuation acts on pads).
 
-use super::whirl::whirl_fixed_point;
-use super::{Extra, Family, PointRow, PointSolver, PointSpec, Target};
-use crate::config::Plan;
+use super::{Extra, Family, PointRow, PointSolver, PointSpec, SolveContext, Target};
 use crate::table::Axis;
+use crate::whirl::whirl_fixed_point;
 use bearing_geometry::groups;
 use bearing_geometry::stability::{lund_stability, Stability};
 use bearing_geometry::{
@@ -36,9 +35,9 @@ pub struct TiltingPad {
 }
 
 impl TiltingPad {
-    /// The tilting-pad family of a plan, if it is one.
-    pub fn of(plan: &Plan) -> Option<&TiltingPad> {
-        plan.family.as_any().downcast_ref::<TiltingPad>()
+    /// The family as a tilting-pad bearing, if it is one.
+    pub fn of(family: &dyn Family) -> Option<&TiltingPad> {
+        family.as_any().downcast_ref::<TiltingPad>()
     }
 
     /// One bearing per chamber pressure (the pressure is part of the bearing).
@@ -64,7 +63,7 @@ impl TiltingPad {
     /// the grids), in the order of the family's axes.
     fn models_at(
         &self,
-        plan: &Plan,
+        ctx: &SolveContext,
         speed_rad_s: Option<f64>,
     ) -> Result<Vec<TiltingPadModel>, GeometryError> {
         let mut models = Vec::new();
@@ -72,7 +71,7 @@ impl TiltingPad {
             if let (Some(ph), Some(w)) = (&mut b.physical, speed_rad_s) {
                 ph.speed_rad_s = w;
             }
-            let m = TiltingPadModel::new(&b, &plan.grid, plan.cavitation)?;
+            let m = TiltingPadModel::new(&b, ctx.grid, ctx.cavitation)?;
             if self.supply_pressure_pa.is_empty() {
                 models.push(m);
             } else {
@@ -133,7 +132,7 @@ impl Family for TiltingPad {
         axes
     }
 
-    fn attributes(&self, _plan: &Plan) -> Vec<(String, String)> {
+    fn attributes(&self) -> Vec<(String, String)> {
         let mut attributes = crate::actuation::attributes(&self.bearing);
         attributes.push((
             "full_matrix_coordinates".to_string(),
@@ -145,21 +144,24 @@ impl Family for TiltingPad {
         attributes
     }
 
-    fn solver<'a>(&'a self, plan: &'a Plan) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
+    fn solver<'a>(
+        &'a self,
+        ctx: SolveContext<'a>,
+    ) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
         // Speed-bound bearings get their models per running speed of the table; the others
         // one set (their dimensionless solution depends on S only).
-        let speeds: Vec<Option<f64>> = match (self.speed_bound(), plan.speeds_rad_s()) {
-            (true, list) if !list.is_empty() => list.into_iter().map(Some).collect(),
+        let speeds: Vec<Option<f64>> = match (self.speed_bound(), ctx.speeds_rad_s) {
+            (true, list) if !list.is_empty() => list.iter().copied().map(Some).collect(),
             _ => vec![None],
         };
         let mut models = Vec::new();
         for &w in &speeds {
-            models.push(self.models_at(plan, w)?);
+            models.push(self.models_at(&ctx, w)?);
         }
         Ok(Box::new(TiltingSolver {
             speeds,
             models,
-            plan,
+            ctx,
         }))
     }
 }
@@ -168,7 +170,7 @@ struct TiltingSolver<'a> {
     speeds: Vec<Option<f64>>,
     /// Per speed, per family index.
     models: Vec<Vec<TiltingPadModel>>,
-    plan: &'a Plan,
+    ctx: SolveContext<'a>,
 }
 
 impl PointSolver for TiltingSolver<'_> {
@@ -178,7 +180,7 @@ impl PointSolver for TiltingSolver<'_> {
             None => &self.models[0],
         };
         let model = &at_speed[point.family_index];
-        let newton = &self.plan.newton;
+        let newton = self.ctx.newton;
         let sol = match point.target {
             Target::Eccentricity(e) => model.at_eccentricity(e, newton)?,
             Target::Sommerfeld(s) => model.at_sommerfeld(s, newton)?,
@@ -188,7 +190,7 @@ impl PointSolver for TiltingSolver<'_> {
             crate::actuation::active_rows(
                 model,
                 &sol,
-                self.plan,
+                self.ctx.gains,
                 &point.frequency_ratio,
                 &mut row,
             )?;
