@@ -405,60 +405,73 @@ fn orifices_of(
         }
     };
     for (k, o) in orifices.iter().enumerate() {
-        let key = format!("active.orifices[{k}]");
-        if !(o.position > 0.0 && o.position < 1.0) {
-            return Err(rule(
-                &format!("{key}.position"),
-                format!("must be in (0, 1) of the arc, got {}", o.position),
-            ));
-        }
-        if !(o.zbar.abs() < 1.0) {
-            return Err(rule(
-                &format!("{key}.zbar"),
-                format!("must be in (-1, 1), got {}", o.zbar),
-            ));
-        }
-        if !(o.diameter_m > 0.0)
-            || !(o.length_m > 0.0)
-            || !o.diameter_m.is_finite()
-            || !o.length_m.is_finite()
-        {
-            return Err(rule(&key, "diameter-m and length-m must be positive"));
-        }
-        if !(o.diameter_m < 0.5 * ph.length_m) {
-            return Err(rule(
-                &format!("{key}.diameter-m"),
-                "must be well below the bearing length",
-            ));
-        }
-        if grid_symmetric && o.zbar != 0.0 {
-            return Err(rule(
-                &format!("{key}.zbar"),
-                "an orifice off the mid-plane has no mirror image: set solver.grid.mid-plane-symmetry = false (or place it on the mid-plane, zbar = 0)",
-            ));
-        }
-        // The whole orifice lies on its pad: inside the arc and the bearing's length.
-        let half_arc = 0.5 * o.diameter_m / ph.radius_m / arc_deg.to_radians();
-        if !(o.position - half_arc > 0.0 && o.position + half_arc < 1.0) {
-            return Err(rule(
-                &format!("{key}.position"),
-                format!(
-                    "the orifice (diameter {} m) must lie on the pad: its edge reaches past the arc",
-                    o.diameter_m
-                ),
-            ));
-        }
-        if !(o.zbar.abs() + o.diameter_m / ph.length_m < 1.0) {
-            return Err(rule(
-                &format!("{key}.zbar"),
-                format!(
-                    "the orifice (diameter {} m) must lie on the pad: its edge reaches past the bearing's end",
-                    o.diameter_m
-                ),
-            ));
-        }
+        check_orifice(k, o, arc_deg, ph, grid_symmetric)?;
     }
     Ok(orifices)
+}
+
+/// One orifice must lie on its pad, inside the arc and the length, and (on a half grid) on
+/// the mid-plane.
+fn check_orifice(
+    k: usize,
+    o: &OrificeSite,
+    arc_deg: f64,
+    ph: &Physical,
+    grid_symmetric: bool,
+) -> Result<(), ConfigError> {
+    let key = format!("active.orifices[{k}]");
+    if !(o.position > 0.0 && o.position < 1.0) {
+        return Err(rule(
+            &format!("{key}.position"),
+            format!("must be in (0, 1) of the arc, got {}", o.position),
+        ));
+    }
+    if !(o.zbar.abs() < 1.0) {
+        return Err(rule(
+            &format!("{key}.zbar"),
+            format!("must be in (-1, 1), got {}", o.zbar),
+        ));
+    }
+    if !(o.diameter_m > 0.0)
+        || !(o.length_m > 0.0)
+        || !o.diameter_m.is_finite()
+        || !o.length_m.is_finite()
+    {
+        return Err(rule(&key, "diameter-m and length-m must be positive"));
+    }
+    if !(o.diameter_m < 0.5 * ph.length_m) {
+        return Err(rule(
+            &format!("{key}.diameter-m"),
+            "must be well below the bearing length",
+        ));
+    }
+    if grid_symmetric && o.zbar != 0.0 {
+        return Err(rule(
+            &format!("{key}.zbar"),
+            "an orifice off the mid-plane has no mirror image: set solver.grid.mid-plane-symmetry = false (or place it on the mid-plane, zbar = 0)",
+        ));
+    }
+    // The whole orifice lies on its pad: inside the arc and the bearing's length.
+    let half_arc = 0.5 * o.diameter_m / ph.radius_m / arc_deg.to_radians();
+    if !(o.position - half_arc > 0.0 && o.position + half_arc < 1.0) {
+        return Err(rule(
+            &format!("{key}.position"),
+            format!(
+                "the orifice (diameter {} m) must lie on the pad: its edge reaches past the arc",
+                o.diameter_m
+            ),
+        ));
+    }
+    if !(o.zbar.abs() + o.diameter_m / ph.length_m < 1.0) {
+        return Err(rule(
+            &format!("{key}.zbar"),
+            format!(
+                "the orifice (diameter {} m) must lie on the pad: its edge reaches past the bearing's end",
+                o.diameter_m
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// The `[active]` section: orifices, valves and mode, and the supply-pressure axis.
