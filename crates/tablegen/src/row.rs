@@ -8,7 +8,8 @@ use bearing_geometry::Dimensionless;
 /// Stiffness `K = k C / W` and damping `B = b C Omega / W` (row i, column j; axes x, y).
 pub type Coefficients = ([[f64; 2]; 2], [[f64; 2]; 2]);
 
-/// A value written to HDF5 only: name, unit, description, value.
+/// A value a family adds to its points beyond the journal-bearing columns: name, unit,
+/// description, value; written to HDF5, and to CSV where the family says so.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Extra {
     pub name: String,
@@ -18,6 +19,8 @@ pub struct Extra {
     /// The factor the value takes under the mirror y -> -y (a machine turning the other
     /// way): -1 for a value odd in y (a pad tilt, a cross term of y with x), else 1.
     pub mirror: f64,
+    /// Whether the value is also a CSV column (after the coefficients); HDF5 only otherwise.
+    pub csv: bool,
 }
 
 impl Extra {
@@ -29,7 +32,14 @@ impl Extra {
             description,
             value,
             mirror: 1.0,
+            csv: false,
         }
+    }
+
+    /// The same value, also written as a CSV column.
+    pub fn in_csv(mut self) -> Extra {
+        self.csv = true;
+        self
     }
 
     /// The same value with its factor under the mirror.

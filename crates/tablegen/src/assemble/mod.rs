@@ -396,7 +396,17 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
     // Last: the HDF5-only values, named from the first computed point (a shard that
     // computed none has none; merge fills them in).
     quantities.extend(extras(&r));
-    let csv_columns = csv_columns(&axes, &quantities, n_point_axes);
+    let mut csv_columns = csv_columns(&axes, &quantities, n_point_axes);
+    // The family's own CSV columns (names from the first computed point), last.
+    if let Some(first) = rows.iter().find_map(|x| x.as_ref().ok()) {
+        csv_columns.extend(
+            first
+                .extras
+                .iter()
+                .filter(|e| e.csv)
+                .map(|e| e.name.clone()),
+        );
+    }
     Table {
         name: plan.name.clone(),
         axes,
