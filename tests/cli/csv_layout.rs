@@ -1,0 +1,77 @@
+//! CSV layout: the header is the documented column list, in the `pandas.read_csv` layout.
+
+use super::*;
+
+#[test]
+fn csv_header_is_the_documented_column_list() {
+    let mut seen_axes = BTreeSet::new();
+    let golden = repo_root().join("tables/golden");
+    for config in bundled_configs() {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("out");
+        sweep(&config, &out, &[]).expect_code(0);
+        let (stem, csv) = written_table(&out);
+        for path in [csv, golden.join(format!("{stem}.csv"))] {
+            let (header, rows) = read_csv(&path);
+            // DESIGN.md: the axes a bearing type adds (chamber pressure, supply pressure,
+            // gains) stand between the static columns and `freq_ratio`; the rest is the
+            // documented list.
+            let physical = header.iter().any(|h| h == "kxx_n_per_m");
+            let core: Vec<String> = header
+                .iter()
+                .filter(|h| !EXTRA_AXES.contains(&h.as_str()))
+                .filter(|h| !DIMENSIONAL_COLUMNS.contains(&h.as_str()))
+                .cloned()
+                .collect();
+            assert_eq!(core, CSV_HEADER, "{}", path.display());
+            if physical {
+                // The dimensional block stands just before `status`, in the documented
+                // order ("load_n" first where the load is not an axis).
+                let n = header.len();
+                assert_eq!(
+                    header[n - 15..n - 1],
+                    DIMENSIONAL_COLUMNS,
+                    "{}",
+                    path.display()
+                );
+            }
+            let fr = header.iter().position(|h| h == "freq_ratio").unwrap();
+            for (k, h) in header.iter().enumerate() {
+                if EXTRA_AXES.contains(&h.as_str()) {
+                    assert!(
+                        k < fr && k > 7,
+                        "{}: axis {h} at column {k}",
+                        path.display()
+                    );
+                }
+            }
+            assert!(!rows.is_empty(), "{}: no rows", path.display());
+            for (i, r) in rows.iter().enumerate() {
+                for (name, f) in header.iter().zip(r) {
+                    if name != "status" {
+                        number(f, &format!("{} row {i} {name}", path.display()));
+                    }
+                }
+                // "saturated": a valid row whose valve reached its linear range's limit.
+                let status = &r[header.len() - 1];
+                assert!(
+                    status == "ok" || status == "saturated",
+                    "{} row {i}: {status}",
+                    path.display()
+                );
+            }
+        }
+        let text = fs::read_to_string(&config).unwrap();
+        seen_axes.insert(if text.contains("\neccentricity =") {
+            "eccentricity"
+        } else {
+            "sommerfeld"
+        });
+    }
+    // Both kinds of sweep (prescribed eccentricity, prescribed load) are covered.
+    assert_eq!(
+        seen_axes.len(),
+        2,
+        "bundled configs cover only {seen_axes:?}"
+    );
+}
