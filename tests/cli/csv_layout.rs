@@ -17,10 +17,19 @@ fn csv_header_is_the_documented_column_list() {
             // gains) stand between the static columns and `freq_ratio`; the rest is the
             // documented list.
             let physical = header.iter().any(|h| h == "kxx_n_per_m");
-            let core: Vec<String> = header
+            // A table over speed and load starts with its two axes and has its frequencies
+            // in hertz before the ratio (README, "Physical tables").
+            let speed_load = header[..2] == ["speed_rpm", "load_n"];
+            let (header_rest, dimensional): (&[String], Vec<&str>) = if speed_load {
+                (&header[2..], DIMENSIONAL_COLUMNS[1..].to_vec())
+            } else {
+                (&header[..], DIMENSIONAL_COLUMNS.to_vec())
+            };
+            let core: Vec<String> = header_rest
                 .iter()
                 .filter(|h| !EXTRA_AXES.contains(&h.as_str()))
                 .filter(|h| !DIMENSIONAL_COLUMNS.contains(&h.as_str()))
+                .filter(|h| !(speed_load && h.as_str() == "frequency_hz"))
                 .cloned()
                 .collect();
             assert_eq!(core, CSV_HEADER, "{}", path.display());
@@ -28,12 +37,8 @@ fn csv_header_is_the_documented_column_list() {
                 // The dimensional block stands just before `status`, in the documented
                 // order ("load_n" first where the load is not an axis).
                 let n = header.len();
-                assert_eq!(
-                    header[n - 15..n - 1],
-                    DIMENSIONAL_COLUMNS,
-                    "{}",
-                    path.display()
-                );
+                let m = dimensional.len();
+                assert_eq!(header[n - 1 - m..n - 1], dimensional, "{}", path.display());
             }
             let fr = header.iter().position(|h| h == "freq_ratio").unwrap();
             for (k, h) in header.iter().enumerate() {
@@ -64,14 +69,17 @@ fn csv_header_is_the_documented_column_list() {
         let text = fs::read_to_string(&config).unwrap();
         seen_axes.insert(if text.contains("\neccentricity =") {
             "eccentricity"
+        } else if text.contains("\nload-n =") {
+            "speed x load"
         } else {
             "sommerfeld"
         });
     }
-    // Both kinds of sweep (prescribed eccentricity, prescribed load) are covered.
+    // Every kind of sweep (prescribed eccentricity, prescribed load, speed x load) is
+    // covered.
     assert_eq!(
         seen_axes.len(),
-        2,
+        3,
         "bundled configs cover only {seen_axes:?}"
     );
 }

@@ -569,7 +569,6 @@ pub fn on_pads(
     bearing: &mut TiltingPadBearing,
     arc_deg: f64,
 ) -> Result<Vec<f64>, ConfigError> {
-    super::operating::no_y_to_x(s.operating, "active lubrication")?;
     let has_speed =
         s.operating.is_some_and(|o| o.speed_rpm.is_some()) || s.raw.sweep.speed_rpm.is_some();
     let ph = match (bearing.physical, has_speed) {
@@ -589,8 +588,27 @@ pub fn on_pads(
         &ph,
         s.raw.solver.grid.mid_plane_symmetry,
     )?;
-    bearing.active = Some(lub);
+    bearing.active = Some(if super::operating::turns_y_to_x(s.operating) {
+        mirror(lub)
+    } else {
+        lub
+    });
     Ok(supply)
+}
+
+/// The mirror image y -> -y of the actuation on mirrored pads (each pad, valve and orifice
+/// keeps its number): valve and sensor axes at `a` go to `-a` (a displacement's projection
+/// on an axis is unchanged, so port A stays on the positive side), an orifice at the
+/// fraction `p` of its pad's arc from the leading edge goes to `1 - p`.
+fn mirror(mut lub: ActiveLubrication) -> ActiveLubrication {
+    for v in &mut lub.valves {
+        v.axis_deg = -v.axis_deg;
+        v.sensor_axis_deg = v.sensor_axis_deg.map(|a| -a);
+    }
+    for o in &mut lub.orifices {
+        o.position = 1.0 - o.position;
+    }
+    lub
 }
 
 impl RawActive {

@@ -306,6 +306,9 @@ fn on_lands(
     .map_err(|e| rule("bearing.grooves", e.to_string()))?;
     pads.lock_tilt = true;
     let supply_pressure_pa = active::on_pads(s, a, &mut pads, arc)?;
+    if operating::turns_y_to_x(s.operating) {
+        crate::family::tilting::mirror(&mut pads);
+    }
     pads.validate()
         .map_err(|e| rule("bearing", e.to_string()))?;
     Ok(Arc::new(TiltingPad {

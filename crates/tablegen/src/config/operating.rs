@@ -129,14 +129,3 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
 pub fn turns_y_to_x(op: Option<&Operating>) -> bool {
     op.is_some_and(|o| o.rotation == Rotation::YToX)
 }
-
-/// `y-to-x` with a feature that does not mirror yet.
-pub fn no_y_to_x(op: Option<&Operating>, what: &str) -> Result<(), ConfigError> {
-    if turns_y_to_x(op) {
-        return Err(rule(
-            "operating.rotation",
-            format!("\"y-to-x\" is not implemented for {what} yet (use \"x-to-y\")"),
-        ));
-    }
-    Ok(())
-}
