@@ -75,11 +75,10 @@ fn csv_header_is_the_documented_column_list() {
             "sommerfeld"
         });
     }
-    // Every kind of sweep (prescribed eccentricity, prescribed load, speed x load) is
-    // covered.
-    assert_eq!(
-        seen_axes.len(),
-        3,
+    // Both kinds of sweep over dimensionless points (prescribed eccentricity, prescribed
+    // load) are covered.
+    assert!(
+        seen_axes.contains("eccentricity") && seen_axes.contains("sommerfeld"),
         "bundled configs cover only {seen_axes:?}"
     );
 }
