@@ -5,7 +5,7 @@
 //! B = b C Omega / W).
 
 use std::f64::consts::PI;
-use tablegen::{ConfigError, Table};
+use tablegen::ConfigError;
 
 /// The physical bearing of these tests: D = 0.1 m, C = 0.1 mm, mu = 0.02 Pa s, L/D = 0.5.
 const D: f64 = 0.1;
@@ -24,22 +24,8 @@ fn close(got: f64, want: f64, rel: f64, what: &str) {
     );
 }
 
-fn sweep(text: &str) -> Table {
-    let plan = tablegen::parse(text).unwrap_or_else(|e| panic!("{e}\n{text}"));
-    let r = tablegen::run(&plan, &|| {}).unwrap();
-    assert!(r.failures.is_empty(), "failures {:?}", r.failures);
-    r.table
-}
-
-/// A quantity's or an axis's value at every row.
-fn col(t: &Table, name: &str) -> Vec<f64> {
-    (0..t.len())
-        .map(|r| {
-            t.value(name, r)
-                .unwrap_or_else(|| panic!("no value {name}"))
-        })
-        .collect()
-}
+mod support;
+use support::{col, sweep};
 
 fn grooved(operating: &str, sweep: &str) -> String {
     format!(

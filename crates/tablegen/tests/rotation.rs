@@ -8,21 +8,8 @@ use tablegen::Table;
 /// The mirrored layout is sampled at angles that differ by whole turns: equal to rounding.
 const SAME: f64 = 1e-9;
 
-fn sweep(text: &str) -> Table {
-    let plan = tablegen::parse(text).unwrap_or_else(|e| panic!("{e}\n{text}"));
-    let r = tablegen::run(&plan, &|| {}).unwrap();
-    assert!(r.failures.is_empty(), "failures {:?}", r.failures);
-    r.table
-}
-
-fn col(t: &Table, name: &str) -> Vec<f64> {
-    (0..t.len())
-        .map(|r| {
-            t.value(name, r)
-                .unwrap_or_else(|| panic!("no value {name}"))
-        })
-        .collect()
-}
+mod support;
+use support::{col, sweep};
 
 /// Columns even and odd under the mirror y -> -y.
 const EVEN: [&str; 13] = [
