@@ -346,6 +346,10 @@ fn attributes(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, String)> {
         ("definitions".into(), DEFINITIONS.into()),
         ("bearing_type".into(), plan.family.description().into()),
         (
+            "equilibrium_unknowns".into(),
+            plan.family.unknowns().join(","),
+        ),
+        (
             "length_to_diameter".into(),
             format!("{}", plan.length_to_diameter()),
         ),

@@ -45,6 +45,12 @@ pub trait Family: Send + Sync + std::fmt::Debug {
     fn description(&self) -> &str;
     /// L/D.
     fn length_to_diameter(&self) -> f64;
+    /// The unknowns of its equilibrium (journal `x`, `y`, then the family's own, such as pad
+    /// tilts), also the coordinates of its full matrices (root attribute
+    /// `equilibrium_unknowns`).
+    fn unknowns(&self) -> Vec<String> {
+        vec!["x".into(), "y".into()]
+    }
     /// Whether the dimensionless coefficients hold for one running speed (and the
     /// `[operating]` bearing) only: pad inertia, pivots or valves in physical units.
     fn speed_bound(&self) -> bool {

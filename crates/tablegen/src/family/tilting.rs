@@ -106,6 +106,10 @@ impl Family for TiltingPad {
                 .any(|p| p.moves_radially() || p.mass_kg > 0.0 || p.inertia_kg_m2 > 0.0)
     }
 
+    fn unknowns(&self) -> Vec<String> {
+        self.bearing.dof_names()
+    }
+
     fn active(&self) -> Option<&bearing_geometry::ActiveLubrication> {
         self.bearing.active.as_ref()
     }
