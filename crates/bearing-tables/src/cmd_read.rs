@@ -262,7 +262,10 @@ fn read_error(e: ReadError) -> anyhow::Error {
     match e {
         ReadError::Interp(
             e @ (InterpError::OutsideAxis { .. } | InterpError::SingleValue { .. }),
-        ) => anyhow!("{e}; pass --extrapolate to extrapolate"),
+        )
+        | ReadError::Ross(RossError::Interp(
+            e @ (InterpError::OutsideAxis { .. } | InterpError::SingleValue { .. }),
+        )) => anyhow!("{e}; pass --extrapolate to extrapolate"),
         ReadError::Ross(
             e @ (RossError::SpeedOutside { .. } | RossError::FrequencyOutside { .. }),
         ) => {
@@ -620,6 +623,19 @@ fn frequency_text(export: &ross::RossBearing, table: &GridTable) -> (String, Str
             ),
             format!("  over speed only, at freq_ratio = {r}"),
         ),
+        (None, None) if table.axis(ross::FREQUENCY_HZ).is_some() => {
+            let f = table
+                .axis(ross::FREQUENCY_HZ)
+                .map(|a| a.values[0])
+                .unwrap_or(f64::NAN);
+            (
+                format!(
+                    "coefficients: over speed only (the table has the single frequency_hz {f}; \
+                     ROSS holds them constant in frequency)"
+                ),
+                "  over speed only (one frequency_hz in the table)".to_string(),
+            )
+        }
         (None, None) => {
             let r = table
                 .axis(ross::FREQ_RATIO)
@@ -687,13 +703,6 @@ fn export_ross(a: RossArgs) -> anyhow::Result<()> {
         Some(spec) => parse_range(spec)?,
         None => a.speed_rpm.clone(),
     };
-    if speeds.is_empty() {
-        bail!("give the speeds: --speed-rpm RPM[,RPM...] or --speed-rpm-range MIN:MAX:COUNT");
-    }
-    let bearing = a
-        .bearing
-        .bearing(true)?
-        .ok_or_else(|| anyhow!("export ross needs {BEARING_OPTIONS}"))?;
     let table = open(&a.table, a.point_axis.as_deref())?;
     let opts = ExportOptions {
         node: a.node,
@@ -705,9 +714,30 @@ fn export_ross(a: RossArgs) -> anyhow::Result<()> {
         at: parse_at(&a.at)?,
         interp: options(a.cubic, a.extrapolate),
     };
-    let ld_recorded = bearing.check_table(&table)?;
-    let export = ross::ross_bearing(&table, &bearing, &speeds, &opts)
-        .map_err(|e| read_error(ReadError::Ross(e)))?;
+    let (export, bearing, ld_recorded) = if ross::is_speed_load(&table) {
+        // The table records its bearing: the options are optional, and checked.
+        let b = &a.bearing;
+        let req = ross::SpeedLoadRequest {
+            speeds_rpm: speeds,
+            load_n: b.load_n,
+            given: [b.diameter_m, b.length_m, b.clearance_m, b.viscosity_pa_s],
+        };
+        let (export, bearing) = ross::ross_bearing_speed_load(&table, &req, &opts)
+            .map_err(|e| read_error(ReadError::Ross(e)))?;
+        (export, bearing, true)
+    } else {
+        if speeds.is_empty() {
+            bail!("give the speeds: --speed-rpm RPM[,RPM...] or --speed-rpm-range MIN:MAX:COUNT");
+        }
+        let bearing = a
+            .bearing
+            .bearing(true)?
+            .ok_or_else(|| anyhow!("export ross needs {BEARING_OPTIONS}"))?;
+        let ld_recorded = bearing.check_table(&table)?;
+        let export = ross::ross_bearing(&table, &bearing, &speeds, &opts)
+            .map_err(|e| read_error(ReadError::Ross(e)))?;
+        (export, bearing, ld_recorded)
+    };
     let text = export.to_toml(&ross_comment(&a, &table, &bearing, &export));
     let path = &a.output;
     io::write_atomically(path, |tmp| {
