@@ -290,8 +290,21 @@ fn options(cubic: bool, extrapolate: bool) -> Options {
 
 /// `bearing-tables interp`.
 pub fn interp(args: InterpArgs) -> anyhow::Result<()> {
-    let bearing = args.bearing.bearing(args.speed_rpm.is_some())?;
     let table = open(&args.table, args.point_axis.as_deref())?;
+    let b = &args.bearing;
+    let bearing = if ross::is_speed_load(&table) && args.speed_rpm.is_some() {
+        // The table records D, L, C and mu (given ones are checked): the speed and the
+        // load (default: a single load_n value) map onto its axes.
+        let load = ross::speed_load::request_load(&table, b.load_n)?;
+        let given = [b.diameter_m, b.length_m, b.clearance_m, b.viscosity_pa_s];
+        Some(ross::speed_load::recorded_bearing(
+            table.table(),
+            load,
+            &given,
+        )?)
+    } else {
+        b.bearing(args.speed_rpm.is_some())?
+    };
     let query = Query {
         at: parse_at(&args.at)?,
         quantities: args.quantity.clone(),

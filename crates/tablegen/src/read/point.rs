@@ -6,7 +6,9 @@ use serde::Serialize;
 use super::json::ordered;
 use super::open::{reread_over, source_name, ReadError};
 use crate::interp::{GridTable, InterpError, Location, Method, Options, ECCENTRICITY, SOMMERFELD};
-use crate::ross::{self, units_hint, PhysicalBearing, RossError, FREQ_RATIO};
+use crate::ross::{
+    self, units_hint, PhysicalBearing, RossError, FREQUENCY_HZ, FREQ_RATIO, LOAD_AXIS, SPEED_AXIS,
+};
 
 /// What to read from a table.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -81,14 +83,73 @@ impl Answer {
     }
 }
 
-/// The interpolation method in words.
-pub fn method_text(method: Method) -> &'static str {
-    match method {
-        Method::MonotoneCubic => {
-            "linear in ln S along sommerfeld; monotone cubic (PCHIP) along the other axes"
-        }
-        Method::Linear => "linear in ln S along sommerfeld; linear along the other axes",
+/// The interpolation method in words, naming the axes of `axes` it applies to: linear in
+/// ln S along `sommerfeld`, linear or monotone cubic along each other axis of several
+/// values (an axis of one value is not interpolated).
+pub fn method_text(axes: &[(&str, usize)], method: Method) -> String {
+    let along = |names: &[&str]| match names {
+        [] => String::new(),
+        [one] => one.to_string(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    };
+    let others: Vec<&str> = axes
+        .iter()
+        .filter(|(n, len)| *n != SOMMERFELD && *len > 1)
+        .map(|(n, _)| *n)
+        .collect();
+    let mut parts = Vec::new();
+    if axes.iter().any(|(n, len)| *n == SOMMERFELD && *len > 1) {
+        parts.push("linear in ln S along sommerfeld".to_string());
     }
+    if !others.is_empty() {
+        let how = match method {
+            Method::MonotoneCubic => "monotone cubic (PCHIP)",
+            Method::Linear => "linear",
+        };
+        parts.push(format!("{how} along {}", along(&others)));
+    }
+    if parts.is_empty() {
+        "none (every axis has one value)".to_string()
+    } else {
+        parts.join("; ")
+    }
+}
+
+/// Set the coordinates that a physical bearing gives on a table over `speed_rpm` x
+/// `load_n`: its speed and load on those axes (D, L, C and mu checked against the recorded
+/// ones), and synchronous whirl where the frequency axis spans it and none is given.
+fn speed_load_point(
+    table: &GridTable,
+    b: &PhysicalBearing,
+    rpm: f64,
+    at: &mut Vec<(String, f64)>,
+    notes: &mut Vec<String>,
+) -> Result<(), ReadError> {
+    if let Some((n, _)) = at.iter().find(|(n, _)| n == SPEED_AXIS || n == LOAD_AXIS) {
+        return Err(ReadError::Request(format!(
+            "--at {n} and the physical options (--speed-rpm, --load-n) both set {n}: give one"
+        )));
+    }
+    b.check_recorded(table.table(), &[rpm])?;
+    b.check_table(table)?;
+    at.insert(0, (LOAD_AXIS.to_string(), b.load_n));
+    at.insert(0, (SPEED_AXIS.to_string(), rpm));
+    let synchronous = [(FREQ_RATIO, 1.0), (FREQUENCY_HZ, rpm / 60.0)];
+    for (axis, value) in synchronous {
+        let Some(v) = table.axis(axis).map(|a| a.values.as_slice()) else {
+            continue;
+        };
+        let spans = v.len() > 1 && v[0] <= value && value <= v[v.len() - 1];
+        let given = at.iter().any(|(n, _)| n == FREQ_RATIO || n == FREQUENCY_HZ);
+        if spans && !given {
+            at.push((axis.to_string(), value));
+            notes.push(format!(
+                "{axis} = {value} (synchronous whirl) by default for a physical bearing; give \
+                 --at {axis}=VALUE for another excitation frequency"
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Set the coordinates that a physical bearing gives: the Sommerfeld number of its speed,
@@ -105,6 +166,9 @@ fn physical_point(
         return Err(ReadError::Request(format!(
             "--speed-rpm must be positive and finite, got {rpm}"
         )));
+    }
+    if ross::is_speed_load(table) {
+        return speed_load_point(table, b, rpm, at, notes);
     }
     if at.iter().any(|(n, _)| n == SOMMERFELD) {
         return Err(ReadError::Request(
@@ -213,6 +277,12 @@ pub fn interpolate(mut table: GridTable, source: &str, q: &Query) -> Result<Answ
         }
         dimensionless.push((name.clone(), Valued { value, unit }));
     }
+    let axes: Vec<(&str, usize)> = table
+        .table()
+        .axes
+        .iter()
+        .map(|a| (a.name.as_str(), a.values.len()))
+        .collect();
     let bearing = q.bearing.as_ref().map(|(b, rpm)| BearingAnswer {
         diameter_m: b.diameter_m,
         length_m: b.length_m,
@@ -228,7 +298,7 @@ pub fn interpolate(mut table: GridTable, source: &str, q: &Query) -> Result<Answ
         format: source_name(table.source()).to_string(),
         name: table.table().name.clone(),
         point: loc.coordinates().to_vec(),
-        method: method_text(q.options.method).to_string(),
+        method: method_text(&axes, q.options.method),
         bearing,
         dimensionless,
         physical,
