@@ -1,0 +1,3 @@
+//! Speed x load tables.
+
+use super::*;
