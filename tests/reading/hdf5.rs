@@ -74,7 +74,6 @@ fn the_hdf5_reader_sees_the_csv_values_for_every_dataset_of_every_golden_table()
     }
 }
 
-
 /// h5py sees the same values as the Rust reader for every dataset of every golden table,
 /// HDF5-only datasets (tilting-pad full matrices, pad tilts) included: `.ci/run` dumps every
 /// dataset as h5py reads it (`.ci/h5py_check.py --dump`, floats as Python's shortest
