@@ -153,7 +153,10 @@ struct RossArgs {
     table: PathBuf,
     #[command(flatten)]
     bearing: BearingOpts,
-    /// Speeds (rpm), comma-separated or repeated.
+    /// Speeds (rpm), comma-separated or repeated. A table over speed_rpm x load_n needs
+    /// no physical option: the speeds default to its speed_rpm axis, D, L, C and mu come
+    /// from its attributes (options given are checked), and --load-n is required only
+    /// when it has several loads.
     #[arg(
         long = "speed-rpm",
         value_name = "RPM[,RPM...]",
