@@ -461,3 +461,40 @@ fn interp_of_a_speed_load_table_names_its_axes_and_maps_the_physical_options_ont
     r.expect_code(2);
     assert!(r.stderr.contains("give one"), "{}", r.stderr);
 }
+
+#[test]
+fn the_csv_file_of_a_speed_load_table_reads_over_its_axes_and_exports_alike() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sl = speed_load_table(tmp.path());
+    let csv = sl.with_extension("csv");
+    let t = open(&csv);
+    let axes: Vec<&str> = t.table().axes.iter().map(|a| a.name.as_str()).collect();
+    assert_eq!(axes, ["speed_rpm", "load_n", "freq_ratio"]);
+    // The CSV records no bearing: the options are needed, and give the HDF5 export.
+    let r = run(&[
+        "export",
+        "ross",
+        csv.to_str().unwrap(),
+        "--load-n",
+        "3500",
+        "-o",
+        tmp.path().join("x.toml").to_str().unwrap(),
+    ]);
+    r.expect_code(2);
+    assert!(r.stderr.contains("give --diameter-m"), "{}", r.stderr);
+    let bearing = [
+        "--load-n",
+        "3500",
+        "--diameter-m",
+        "0.1",
+        "--length-m",
+        "0.05",
+        "--clearance-m",
+        "1e-4",
+        "--viscosity-pa-s",
+        "0.02",
+    ];
+    let from_csv = export_to(tmp.path(), "csv", &csv, &bearing);
+    let from_h5 = export_to(tmp.path(), "h5", &sl, &["--load-n", "3500"]);
+    same_coefficients(&from_csv, &from_h5, 1e-12, "CSV against HDF5");
+}

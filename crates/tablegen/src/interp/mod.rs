@@ -73,6 +73,12 @@ use cells::{linear, pchip_cell};
 pub const SOMMERFELD: &str = "sommerfeld";
 /// Name of the eccentricity ratio (axis or quantity).
 pub const ECCENTRICITY: &str = "eccentricity";
+/// The leading axes of a CSV table over physical operating points (speed, load), and its
+/// excitation-frequency axis (Hz), when present.
+const SPEED_RPM: &str = "speed_rpm";
+const LOAD_N: &str = "load_n";
+const FREQUENCY_HZ: &str = "frequency_hz";
+
 /// Axes that follow the point axis in a CSV file, when present (see the module docs).
 pub const TRAILING_AXES: [&str; 7] = [
     "freq_ratio",
@@ -242,6 +248,16 @@ fn csv_unit(name: &str) -> &'static str {
         "deg"
     } else if name == "chamber_pressure" {
         "Pa"
+    } else if name == SPEED_RPM {
+        "rpm"
+    } else if name == LOAD_N {
+        "N"
+    } else if name == FREQUENCY_HZ {
+        "Hz"
+    } else if name.ends_with("_n_per_m") {
+        "N/m"
+    } else if name.ends_with("_n_s_per_m") {
+        "N s/m"
     } else if DIMENSIONLESS.contains(&name) {
         "1"
     } else {
@@ -349,16 +365,11 @@ impl GridTable {
             }
             None => vec![SOMMERFELD, ECCENTRICITY],
         };
-        for point in &candidates {
-            if flat.column(point).is_none() {
-                continue;
-            }
-            let mut axis_names = vec![*point];
-            axis_names.extend(&trailing);
-            // Column order decides the axis order.
+        // Column order decides the axis order.
+        let build = |mut axis_names: Vec<&str>| -> Result<Option<GridTable>, InterpError> {
             axis_names.sort_by_key(|a| flat.columns.iter().position(|(n, _)| n == a));
             let Some(values) = grid_axes(flat, &axis_names) else {
-                continue;
+                return Ok(None);
             };
             let axes = axis_names
                 .iter()
@@ -391,7 +402,32 @@ impl GridTable {
             };
             let mut g = GridTable::from_table(table)?;
             g.source = Source::Csv;
-            return Ok(g);
+            Ok(Some(g))
+        };
+        // A table over physical operating points: speed_rpm and load_n lead, and with a
+        // frequency_hz axis freq_ratio is a quantity.
+        let has = |n: &str| flat.column(n).is_some();
+        if point_axis.is_none() && has(SPEED_RPM) && has(LOAD_N) {
+            let mut axis_names = vec![SPEED_RPM, LOAD_N];
+            if has(FREQUENCY_HZ) {
+                axis_names.push(FREQUENCY_HZ);
+                axis_names.extend(trailing.iter().filter(|n| **n != "freq_ratio"));
+            } else {
+                axis_names.extend(&trailing);
+            }
+            if let Some(g) = build(axis_names)? {
+                return Ok(g);
+            }
+        }
+        for point in &candidates {
+            if flat.column(point).is_none() {
+                continue;
+            }
+            let mut axis_names = vec![*point];
+            axis_names.extend(&trailing);
+            if let Some(g) = build(axis_names)? {
+                return Ok(g);
+            }
         }
         let tried: Vec<String> = candidates
             .iter()
