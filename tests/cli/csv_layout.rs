@@ -75,10 +75,10 @@ fn csv_header_is_the_documented_column_list() {
             "sommerfeld"
         });
     }
-    // Both kinds of sweep over dimensionless points (prescribed eccentricity, prescribed
-    // load) are covered.
+    // Every kind of sweep (prescribed eccentricity, prescribed load, speed x load) is
+    // covered.
     assert!(
-        seen_axes.contains("eccentricity") && seen_axes.contains("sommerfeld"),
+        seen_axes.len() == 3,
         "bundled configs cover only {seen_axes:?}"
     );
 }

@@ -169,10 +169,18 @@ fn cli_info_lists_axes_quantities_config_and_failed_points() {
         "tool_version bearing-tables",
         "frame        x along the static load",
         "  | name = \"lund_thomsen_ld05\"",
-        "length_to_diameter  0.5",
     ] {
         assert!(r.stdout.contains(want), "no {want:?} in\n{}", r.stdout);
     }
+    // The attribute column is as wide as the longest attribute name.
+    assert!(
+        r.stdout.lines().any(|l| {
+            let mut w = l.split_whitespace();
+            w.next() == Some("length_to_diameter") && w.next() == Some("0.5")
+        }),
+        "no length_to_diameter 0.5 in\n{}",
+        r.stdout
+    );
     let r = run(&["info", golden("three_lobe_ld05.csv").to_str().unwrap()]);
     r.expect_code(0);
     assert!(

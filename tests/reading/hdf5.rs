@@ -39,7 +39,13 @@ fn the_hdf5_reader_sees_the_csv_values_for_every_dataset_of_every_golden_table()
         assert_eq!(h5.status, csv.status, "{stem}: status");
         // And the two files interpolate alike at every cell centre (same grid, same sort).
         let g5 = open(&golden(&format!("{stem}.h5")));
-        let g5 = g5.over_sommerfeld().unwrap();
+        // Over S where the table has it (eccentricity sweeps are re-read over S); a table
+        // over speed and load is read over its own axes.
+        let g5 = if g5.axes().iter().any(|a| a.name == "speed_rpm") {
+            g5
+        } else {
+            g5.over_sommerfeld().unwrap().into_owned()
+        };
         let gc = open(&golden(&format!("{stem}.csv")));
         let shape: Vec<usize> = g5
             .axes()

@@ -206,7 +206,8 @@ fn dimensionless(plan: &Plan, r: &Rows) -> Vec<Quantity> {
     q
 }
 
-/// The frequency ratio of every row of a table over frequencies in hertz.
+/// The frequency ratio of every row of a table over frequencies in hertz (the frequency is
+/// the fastest axis, so row `a` of a point has frequency `a % nfreq`).
 fn frequency_ratios(plan: &Plan, r: &Rows) -> Option<Quantity> {
     let FrequencyAxis::Hertz(_) = plan.frequency else {
         return None;
@@ -215,12 +216,8 @@ fn frequency_ratios(plan: &Plan, r: &Rows) -> Option<Quantity> {
     let ratios: Vec<Vec<f64>> = (0..r.rows.len())
         .map(|i| plan.point(i).frequency_ratio)
         .collect();
-    let mut values = Vec::with_capacity(r.rows.len() * r.nf);
-    for point in &ratios {
-        for a in 0..r.nf {
-            values.push(point[a % nfreq]);
-        }
-    }
+    // NaN, as every value, for the rows of a failed point or of one outside the shard.
+    let values = r.per_row(&|i, a, _| ratios[i][a % nfreq]);
     Some(quantity(
         "freq_ratio",
         "1",
