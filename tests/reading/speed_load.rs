@@ -320,7 +320,7 @@ fn export_ross_of_a_frequency_hz_axis_maps_it_to_the_ross_frequencies() {
 }
 
 #[test]
-fn interp_of_a_speed_load_table_names_its_axes_and_maps_the_physical_options_onto_them() {
+fn interp_of_a_speed_load_table_names_the_axes_it_interpolates_along() {
     let tmp = tempfile::tempdir().unwrap();
     let sl = speed_load_table(tmp.path());
     let p = sl.to_str().unwrap();
@@ -343,7 +343,6 @@ fn interp_of_a_speed_load_table_names_its_axes_and_maps_the_physical_options_ont
         "{}",
         r.stdout
     );
-    let by_axes = text_value(&r.stdout, "kxx_n_per_m");
     let r = run(&[
         "interp",
         p,
@@ -380,6 +379,27 @@ fn interp_of_a_speed_load_table_names_its_axes_and_maps_the_physical_options_ont
         "{}",
         r.stdout
     );
+}
+
+#[test]
+fn interp_maps_the_physical_options_onto_the_axes_of_a_speed_load_table() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sl = speed_load_table(tmp.path());
+    let p = sl.to_str().unwrap();
+    let r = run(&[
+        "interp",
+        p,
+        "--at",
+        "speed_rpm=3000",
+        "--at",
+        "load_n=3500",
+        "--at",
+        "freq_ratio=1",
+        "-q",
+        "kxx,kxx_n_per_m",
+    ]);
+    r.expect_code(0);
+    let by_axes = text_value(&r.stdout, "kxx_n_per_m");
     // The physical options: speed and load onto the axes (synchronous by default), the
     // bearing from the attributes; the same point as by the axes.
     let r = run(&[
