@@ -243,7 +243,7 @@ fn valve_of(a: &RawActive, sweep: &common::RawSweep) -> Result<Valve, ConfigErro
 
 /// The valve lines: axes, ports on pads, gain scales, line capacitance.
 fn valve_lines(a: &RawActive, v: &Valve, n_pads: usize) -> Result<Vec<ValveLine>, ConfigError> {
-    let (valve, chambers) = (v.valve, v.chambers);
+    let (valve, chambers, mode) = (v.valve, v.chambers, v.mode);
     let v = &a.valve;
     let pad = |k: i64, key: &str| -> Result<usize, ConfigError> {
         if k < 1 || k as usize > n_pads {
@@ -291,6 +291,12 @@ fn valve_lines(a: &RawActive, v: &Valve, n_pads: usize) -> Result<Vec<ValveLine>
         return Err(rule(
             "active.valve.pressure-gain-v-per-pa",
             "must be finite",
+        ));
+    }
+    if mode != Mode::Active && v.pressure_gain_v_per_pa != 0.0 {
+        return Err(rule(
+            "active.valve.pressure-gain-v-per-pa",
+            "a non-zero gain needs active.mode = \"active\"",
         ));
     }
     let mut lines = Vec::new();
@@ -662,6 +668,14 @@ pub fn gains(raw: &RawConfig, family: &dyn Family) -> Result<GainAxes, ConfigErr
     };
     if let Some(g) = &raw.sweep.gain_pressure {
         common::axis("sweep.gain-pressure", g, common::Range::Finite)?;
+        // As the P and D gains: a feedback gain acts only in active mode.
+        let active_mode = family.active().is_some_and(|a| a.mode == Mode::Active);
+        if !active_mode && g.iter().any(|&x| x != 0.0) {
+            return Err(rule(
+                "sweep.gain-pressure",
+                "non-zero gains need active.mode = \"active\"",
+            ));
+        }
     }
     let gain_sets = match (&raw.sweep.gain_sets, family.active()) {
         (None, _) => Vec::new(),

@@ -55,7 +55,7 @@ pub enum RawCavitation {
 pub struct RawSolver {
     #[serde(default = "default_cavitation")]
     pub cavitation: RawCavitation,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "table_only")]
     pub grid: RawGrid,
     pub max_iterations: Option<i64>,
     pub tolerance: Option<f64>,
@@ -73,6 +73,25 @@ impl Default for RawSolver {
             max_iterations: None,
             tolerance: None,
         }
+    }
+}
+
+/// A section that must be written as a table (serde would also read a struct from an array:
+/// `grid = [40, 20]` must not pass as 40 x 20).
+fn table_only<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: serde::de::DeserializeOwned,
+{
+    use serde::de::Error;
+    match toml::Value::deserialize(d)? {
+        t @ toml::Value::Table(_) => t
+            .try_into()
+            .map_err(|e: toml::de::Error| D::Error::custom(e.message())),
+        other => Err(D::Error::custom(format!(
+            "expected a table {{ key = value, ... }}, got {} {other}",
+            other.type_str()
+        ))),
     }
 }
 

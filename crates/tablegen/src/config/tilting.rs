@@ -16,6 +16,7 @@ struct RawTilting {
     _kind: String,
     length_to_diameter: f64,
     pads: Option<RawPads>,
+    #[serde(default, deserialize_with = "strict_pivot")]
     pivot: Option<RawPivot>,
     #[serde(default)]
     pad_mass_kg: f64,
@@ -38,6 +39,7 @@ struct RawPadOverride {
     /// Pad number, from 1.
     pad: i64,
     preload: Option<f64>,
+    #[serde(default, deserialize_with = "strict_pivot")]
     pivot: Option<RawPivot>,
     mass_kg: Option<f64>,
     inertia_kg_m2: Option<f64>,
@@ -85,6 +87,47 @@ enum RawPivot {
         /// Pads (numbered from 1) whose chambers are pressurized; default all.
         pressurized_pads: Option<Vec<i64>>,
     },
+}
+
+/// The keys each pivot type takes (serde does not refuse unknown keys of an internally
+/// tagged enum, so a pivot table is checked here before it is read).
+const PIVOT_KEYS: &[(&str, &[&str])] = &[
+    ("rigid", &["type"]),
+    (
+        "flexible",
+        &["type", "stiffness-n-per-m", "damping-n-s-per-m"],
+    ),
+    (
+        "chamber",
+        &[
+            "type",
+            "membrane-stiffness-n-per-m",
+            "area-m2",
+            "pressure-pa",
+            "pressurized-pads",
+        ],
+    ),
+];
+
+/// A pivot table whose every key belongs to its type.
+fn strict_pivot<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<RawPivot>, D::Error> {
+    use serde::de::Error;
+    let table = toml::Table::deserialize(d)?;
+    if let Some(toml::Value::String(kind)) = table.get("type") {
+        if let Some((_, keys)) = PIVOT_KEYS.iter().find(|(k, _)| k == kind) {
+            if let Some(bad) = table.keys().find(|k| !keys.contains(&k.as_str())) {
+                let list = keys.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>();
+                return Err(D::Error::custom(format!(
+                    "unknown field `{bad}` of a pivot of type \"{kind}\", expected one of {}",
+                    list.join(", ")
+                )));
+            }
+        }
+    }
+    toml::Value::Table(table)
+        .try_into()
+        .map(Some)
+        .map_err(|e: toml::de::Error| D::Error::custom(e.message()))
 }
 
 /// Validated `pads`: count, arc, offset, preload and the first pivot's angle (deg).
