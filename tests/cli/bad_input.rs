@@ -290,4 +290,28 @@ fn compare_of_unreadable_tables_exits_2() {
     ]);
     r.expect_code(EXIT_BAD_INPUT);
     assert!(r.stderr.contains("--tol kxx"), "stderr:\n{}", r.stderr);
+
+    // A tolerance for a column that neither table has (a typo) is refused, not ignored.
+    let r = run([
+        OsStr::new("compare"),
+        some_golden.as_os_str(),
+        some_golden.as_os_str(),
+        OsStr::new("--tol"),
+        OsStr::new("kxxx=1e-3"),
+    ]);
+    r.expect_code(EXIT_BAD_INPUT);
+    assert!(
+        r.stderr.contains("--tol kxxx") && r.stderr.contains("no column \"kxxx\""),
+        "stderr:\n{}",
+        r.stderr
+    );
+    // A real column's tolerance is taken.
+    let r = run([
+        OsStr::new("compare"),
+        some_golden.as_os_str(),
+        some_golden.as_os_str(),
+        OsStr::new("--tol"),
+        OsStr::new("kxx=1e-3"),
+    ]);
+    r.expect_code(0);
 }

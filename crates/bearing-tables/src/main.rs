@@ -307,6 +307,14 @@ fn compare_cmd(
     }
     let a = io::read_flat(reference).map_err(anyhow::Error::from)?;
     let b = io::read_flat(candidate).map_err(anyhow::Error::from)?;
+    if let Some(name) = tolerances.unknown_names(&a, &b).first() {
+        let columns: Vec<&str> = a.columns.iter().map(|(n, _)| n.as_str()).collect();
+        return Err(anyhow::anyhow!(
+            "--tol {name}=...: no column {name:?} in either table (columns: {})",
+            columns.join(", ")
+        )
+        .into());
+    }
     let report = compare(&a, &b, &tolerances);
     {
         use std::io::Write;

@@ -142,6 +142,16 @@ impl Tolerances {
         self.per_quantity.get(name).copied().unwrap_or(self.default)
     }
 
+    /// The names of the overrides that are a column of neither table (a typo would
+    /// otherwise be a tolerance that applies to nothing).
+    pub fn unknown_names(&self, a: &FlatTable, b: &FlatTable) -> Vec<String> {
+        self.per_quantity
+            .keys()
+            .filter(|n| a.column(n).is_none() && b.column(n).is_none())
+            .cloned()
+            .collect()
+    }
+
     /// Add an override given as `"NAME=RTOL"` or `"NAME=RTOL:ATOL"` (for example
     /// `"kxx=1e-3"` or `"kxx=1e-3:1e-6"`). Without an explicit `atol` the current default
     /// `atol` is used. Tolerances must be finite and non-negative.
