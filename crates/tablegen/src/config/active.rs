@@ -559,15 +559,6 @@ fn needs_operating() -> ConfigError {
     )
 }
 
-/// The first speed of a speed axis.
-fn first_speed(s: &Section) -> Option<f64> {
-    s.raw
-        .sweep
-        .speed_rpm
-        .as_ref()
-        .and_then(|v| v.first().copied())
-}
-
 /// Attach `[active]` to a bearing's pads; returns the supply-pressure axis.
 pub fn on_pads(
     s: &Section,
@@ -581,7 +572,7 @@ pub fn on_pads(
         (Some(ph), true) => ph,
         (None, true) => s
             .operating
-            .map(|o| o.physical(o.speed_rpm.or_else(|| first_speed(s))))
+            .map(|o| o.physical(o.speed_rpm.or_else(|| s.first_speed())))
             .ok_or_else(needs_operating)?,
         _ => return Err(needs_operating()),
     };

@@ -255,12 +255,20 @@ impl FrequencyAxis {
     }
 }
 
+/// `bearing.length-to-diameter` as written (None where it is missing or not a number: the
+/// family's raw struct reports that).
+pub fn length_to_diameter(bearing: &toml::Table) -> Option<f64> {
+    match bearing.get("length-to-diameter") {
+        Some(toml::Value::Float(x)) => Some(*x),
+        Some(toml::Value::Integer(i)) => Some(*i as f64),
+        _ => None,
+    }
+}
+
 /// L/D, read before the family so that every family shares its rule.
 pub fn check_length_to_diameter(bearing: &toml::Table) -> Result<(), ConfigError> {
-    let ld = match bearing.get("length-to-diameter") {
-        Some(toml::Value::Float(x)) => *x,
-        Some(toml::Value::Integer(i)) => *i as f64,
-        _ => return Ok(()), // the family's raw struct reports it missing or mistyped
+    let Some(ld) = length_to_diameter(bearing) else {
+        return Ok(());
     };
     if !(ld > 0.0) || !ld.is_finite() {
         return Err(rule(

@@ -70,6 +70,16 @@ pub struct Section<'a> {
 }
 
 impl Section<'_> {
+    /// The first speed of a speed axis (`sweep.speed-rpm`): the speed a bearing is built
+    /// with before each speed's models set their own.
+    pub fn first_speed(&self) -> Option<f64> {
+        self.raw
+            .sweep
+            .speed_rpm
+            .as_ref()
+            .and_then(|v| v.first().copied())
+    }
+
     /// The `[bearing]` table as the family's raw struct (unknown keys are errors).
     pub fn bearing_as<T: serde::de::DeserializeOwned>(&self) -> Result<T, ConfigError> {
         toml::Value::Table(self.bearing.clone())

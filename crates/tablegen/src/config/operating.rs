@@ -109,11 +109,7 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
             "must be well below the diameter",
         ));
     }
-    let ld = match raw.bearing.get("length-to-diameter") {
-        Some(toml::Value::Float(x)) => *x,
-        Some(toml::Value::Integer(i)) => *i as f64,
-        _ => f64::NAN,
-    };
+    let ld = super::common::length_to_diameter(&raw.bearing).unwrap_or(f64::NAN);
     Ok(Some(Operating {
         diameter_m: o.diameter_m,
         length_m: ld * o.diameter_m,

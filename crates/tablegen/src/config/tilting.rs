@@ -298,13 +298,7 @@ fn physical(
         return Ok(());
     };
     // A table over speed: the first speed here (each speed's models set their own).
-    let speed = op.speed_rpm.or_else(|| {
-        s.raw
-            .sweep
-            .speed_rpm
-            .as_ref()
-            .and_then(|v| v.first().copied())
-    });
+    let speed = op.speed_rpm.or_else(|| s.first_speed());
     let ph = op.physical(speed);
     // Moment of inertia about the pivot: about the centre of mass plus m d^2, d from the
     // centroid of the pad (a thick circular arc) to the pivot on its back.
