@@ -33,6 +33,10 @@ Sommerfeld number or eccentricity (and excitation frequency), as HDF5 and CSV fi
 rotordynamics codes read. Frame: x along the static load, y horizontal, rotation from x to y."
 )]
 struct Cli {
+    /// Memory limit in GiB (default 8): work or a file estimated to need more is refused
+    /// before anything is allocated (exit 2).
+    #[arg(long, global = true, value_name = "GIB")]
+    max_memory: Option<f64>,
     #[command(subcommand)]
     command: Command,
 }
@@ -127,6 +131,15 @@ impl From<anyhow::Error> for Failure {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Some(gib) = cli.max_memory {
+        if !(gib > 0.0) || !gib.is_finite() {
+            eprintln!("error: --max-memory {gib}: expected a positive number of GiB");
+            return ExitCode::from(2);
+        }
+        tablegen::limits::set_max_memory_bytes(
+            (gib * (1u64 << 30) as f64).min(u64::MAX as f64) as u64
+        );
+    }
     let result = match cli.command {
         Command::Sweep {
             config,

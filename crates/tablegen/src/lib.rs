@@ -8,6 +8,7 @@ pub mod assemble;
 pub mod compare;
 pub mod interp;
 pub mod io;
+pub mod limits;
 pub mod merge;
 pub mod plot;
 pub mod read;
