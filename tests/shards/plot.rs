@@ -591,3 +591,39 @@ fn plot_keeps_many_curves_apart_and_long_titles_whole() {
     }
     assert!(svg.contains("far wider than the image"), "{svg:.0}");
 }
+
+/// A control character in a title (or anything drawn) must not reach the SVG: XML 1.0
+/// cannot hold it, and the file would be malformed (issue 10).
+#[test]
+fn plot_title_with_control_characters_writes_wellformed_svg() {
+    let tmp = temp_dir();
+    let out = tmp.path().join("ctrl.svg");
+    let table = golden("three_lobe_ld05.h5");
+    let r = plot(
+        &table,
+        &[
+            "--x",
+            "sommerfeld",
+            "--y",
+            "kxx",
+            "--at",
+            "freq_ratio=1",
+            "--title",
+            "bell\u{7} escape\u{1b}[31m nul-free\u{1} c1\u{85}",
+            "-o",
+            out.to_str().unwrap(),
+        ],
+    );
+    r.expect_code(0);
+    let svg = fs::read_to_string(&out).unwrap();
+    check_xml(&svg).unwrap_or_else(|e| panic!("{}: not well-formed: {e}", out.display()));
+    let bad: Vec<char> = svg
+        .chars()
+        .filter(|c| c.is_control() && !matches!(c, '\n' | '\r' | '\t'))
+        .collect();
+    assert!(bad.is_empty(), "control characters in the SVG: {bad:?}");
+    assert!(
+        svg.contains("bell\u{FFFD} escape\u{FFFD}[31m"),
+        "title kept, controls replaced"
+    );
+}

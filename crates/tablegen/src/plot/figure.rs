@@ -111,7 +111,27 @@ pub struct Summary {
     pub saturated: usize,
 }
 
+/// `text` with every control character (tab, line feed, escape, ... and the C1 controls)
+/// replaced by U+FFFD: XML 1.0, and so SVG, cannot hold most of them, and none draws as
+/// anything meaningful in a title or label.
+pub fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| if c.is_control() { '\u{FFFD}' } else { c })
+        .collect()
+}
+
 impl Figure {
+    /// Replace the control characters of every text drawn (title, axis labels, legend
+    /// entries) with U+FFFD (see [`printable`]).
+    pub fn make_printable(&mut self) {
+        self.title = printable(&self.title);
+        self.x_label = printable(&self.x_label);
+        self.y_label = printable(&self.y_label);
+        for c in &mut self.curves {
+            c.label = printable(&c.label);
+        }
+    }
+
     /// Whether any drawn point is of a saturated row.
     pub fn has_saturated(&self) -> bool {
         self.curves

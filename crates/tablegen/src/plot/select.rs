@@ -340,7 +340,7 @@ pub fn figure(t: &Table, req: &PlotRequest) -> Result<Figure, PlotError> {
     if req.logx {
         if let Some(v) = xaxis.values.iter().find(|v| !(**v > 0.0)) {
             return Err(request(format!(
-                "--logx: axis {} has the value {v}, which a logarithmic axis cannot show",
+                "--logx: axis {} has the value {v:?}, which a logarithmic axis cannot show",
                 xaxis.name
             )));
         }
@@ -374,5 +374,6 @@ pub fn figure(t: &Table, req: &PlotRequest) -> Result<Figure, PlotError> {
         legend: false,
     };
     fig.legend = fig.curves.len() > 1 || fig.has_saturated();
+    fig.make_printable();
     Ok(fig)
 }
