@@ -34,6 +34,7 @@ pub mod grid_spec;
 pub mod groups;
 pub mod journal;
 pub mod land;
+pub mod multirecess;
 pub mod newton;
 pub mod physical;
 pub mod reduced;

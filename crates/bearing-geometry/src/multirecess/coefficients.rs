@@ -1,0 +1,162 @@
+//! Stiffness and damping of the multirecess bearing at an excitation frequency, the recess
+//! pressures re-balanced dynamically.
+//!
+//! For harmonic motion `q e^{j w t}` of the journal (`q = x, y`), with the port pressures held
+//! the film responds by `p_q + j w p_q'` (Lund's perturbations on the converged operator) and
+//! to a unit port pressure by `phi_k`. With `a_kq = w_k^T (p_q + j w p_q')`, `J_kj = w_k^T
+//! phi_j` and the recess pressure `dr = a dq + J dP`, the balance of recess `k` (device flow
+//! = restrictor flow less the flow stored by compressibility, `c = V / K_oil`)
+//!
+//! ```text
+//! g_k (dP_k - dr_k) = -g_R,k dr_k - j w c dr_k,   g_R = -dQ_R/dr
+//! [diag(g) - diag(g - g_R - j w c) J] dP = diag(g - g_R - j w c) a dq
+//! ```
+//!
+//! gives `dP`, and the force `dF = (F_q + j w F_q') dq + F_phi dP`; `Z = -dF/dq = K + j w B`.
+//! The squeeze of the recess volume is the film's own velocity term over the recess. Each
+//! frequency costs an `N x N` complex dense solve: no factorization.
+//!
+//! At `w = 0` the damping is `Im Z(w_0) / w_0` at `w_0 = 1e-7 / t_u` (exact to `O(w_0^2)`).
+
+use super::equilibrium::MultirecessSolution;
+use super::model::MultirecessModel;
+use crate::error::GeometryError;
+use nalgebra::{Complex, DMatrix};
+use reynolds_core::integrate;
+
+/// Dimensionless frequency standing in for zero when the damping is evaluated.
+const ZERO_FREQUENCY: f64 = 1e-7;
+
+/// Stiffness and damping at one frequency (SI units): `k[i][j]` is minus the force along `i`
+/// per unit displacement along `j`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients {
+    pub frequency_rad_s: f64,
+    pub stiffness_n_per_m: [[f64; 2]; 2],
+    pub damping_n_s_per_m: [[f64; 2]; 2],
+}
+
+type C64 = Complex<f64>;
+
+impl MultirecessModel {
+    /// `Z = -dF/dq` (solver units) at dimensionless frequency `w`, with the recess
+    /// compliance `c` (solver units).
+    pub(crate) fn impedance(&self, s: &MultirecessSolution, w: f64, c: f64) -> [[C64; 2]; 2] {
+        let lin = &s.lin;
+        let grid = self.grid();
+        let n = lin.phi.len();
+        let jw = C64::new(0.0, w);
+        let mut jm = DMatrix::<C64>::zeros(n, n);
+        for (col, f) in lin.phi.iter().enumerate() {
+            for (k, v) in self.means(f).into_iter().enumerate() {
+                jm[(k, col)] = C64::from(v);
+            }
+        }
+        let mut a = DMatrix::<C64>::zeros(n, 2);
+        let mut fq = [[C64::from(0.0); 2]; 2];
+        for q in 0..2 {
+            let (md, mv) = (self.means(&lin.disp[q]), self.means(&lin.vel[q]));
+            for k in 0..n {
+                a[(k, q)] = md[k] + jw * mv[k];
+            }
+            let (fd, fv) = (
+                integrate::force(grid, &lin.disp[q]),
+                integrate::force(grid, &lin.vel[q]),
+            );
+            for i in 0..2 {
+                fq[i][q] = fd[i] + jw * fv[i];
+            }
+        }
+        let mut m = DMatrix::<C64>::zeros(n, n);
+        let mut rhs = DMatrix::<C64>::zeros(n, 2);
+        for k in 0..n {
+            let gr = self.law.conductance(self.supply - lin.r[k], self.supply);
+            let d = C64::from(lin.g_dev[k] - gr) - jw * c;
+            for j in 0..n {
+                m[(k, j)] = -d * jm[(k, j)];
+            }
+            m[(k, k)] += lin.g_dev[k];
+            for q in 0..2 {
+                rhs[(k, q)] = d * a[(k, q)];
+            }
+        }
+        let dp = m
+            .lu()
+            .solve(&rhs)
+            .unwrap_or_else(|| DMatrix::from_element(n, 2, C64::from(f64::NAN)));
+        let fphi: Vec<[f64; 2]> = lin.phi.iter().map(|f| integrate::force(grid, f)).collect();
+        let mut z = [[C64::from(0.0); 2]; 2];
+        for i in 0..2 {
+            for q in 0..2 {
+                let mut v = fq[i][q];
+                for j in 0..n {
+                    v += fphi[j][i] * dp[(j, q)];
+                }
+                z[i][q] = -v;
+            }
+        }
+        z
+    }
+
+    /// Static stiffness (N/m): `K` at zero frequency.
+    pub(crate) fn static_stiffness(
+        &self,
+        s: &MultirecessSolution,
+    ) -> Result<[[f64; 2]; 2], GeometryError> {
+        let z = self.impedance(s, 0.0, 0.0);
+        let scale = self.units.force_n / self.units.length_m;
+        let k = [
+            [z[0][0].re * scale, z[0][1].re * scale],
+            [z[1][0].re * scale, z[1][1].re * scale],
+        ];
+        if k.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(GeometryError::Invalid(
+                "recess closure: singular perturbation system".into(),
+            ));
+        }
+        Ok(k)
+    }
+
+    /// Stiffness and damping of a solution at the excitation frequency `frequency_rad_s`.
+    pub fn coefficients(
+        &self,
+        s: &MultirecessSolution,
+        frequency_rad_s: f64,
+    ) -> Result<Coefficients, GeometryError> {
+        if !(frequency_rad_s >= 0.0) || !frequency_rad_s.is_finite() {
+            return Err(GeometryError::Invalid(format!(
+                "frequency: must be >= 0 and finite, got {frequency_rad_s}"
+            )));
+        }
+        let u = self.units;
+        let w = frequency_rad_s * u.time_s;
+        let w_eval = if w > 0.0 { w } else { ZERO_FREQUENCY };
+        let z = self.impedance(s, w, self.compliance);
+        let zd = self.impedance(s, w_eval, self.compliance);
+        let ks = u.force_n / u.length_m;
+        let bs = ks * u.time_s;
+        let mut out = Coefficients {
+            frequency_rad_s,
+            stiffness_n_per_m: [[0.0; 2]; 2],
+            damping_n_s_per_m: [[0.0; 2]; 2],
+        };
+        for i in 0..2 {
+            for j in 0..2 {
+                out.stiffness_n_per_m[i][j] = z[i][j].re * ks;
+                out.damping_n_s_per_m[i][j] = zd[i][j].im / w_eval * bs;
+            }
+        }
+        if out
+            .stiffness_n_per_m
+            .iter()
+            .chain(&out.damping_n_s_per_m)
+            .flatten()
+            .any(|v| !v.is_finite())
+        {
+            return Err(GeometryError::Invalid(
+                "recess closure: singular perturbation system".into(),
+            ));
+        }
+        Ok(out)
+    }
+}

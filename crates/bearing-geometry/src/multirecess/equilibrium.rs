@@ -1,0 +1,410 @@
+//! Static solves of the multirecess bearing: the recess closure at a journal position, and
+//! the journal's equilibrium for a prescribed eccentricity and attitude or a load.
+//!
+//! # Recess closure
+//!
+//! With the ports held at `P` (see [`super::model`]) and the land's cavitation set fixed, the
+//! recess pressures are affine in the port pressures: `r(P) = r0 + J (P - P0)`, with `J_kj` the
+//! mean over recess `k` of the film's response to a unit pressure at port `j`
+//! (`StaticSolution::port_responses`: triangular solves with the existing factorization).
+//! The balance of recess `k`, device flow = restrictor flow,
+//!
+//! ```text
+//! g_k (P_k - r_k(P)) = Q_R(P_s - r_k(P))
+//! ```
+//!
+//! is then a small dense system in `P`, linear for capillaries (with `g_k = g_c`,
+//! `P_k = P_s` solves it exactly, so one land solve suffices) and solved by dense Newton for
+//! orifices. The land is solved again at the new `P` (warm-started) until the port pressures
+//! no longer move: two land solves for an orifice when the cavitation set does not change.
+//!
+//! # Journal at rest
+//!
+//! Without rotation there is no Couette term and the land problem is linear with no
+//! cavitation (the recess pressures are positive and the land pressure is their harmonic
+//! extension): `p = sum_j P_j phi_j`. reynolds-core always includes the Couette term, so the
+//! responses come from solves with the ports at `L = 1e8` times the supply (Gumbel): the
+//! unit-port responses `phi_j` do not depend on the Couette term, and the displacement
+//! responses of the hydrostatic field are the difference of two such solves whose port
+//! pressures differ by `L P / max P` (the Couette parts cancel). Nodes where `L phi` is
+//! smaller than the Couette pressure (relative pressure below ~1e-8) are dropped by Gumbel.
+
+use super::model::MultirecessModel;
+use super::restrictor::Law;
+use crate::error::GeometryError;
+use crate::newton::NewtonOptions;
+use nalgebra::{DMatrix, DVector};
+use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, StaticSolution};
+
+/// Port scale of the solves of a journal at rest.
+const REST_SCALE: f64 = 1e8;
+/// Most land solves of one recess closure.
+const MAX_CLOSURE: usize = 12;
+/// Relative change of the port pressures at which the closure stops.
+const CLOSURE_TOL: f64 = 1e-12;
+
+/// The static solution at one journal position (physical units unless said otherwise).
+#[derive(Debug, Clone)]
+pub struct MultirecessSolution {
+    /// Journal centre (units of C), x along the load, y horizontal.
+    pub x: f64,
+    pub y: f64,
+    /// Film force on the journal `[Fx, Fy]` (N).
+    pub force_n: [f64; 2],
+    /// Pressure of each recess (Pa).
+    pub recess_pressures_pa: Vec<f64>,
+    /// Flow through each restrictor into its recess (m^3/s).
+    pub restrictor_flows_m3_per_s: Vec<f64>,
+    /// Largest film pressure (Pa).
+    pub pmax_pa: f64,
+    /// Smallest film thickness (m).
+    pub hmin_m: f64,
+    /// Friction force on the journal surface (N): Couette shear `mu U / h` everywhere (with
+    /// the recess depth over the recesses) plus the Poiseuille term on the lands; 0 at rest.
+    pub friction_n: f64,
+    /// Land solves (static problems with ports held) the closure needed.
+    pub land_solves: usize,
+    /// Sparse factorizations of the film operator those solves performed.
+    pub factorizations: usize,
+    pub(crate) lin: Linearization,
+}
+
+/// The responses the coefficients combine (solver units, node fields).
+#[derive(Debug, Clone)]
+pub(crate) struct Linearization {
+    pub p: Vec<f64>,
+    pub disp: [Vec<f64>; 2],
+    pub vel: [Vec<f64>; 2],
+    pub phi: Vec<Vec<f64>>,
+    pub g_dev: Vec<f64>,
+    pub r: Vec<f64>,
+    pub active: Option<Vec<bool>>,
+}
+
+impl MultirecessSolution {
+    /// Eccentricity e/C.
+    pub fn eccentricity(&self) -> f64 {
+        self.x.hypot(self.y)
+    }
+
+    /// Attitude angle (rad) from the load line to the line of centres, in the direction of
+    /// rotation.
+    pub fn attitude(&self) -> f64 {
+        self.y.atan2(self.x)
+    }
+
+    /// Total flow from the supply (m^3/s).
+    pub fn supply_flow_m3_per_s(&self) -> f64 {
+        self.restrictor_flows_m3_per_s.iter().sum()
+    }
+}
+
+/// One land solve: the factorized static solution and the means the closure needs.
+struct LandSolve {
+    sol: StaticSolution,
+    r: Vec<f64>,
+    phi: Vec<Vec<f64>>,
+    j: DMatrix<f64>,
+}
+
+impl MultirecessModel {
+    /// Device conductances: the restrictor's own (capillary), its tangent at the design drop
+    /// (orifice).
+    fn device(&self) -> Vec<f64> {
+        let g = match self.law {
+            Law::Linear { g } => g,
+            Law::Sqrt { .. } => self.law.conductance(0.5 * self.supply, self.supply),
+        };
+        vec![g; self.recess.len()]
+    }
+
+    fn land_solve(
+        &self,
+        x: f64,
+        y: f64,
+        g: &[f64],
+        p: &[f64],
+        cav: Cavitation,
+        warm: Option<&[bool]>,
+    ) -> Result<LandSolve, GeometryError> {
+        let h = self.film_with(x, y, super::model::DEEP_FILM);
+        let inj = self.injection(g, p);
+        let opts = LcpOptions::default();
+        let sol =
+            self.solver
+                .solve_injected(&h, cav, &Edges::ambient(), Some(&inj), warm, &opts)?;
+        let r = self.means(&sol.p);
+        let phi = sol.port_responses()?;
+        let n = phi.len();
+        let mut j = DMatrix::zeros(n, n);
+        for (c, f) in phi.iter().enumerate() {
+            for (k, v) in self.means(f).into_iter().enumerate() {
+                j[(k, c)] = v;
+            }
+        }
+        Ok(LandSolve { sol, r, phi, j })
+    }
+
+    /// Land conductance of one recess of the centred film in solver units (flow per unit
+    /// pressure of every recess), from the unit-port responses.
+    pub(crate) fn centred_land_conductance(&self) -> Result<f64, GeometryError> {
+        let n = self.recess.len();
+        let g = vec![1.0; n];
+        let ls = self.land_solve(0.0, 0.0, &g, &vec![1.0; n], Cavitation::Gumbel, None)?;
+        let ones = DVector::from_element(n, 1.0);
+        let p =
+            ls.j.clone()
+                .lu()
+                .solve(&ones)
+                .ok_or_else(|| singular("J"))?;
+        Ok(p.iter().map(|pk| pk - 1.0).sum::<f64>() / n as f64)
+    }
+
+    /// Dense Newton for the port pressures with `r(P) = r0 + J (P - P0)`.
+    fn close(
+        &self,
+        r0: &[f64],
+        p0: &[f64],
+        j: &DMatrix<f64>,
+        g: &[f64],
+    ) -> Result<Vec<f64>, GeometryError> {
+        let n = g.len();
+        let mut p = DVector::from_column_slice(p0);
+        let p0v = DVector::from_column_slice(p0);
+        let r0v = DVector::from_column_slice(r0);
+        let scale = self.supply.abs().max(p0v.amax()).max(1e-300);
+        for _ in 0..60 {
+            let r = &r0v + j * (&p - &p0v);
+            let mut res = DVector::zeros(n);
+            let mut jac = DMatrix::zeros(n, n);
+            for k in 0..n {
+                let dp = self.supply - r[k];
+                res[k] = g[k] * (p[k] - r[k]) - self.law.flow(dp);
+                let c = self.law.conductance(dp, self.supply);
+                for c2 in 0..n {
+                    let id = if k == c2 { 1.0 } else { 0.0 };
+                    jac[(k, c2)] = g[k] * (id - j[(k, c2)]) + c * j[(k, c2)];
+                }
+            }
+            let step = jac.lu().solve(&res).ok_or_else(|| singular("closure"))?;
+            p -= &step;
+            if step.amax() <= 1e-15 * scale {
+                return Ok(p.iter().copied().collect());
+            }
+        }
+        Err(GeometryError::NotConverged {
+            target: "recess closure".into(),
+            residual: f64::NAN,
+            iterations: 60,
+        })
+    }
+}
+
+fn singular(what: &str) -> GeometryError {
+    GeometryError::Invalid(format!("recess closure: singular {what} matrix"))
+}
+
+fn sub_scaled(a: &[f64], b: &[f64], s: f64) -> Vec<f64> {
+    a.iter().zip(b).map(|(x, y)| (x - y) * s).collect()
+}
+
+impl MultirecessModel {
+    /// The static solution with the journal at `(x, y)` (units of C), recesses balanced.
+    pub fn at_position(&self, x: f64, y: f64) -> Result<MultirecessSolution, GeometryError> {
+        self.at_position_warm(x, y, None)
+    }
+
+    /// [`MultirecessModel::at_position`] with a cavitation set to start from.
+    pub(crate) fn at_position_warm(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&[bool]>,
+    ) -> Result<MultirecessSolution, GeometryError> {
+        if !(x.hypot(y) < 1.0) {
+            return Err(GeometryError::OutsideClearance {
+                target: format!("position ({x}, {y})"),
+                eccentricity: x.hypot(y),
+            });
+        }
+        let before = reynolds_core::factorizations_on_this_thread();
+        let (lin, solves) = if self.running() {
+            self.running_closure(x, y, warm)?
+        } else {
+            self.rest_closure(x, y)?
+        };
+        let facts = (reynolds_core::factorizations_on_this_thread() - before) as usize;
+        Ok(self.solution(x, y, lin, solves, facts))
+    }
+
+    fn running_closure(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&[bool]>,
+    ) -> Result<(Linearization, usize), GeometryError> {
+        let g = self.device();
+        let mut p = vec![self.supply; g.len()];
+        let mut warm: Option<Vec<bool>> = warm.map(|w| w.to_vec());
+        for it in 1..=MAX_CLOSURE {
+            let ls = self.land_solve(x, y, &g, &p, self.cavitation, warm.as_deref())?;
+            let next = self.close(&ls.r, &p, &ls.j, &g)?;
+            let moved = next
+                .iter()
+                .zip(&p)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            if moved <= CLOSURE_TOL * self.supply.abs().max(1.0) {
+                let dh = self.film_derivatives();
+                let per = ls.sol.perturb(&[&dh[0], &dh[1]])?;
+                let lin = Linearization {
+                    p: ls.sol.p.clone(),
+                    disp: [per[0].displacement.clone(), per[1].displacement.clone()],
+                    vel: [per[0].velocity.clone(), per[1].velocity.clone()],
+                    phi: ls.phi,
+                    g_dev: g,
+                    r: ls.r,
+                    active: Some(ls.sol.active_set().to_vec()),
+                };
+                return Ok((lin, it));
+            }
+            p = next;
+            warm = Some(ls.sol.active_set().to_vec());
+        }
+        Err(GeometryError::NotConverged {
+            target: format!("recess closure at ({x}, {y})"),
+            residual: f64::NAN,
+            iterations: MAX_CLOSURE,
+        })
+    }
+
+    fn rest_closure(&self, x: f64, y: f64) -> Result<(Linearization, usize), GeometryError> {
+        let g = self.device();
+        let n = g.len();
+        let base = vec![REST_SCALE * self.supply; n];
+        let a = self.land_solve(x, y, &g, &base, Cavitation::Gumbel, None)?;
+        let p = self.close(&vec![0.0; n], &vec![0.0; n], &a.j, &g)?;
+        let pmax = p.iter().copied().fold(f64::MIN_POSITIVE, f64::max);
+        let s = REST_SCALE * self.supply / pmax;
+        let shifted: Vec<f64> = base.iter().zip(&p).map(|(b, pk)| b + s * pk).collect();
+        let b = self.land_solve(x, y, &g, &shifted, Cavitation::Gumbel, None)?;
+        let dh = self.film_derivatives();
+        let pa = a.sol.perturb(&[&dh[0], &dh[1]])?;
+        let pb = b.sol.perturb(&[&dh[0], &dh[1]])?;
+        let mut field = vec![0.0; self.grid().len()];
+        for (pk, f) in p.iter().zip(&a.phi) {
+            field.iter_mut().zip(f).for_each(|(v, fi)| *v += pk * fi);
+        }
+        let r = self.means(&field);
+        let lin = Linearization {
+            p: field,
+            disp: [
+                sub_scaled(&pb[0].displacement, &pa[0].displacement, 1.0 / s),
+                sub_scaled(&pb[1].displacement, &pa[1].displacement, 1.0 / s),
+            ],
+            vel: [pa[0].velocity.clone(), pa[1].velocity.clone()],
+            phi: a.phi,
+            g_dev: g,
+            r,
+            active: None,
+        };
+        Ok((lin, 2))
+    }
+
+    fn solution(
+        &self,
+        x: f64,
+        y: f64,
+        lin: Linearization,
+        land_solves: usize,
+        factorizations: usize,
+    ) -> MultirecessSolution {
+        let u = self.units;
+        let grid = self.grid();
+        let f = integrate::force(grid, &lin.p);
+        let flows = lin
+            .r
+            .iter()
+            .map(|r| self.law.flow(self.supply - r) * u.flow_m3_per_s)
+            .collect();
+        MultirecessSolution {
+            x,
+            y,
+            force_n: [f[0] * u.force_n, f[1] * u.force_n],
+            recess_pressures_pa: lin.r.iter().map(|r| r * u.pressure_pa).collect(),
+            restrictor_flows_m3_per_s: flows,
+            pmax_pa: integrate::peak(&lin.p) * u.pressure_pa,
+            hmin_m: (1.0 - x.hypot(y)) * u.length_m,
+            friction_n: self.friction(x, y, &lin.p),
+            land_solves,
+            factorizations,
+            lin,
+        }
+    }
+
+    /// Friction force (N): see [`MultirecessSolution::friction_n`].
+    fn friction(&self, x: f64, y: f64, p: &[f64]) -> f64 {
+        if !self.running() {
+            return 0.0;
+        }
+        let depth = self.bearing.depth_m / self.op.clearance_m;
+        let h = self.film_with(x, y, depth);
+        let op = &self.op;
+        let tau_unit = op.viscosity_pa_s * op.speed_rad_s * op.radius_m() / op.clearance_m;
+        integrate::friction(self.grid(), &h, p) * tau_unit * op.radius_m() * op.length_m / 2.0
+    }
+
+    /// The solution at eccentricity `eps` and attitude `attitude` (rad, from x in the
+    /// direction of rotation).
+    pub fn at_eccentricity(
+        &self,
+        eps: f64,
+        attitude: f64,
+    ) -> Result<MultirecessSolution, GeometryError> {
+        self.at_position(eps * attitude.cos(), eps * attitude.sin())
+    }
+
+    /// The journal's equilibrium under a load `load_n` (N) along +x: Newton on the journal
+    /// position with the static stiffness (recesses re-balanced) as Jacobian.
+    pub fn equilibrium(
+        &self,
+        load_n: f64,
+        opts: &NewtonOptions,
+    ) -> Result<MultirecessSolution, GeometryError> {
+        let target = format!("load {load_n} N");
+        let mut s = self.at_position(0.0, 0.0)?;
+        for it in 0..opts.max_iterations {
+            let res = [s.force_n[0] + load_n, s.force_n[1]];
+            if res[0].hypot(res[1]) <= opts.tolerance * load_n.abs().max(1e-300) {
+                return Ok(s);
+            }
+            let k = self.static_stiffness(&s)?;
+            let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
+            let c = self.op.clearance_m;
+            let dx = (k[1][1] * res[0] - k[0][1] * res[1]) / det / c;
+            let dy = (k[0][0] * res[1] - k[1][0] * res[0]) / det / c;
+            let mut t = 1.0;
+            let mut next = None;
+            for _ in 0..=opts.max_halvings {
+                let (nx, ny) = (s.x + t * dx, s.y + t * dy);
+                if nx.hypot(ny) <= opts.max_eccentricity {
+                    next = Some(self.at_position_warm(nx, ny, s.lin.active.as_deref())?);
+                    break;
+                }
+                t *= 0.5;
+            }
+            s = next.ok_or(GeometryError::OutsideClearance {
+                target: target.clone(),
+                eccentricity: (s.x + dx).hypot(s.y + dy),
+            })?;
+            if it + 1 == opts.max_iterations {
+                break;
+            }
+        }
+        Err(GeometryError::NotConverged {
+            target,
+            residual: (s.force_n[0] + load_n).hypot(s.force_n[1]) / load_n.abs(),
+            iterations: opts.max_iterations,
+        })
+    }
+}

@@ -1,0 +1,305 @@
+//! The discretized multirecess bearing: one periodic film over 360 degrees (half of it with
+//! mid-plane symmetry) whose nodes put every recess edge on a grid line, the recesses as
+//! deep film regions fed through reynolds-core's lumped ports, and the solver units.
+//!
+//! # Recess model
+//!
+//! A recess is a region of the film whose thickness is raised by [`DEEP_FILM`] (in units of
+//! C) in the solve: its face conductances are `DEEP_FILM^3 ~ 1e6` times those of the land,
+//! so its pressure is uniform to about `1e-6` relative (the thesis's uniform recess
+//! pressure), while its Couette and squeeze terms are those of the journal surface, and the
+//! Couette fluxes telescope so that the net flow into a recess is exactly the land flow over
+//! its boundary. Its physical depth enters only the recess volume and the friction. Every
+//! recess is one orifice of an [`Injection`] whose footprint is the recess (weights
+//! proportional to the control-volume areas, so that the footprint mean is the recess
+//! pressure) with conductance `g_k` (a device conductance), fed by a port held at the
+//! pressure `P_k` (port conductance [`HOLD`] `g_k`): the flow `g_k (P_k - P_r,k)` enters the
+//! recess. The recess closure ([`super::equilibrium`]) chooses `P_k` so that this flow is the
+//! restrictor's flow; the land operator is factored once per closure step.
+//!
+//! # Grid
+//!
+//! Circumferentially: per recess `max(5, n/4)` uniform nodes over its arc, per land `n`
+//! nodes (`GridSpec::circumferential`, clustered towards the recess edges by
+//! `circumferential_clustering`). Axially, from the mid-plane: `max(3, m/4)` uniform nodes
+//! over the recess half length and `m` (`GridSpec::axial`) over the axial land (clustered by
+//! `axial_clustering`); mirrored for a full grid when `mid_plane_symmetry` is false.
+//!
+//! # Units
+//!
+//! Solver pressure unit `p_u = mu Omega R^2 / C^2` when the journal turns, `P_s` at rest (no
+//! Couette term then: see [`super::equilibrium`]); time unit `t_u = mu R^2 / (p_u C^2)`
+//! (`1 / Omega` when turning); flow unit `p_u C^3 L / (2 mu R)`; force unit `p_u R L / 2`.
+
+use super::bearing::{Feed, MultirecessBearing, Operating};
+use super::restrictor::Law;
+use crate::error::GeometryError;
+use crate::grid_spec::GridSpec;
+use crate::land::{d_film_dx, d_film_dy};
+use reynolds_core::grid::{Field, Grid, Nodes};
+use reynolds_core::{Cavitation, Injection, Orifice, Port, Reynolds};
+use std::f64::consts::PI;
+
+/// Film thickness (units of C) added over a recess in the solve.
+pub const DEEP_FILM: f64 = 100.0;
+/// Port conductance of a held port, relative to its orifice's conductance.
+pub const HOLD: f64 = 1e12;
+/// Conductance of a vented recess to ambient, relative to the land conductance.
+pub const VENT: f64 = 1e6;
+const EDGE_TOL: f64 = 1e-9;
+
+/// Physical value of one solver unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverUnits {
+    pub pressure_pa: f64,
+    pub time_s: f64,
+    pub flow_m3_per_s: f64,
+    pub force_n: f64,
+    pub length_m: f64,
+}
+
+/// A multirecess bearing discretized for one operating point.
+#[derive(Debug, Clone)]
+pub struct MultirecessModel {
+    pub(crate) bearing: MultirecessBearing,
+    pub(crate) op: Operating,
+    pub(crate) cavitation: Cavitation,
+    pub(crate) solver: Reynolds,
+    /// Per recess: (node, weight), weights summing to 1.
+    pub(crate) recess: Vec<Vec<(usize, f64)>>,
+    pub(crate) units: SolverUnits,
+    /// The restrictor law in solver units and the supply pressure (solver units, 0 vented).
+    pub(crate) law: Law,
+    pub(crate) supply: f64,
+    /// Recess compliance `V / K_oil` (solver units, 0 when incompressible).
+    pub(crate) compliance: f64,
+    /// Land conductance of one recess, journal centred (m^3/(s Pa)).
+    land_conductance: f64,
+}
+
+impl MultirecessModel {
+    /// Discretize the bearing; sizes a [`super::Restrictor::Design`] restrictor from the land
+    /// conductance of the centred film (one factorization).
+    pub fn new(
+        bearing: &MultirecessBearing,
+        op: &Operating,
+        spec: &GridSpec,
+        cavitation: Cavitation,
+    ) -> Result<MultirecessModel, GeometryError> {
+        bearing.validate()?;
+        op.validate()?;
+        let grid = build_grid(bearing, spec)?;
+        let dl = op.diameter_m / op.length_m;
+        let solver = Reynolds::new(grid, dl * dl)?;
+        let recess = footprints(bearing, solver.grid());
+        let units = solver_units(op);
+        let mut model = MultirecessModel {
+            bearing: bearing.clone(),
+            op: *op,
+            cavitation,
+            solver,
+            recess,
+            units,
+            law: Law::Linear { g: 1.0 },
+            supply: 0.0,
+            compliance: 0.0,
+            land_conductance: 0.0,
+        };
+        let m_solver = model.centred_land_conductance()?;
+        let to_phys = units.flow_m3_per_s / units.pressure_pa;
+        model.land_conductance = m_solver * to_phys;
+        match op.feed {
+            Feed::Supplied { pressure_pa } => {
+                let law = Law::new(
+                    &bearing.restrictor,
+                    op.viscosity_pa_s,
+                    model.land_conductance,
+                    pressure_pa,
+                );
+                model.law = law.scaled(units.pressure_pa, units.flow_m3_per_s);
+                model.supply = pressure_pa / units.pressure_pa;
+            }
+            Feed::Vented => model.law = Law::Linear { g: VENT * m_solver },
+        }
+        if let Some(k) = op.bulk_modulus_pa {
+            let v = model.recess_volume_m3();
+            model.compliance = v / k * units.pressure_pa / (units.flow_m3_per_s * units.time_s);
+        }
+        Ok(model)
+    }
+
+    /// Land conductance of one recess with the journal centred (m^3/(s Pa)): the flow the
+    /// lands take from each recess per unit pressure of all recesses.
+    pub fn land_conductance_m3_per_s_pa(&self) -> f64 {
+        self.land_conductance
+    }
+
+    /// Volume of one recess (m^3): area times depth.
+    pub fn recess_volume_m3(&self) -> f64 {
+        let b = &self.bearing;
+        self.op.radius_m() * b.arc * b.length_fraction * self.op.length_m * b.depth_m
+    }
+
+    /// The solver's units at this operating point.
+    pub fn units(&self) -> SolverUnits {
+        self.units
+    }
+
+    /// The bearing.
+    pub fn bearing(&self) -> &MultirecessBearing {
+        &self.bearing
+    }
+
+    /// The operating point.
+    pub fn operating(&self) -> &Operating {
+        &self.op
+    }
+
+    /// The grid of the film.
+    pub fn grid(&self) -> &Grid {
+        self.solver.grid()
+    }
+
+    /// Whether the journal turns (Couette term present).
+    pub(crate) fn running(&self) -> bool {
+        self.op.speed_rad_s > 0.0
+    }
+
+    /// Film of the solve with the journal at `(x, y)` (units of C): `1 - x cos - y sin`, plus
+    /// [`DEEP_FILM`] inside the recesses (`depth`: the value added there).
+    pub(crate) fn film_with(&self, x: f64, y: f64, depth: f64) -> Field {
+        let b = &self.bearing;
+        self.grid().sample(&|t, z| {
+            let land = 1.0 - x * t.cos() - y * t.sin();
+            if inside(b, t, z, -EDGE_TOL).is_some() {
+                land + depth
+            } else {
+                land
+            }
+        })
+    }
+
+    /// `dh/dx`, `dh/dy` sampled on the grid.
+    pub(crate) fn film_derivatives(&self) -> [Field; 2] {
+        let g = self.grid();
+        [g.sample_theta(&d_film_dx), g.sample_theta(&d_film_dy)]
+    }
+
+    /// Recess means `w_k^T f` of a node field.
+    pub(crate) fn means(&self, f: &[f64]) -> Vec<f64> {
+        self.recess
+            .iter()
+            .map(|w| w.iter().map(|&(m, wm)| wm * f[m]).sum())
+            .collect()
+    }
+
+    /// One orifice per recess with conductance `g[k]`, fed by a port held at `p[k]`.
+    pub(crate) fn injection(&self, g: &[f64], p: &[f64]) -> Injection {
+        let orifices = self
+            .recess
+            .iter()
+            .enumerate()
+            .map(|(k, w)| Orifice {
+                weights: w.clone(),
+                conductance: g[k],
+                port: k,
+            })
+            .collect();
+        let ports = (0..self.recess.len())
+            .map(|k| Port {
+                supply_flow: HOLD * g[k] * p[k],
+                supply_conductance: HOLD * g[k],
+            })
+            .collect();
+        Injection { orifices, ports }
+    }
+}
+
+/// Index of the recess containing `(theta, z)`, edges included when `tol > 0`, excluded
+/// when `tol < 0`.
+pub(crate) fn inside(b: &MultirecessBearing, theta: f64, z: f64, tol: f64) -> Option<usize> {
+    if z.abs() > b.length_fraction + tol {
+        return None;
+    }
+    (0..b.recess_count).find(|&k| {
+        let rel = (theta - b.centre(k) + 0.5 * b.arc).rem_euclid(2.0 * PI);
+        let rel = if rel > 2.0 * PI - tol.abs() {
+            rel - 2.0 * PI
+        } else {
+            rel
+        };
+        rel >= -tol && rel <= b.arc + tol
+    })
+}
+
+fn solver_units(op: &Operating) -> SolverUnits {
+    let (mu, r, c, l) = (
+        op.viscosity_pa_s,
+        op.radius_m(),
+        op.clearance_m,
+        op.length_m,
+    );
+    let p = match op.feed {
+        _ if op.speed_rad_s > 0.0 => mu * op.speed_rad_s * r * r / (c * c),
+        Feed::Supplied { pressure_pa } => pressure_pa,
+        Feed::Vented => f64::NAN,
+    };
+    SolverUnits {
+        pressure_pa: p,
+        time_s: mu * r * r / (p * c * c),
+        flow_m3_per_s: p * c.powi(3) * l / (2.0 * mu * r),
+        force_n: p * r * l / 2.0,
+        length_m: c,
+    }
+}
+
+/// `nodes` over `[a, b]` without the last one.
+fn segment(a: f64, b: f64, n: usize, beta: f64) -> Result<Vec<f64>, GeometryError> {
+    let s = Nodes::clustered(a, b, n, beta)?;
+    let v = s.as_slice();
+    Ok(v[..v.len() - 1].to_vec())
+}
+
+fn build_grid(b: &MultirecessBearing, spec: &GridSpec) -> Result<Grid, GeometryError> {
+    let (n, m) = (spec.circumferential, spec.axial);
+    if n < 3 || m < 3 {
+        return Err(GeometryError::Invalid(format!(
+            "solver.grid: need at least 3 nodes per land segment, got {n} x {m}"
+        )));
+    }
+    let nr = (n / 4).max(5);
+    let mut theta = Vec::new();
+    for k in 0..b.recess_count {
+        let s = b.centre(k) - 0.5 * b.arc;
+        theta.extend(segment(s, s + b.arc, nr, 0.0)?);
+        let e = s + 2.0 * PI / b.recess_count as f64;
+        theta.extend(segment(s + b.arc, e, n, spec.circumferential_clustering)?);
+    }
+    let lf = b.length_fraction;
+    let mut z = segment(0.0, lf, (m / 4).max(3), 0.0)?;
+    z.extend(Nodes::clustered(lf, 1.0, m, spec.axial_clustering)?.as_slice());
+    let theta = Nodes::from_vec(theta)?;
+    Ok(if spec.mid_plane_symmetry {
+        Grid::half(theta, Nodes::from_vec(z)?, true)?
+    } else {
+        let mut full: Vec<f64> = z[1..].iter().rev().map(|v| -v).collect();
+        full.extend(z);
+        Grid::periodic(theta, Nodes::from_vec(full)?)?
+    })
+}
+
+fn footprints(b: &MultirecessBearing, g: &Grid) -> Vec<Vec<(usize, f64)>> {
+    let mut out = vec![Vec::new(); b.recess_count];
+    for j in 0..g.nz() {
+        for i in 0..g.nt() {
+            if let Some(k) = inside(b, g.theta()[i], g.z()[j], EDGE_TOL) {
+                out[k].push((g.idx(i, j), g.area(i, j)));
+            }
+        }
+    }
+    for w in &mut out {
+        let s: f64 = w.iter().map(|x| x.1).sum();
+        w.iter_mut().for_each(|x| x.1 /= s);
+    }
+    out
+}
