@@ -12,7 +12,8 @@ pub struct MultirecessBearing {
     pub recess_count: usize,
     /// Arc of each recess (rad).
     pub arc: f64,
-    /// Fraction of the bearing length each recess spans, centred on the mid-plane, in (0, 1).
+    /// Fraction of the bearing length each recess spans, centred on the mid-plane, in (0, 1];
+    /// 1 (recesses over the full length, i.e. axial grooves) only for vented recesses.
     pub length_fraction: f64,
     /// Centre of the first recess (rad, from the load line x in the direction of rotation):
     /// 0 puts the load on a recess, `pi / N` between two recesses.
@@ -131,10 +132,10 @@ impl MultirecessBearing {
             ));
         }
         let lf = self.length_fraction;
-        if !(lf > 0.0 && lf < 1.0) {
+        if !(lf > 0.0 && lf <= 1.0) {
             return Err(invalid(
                 "recesses.length-fraction",
-                format!("must lie in (0, 1) (1 leaves no axial land), got {lf}"),
+                format!("must lie in (0, 1], got {lf}"),
             ));
         }
         if !self.first_center.is_finite() {
@@ -203,6 +204,20 @@ impl Restrictor {
 }
 
 impl Operating {
+    /// Check the operating point together with the bearing.
+    pub fn validate_for(&self, b: &MultirecessBearing) -> Result<(), GeometryError> {
+        self.validate()?;
+        if b.length_fraction >= 1.0 && self.feed != Feed::Vented {
+            return Err(invalid(
+                "recesses.length-fraction",
+                "a supplied recess must leave an axial land (length fraction < 1): over the \
+                 full length it would discharge straight to the bearing ends"
+                    .into(),
+            ));
+        }
+        Ok(())
+    }
+
     /// Check the operating point.
     pub fn validate(&self) -> Result<(), GeometryError> {
         positive("operating.diameter-m", self.diameter_m)?;

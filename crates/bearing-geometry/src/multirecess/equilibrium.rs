@@ -23,11 +23,11 @@
 //! Without rotation there is no Couette term and the land problem is linear with no
 //! cavitation (the recess pressures are positive and the land pressure is their harmonic
 //! extension): `p = sum_j P_j phi_j`. reynolds-core always includes the Couette term, so the
-//! responses come from solves with the ports at `L = 1e8` times the supply (Gumbel): the
+//! responses come from solves with the ports at `L = 1e12` times the supply (Gumbel): the
 //! unit-port responses `phi_j` do not depend on the Couette term, and the displacement
 //! responses of the hydrostatic field are the difference of two such solves whose port
 //! pressures differ by `L P / max P` (the Couette parts cancel). Nodes where `L phi` is
-//! smaller than the Couette pressure (relative pressure below ~1e-8) are dropped by Gumbel.
+//! smaller than the Couette pressure (relative pressure below ~1e-12) are dropped by Gumbel.
 
 use super::model::MultirecessModel;
 use super::restrictor::Law;
@@ -37,11 +37,11 @@ use nalgebra::{DMatrix, DVector};
 use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, StaticSolution};
 
 /// Port scale of the solves of a journal at rest.
-const REST_SCALE: f64 = 1e8;
+pub(crate) const REST_SCALE: f64 = 1e12;
 /// Most land solves of one recess closure.
-const MAX_CLOSURE: usize = 12;
+pub(crate) const MAX_CLOSURE: usize = 12;
 /// Relative change of the port pressures at which the closure stops.
-const CLOSURE_TOL: f64 = 1e-12;
+pub(crate) const CLOSURE_TOL: f64 = 1e-12;
 
 /// The static solution at one journal position (physical units unless said otherwise).
 #[derive(Debug, Clone)]
@@ -64,8 +64,11 @@ pub struct MultirecessSolution {
     pub friction_n: f64,
     /// Land solves (static problems with ports held) the closure needed.
     pub land_solves: usize,
-    /// Sparse factorizations of the film operator those solves performed.
+    /// Sparse factorizations of the film operator those solves performed on the film's grid
+    /// (active-set iterations included).
     pub factorizations: usize,
+    /// Factorizations of the coarser grids that found the starting cavitation sets.
+    pub coarse_factorizations: usize,
     pub(crate) lin: Linearization,
 }
 
@@ -99,18 +102,36 @@ impl MultirecessSolution {
     }
 }
 
+/// Land solves and factorizations (fine grid, coarse grids) of one closure.
+#[derive(Debug, Clone, Copy, Default)]
+struct Tally {
+    solves: usize,
+    fine: usize,
+    coarse: usize,
+}
+
+impl Tally {
+    fn add(&mut self, ls: &LandSolve) {
+        self.solves += 1;
+        self.fine += ls.facts.0;
+        self.coarse += ls.facts.1;
+    }
+}
+
 /// One land solve: the factorized static solution and the means the closure needs.
-struct LandSolve {
-    sol: StaticSolution,
-    r: Vec<f64>,
-    phi: Vec<Vec<f64>>,
-    j: DMatrix<f64>,
+pub(crate) struct LandSolve {
+    pub sol: StaticSolution,
+    /// (fine, coarse) factorizations.
+    pub facts: (usize, usize),
+    pub r: Vec<f64>,
+    pub phi: Vec<Vec<f64>>,
+    pub j: DMatrix<f64>,
 }
 
 impl MultirecessModel {
     /// Device conductances: the restrictor's own (capillary), its tangent at the design drop
     /// (orifice).
-    fn device(&self) -> Vec<f64> {
+    pub(crate) fn device(&self) -> Vec<f64> {
         let g = match self.law {
             Law::Linear { g } => g,
             Law::Sqrt { .. } => self.law.conductance(0.5 * self.supply, self.supply),
@@ -118,7 +139,7 @@ impl MultirecessModel {
         vec![g; self.recess.len()]
     }
 
-    fn land_solve(
+    pub(crate) fn land_solve(
         &self,
         x: f64,
         y: f64,
@@ -142,7 +163,14 @@ impl MultirecessModel {
                 j[(k, c)] = v;
             }
         }
-        Ok(LandSolve { sol, r, phi, j })
+        let facts = (sol.factorizations, sol.coarse_factorizations);
+        Ok(LandSolve {
+            sol,
+            facts,
+            r,
+            phi,
+            j,
+        })
     }
 
     /// Land conductance of one recess of the centred film in solver units (flow per unit
@@ -150,7 +178,8 @@ impl MultirecessModel {
     pub(crate) fn centred_land_conductance(&self) -> Result<f64, GeometryError> {
         let n = self.recess.len();
         let g = vec![1.0; n];
-        let ls = self.land_solve(0.0, 0.0, &g, &vec![1.0; n], Cavitation::Gumbel, None)?;
+        let ports = vec![REST_SCALE; n];
+        let ls = self.land_solve(0.0, 0.0, &g, &ports, Cavitation::Gumbel, None)?;
         let ones = DVector::from_element(n, 1.0);
         let p =
             ls.j.clone()
@@ -227,14 +256,12 @@ impl MultirecessModel {
                 eccentricity: x.hypot(y),
             });
         }
-        let before = reynolds_core::factorizations_on_this_thread();
-        let (lin, solves) = if self.running() {
+        let (lin, tally) = if self.running() {
             self.running_closure(x, y, warm)?
         } else {
             self.rest_closure(x, y)?
         };
-        let facts = (reynolds_core::factorizations_on_this_thread() - before) as usize;
-        Ok(self.solution(x, y, lin, solves, facts))
+        Ok(self.solution(x, y, lin, tally))
     }
 
     fn running_closure(
@@ -242,12 +269,14 @@ impl MultirecessModel {
         x: f64,
         y: f64,
         warm: Option<&[bool]>,
-    ) -> Result<(Linearization, usize), GeometryError> {
+    ) -> Result<(Linearization, Tally), GeometryError> {
         let g = self.device();
         let mut p = vec![self.supply; g.len()];
+        let mut tally = Tally::default();
         let mut warm: Option<Vec<bool>> = warm.map(|w| w.to_vec());
-        for it in 1..=MAX_CLOSURE {
+        for _ in 0..MAX_CLOSURE {
             let ls = self.land_solve(x, y, &g, &p, self.cavitation, warm.as_deref())?;
+            tally.add(&ls);
             let next = self.close(&ls.r, &p, &ls.j, &g)?;
             let moved = next
                 .iter()
@@ -266,7 +295,7 @@ impl MultirecessModel {
                     r: ls.r,
                     active: Some(ls.sol.active_set().to_vec()),
                 };
-                return Ok((lin, it));
+                return Ok((lin, tally));
             }
             p = next;
             warm = Some(ls.sol.active_set().to_vec());
@@ -278,7 +307,7 @@ impl MultirecessModel {
         })
     }
 
-    fn rest_closure(&self, x: f64, y: f64) -> Result<(Linearization, usize), GeometryError> {
+    fn rest_closure(&self, x: f64, y: f64) -> Result<(Linearization, Tally), GeometryError> {
         let g = self.device();
         let n = g.len();
         let base = vec![REST_SCALE * self.supply; n];
@@ -288,6 +317,9 @@ impl MultirecessModel {
         let s = REST_SCALE * self.supply / pmax;
         let shifted: Vec<f64> = base.iter().zip(&p).map(|(b, pk)| b + s * pk).collect();
         let b = self.land_solve(x, y, &g, &shifted, Cavitation::Gumbel, None)?;
+        let mut tally = Tally::default();
+        tally.add(&a);
+        tally.add(&b);
         let dh = self.film_derivatives();
         let pa = a.sol.perturb(&[&dh[0], &dh[1]])?;
         let pb = b.sol.perturb(&[&dh[0], &dh[1]])?;
@@ -308,17 +340,10 @@ impl MultirecessModel {
             r,
             active: None,
         };
-        Ok((lin, 2))
+        Ok((lin, tally))
     }
 
-    fn solution(
-        &self,
-        x: f64,
-        y: f64,
-        lin: Linearization,
-        land_solves: usize,
-        factorizations: usize,
-    ) -> MultirecessSolution {
+    fn solution(&self, x: f64, y: f64, lin: Linearization, tally: Tally) -> MultirecessSolution {
         let u = self.units;
         let grid = self.grid();
         let f = integrate::force(grid, &lin.p);
@@ -336,8 +361,9 @@ impl MultirecessModel {
             pmax_pa: integrate::peak(&lin.p) * u.pressure_pa,
             hmin_m: (1.0 - x.hypot(y)) * u.length_m,
             friction_n: self.friction(x, y, &lin.p),
-            land_solves,
-            factorizations,
+            land_solves: tally.solves,
+            factorizations: tally.fine,
+            coarse_factorizations: tally.coarse,
             lin,
         }
     }

@@ -10,6 +10,7 @@
 //! - [`restrictor`]: the flow laws and their sizing from a design pressure ratio;
 //! - [`model`]: the grid, the recesses as lumped ports of the land film, solver units;
 //! - [`equilibrium`]: the recess closure at a journal position, equilibrium for a load;
+//! - [`ports`]: the lands at prescribed recess pressures (the seam for servo-valve feeds);
 //! - [`coefficients`]: stiffness and damping per excitation frequency, recess compressibility
 //!   included, with no factorization per frequency.
 //!
@@ -36,9 +37,11 @@ pub mod bearing;
 pub mod coefficients;
 pub mod equilibrium;
 pub mod model;
+pub mod ports;
 pub mod restrictor;
 
 pub use bearing::{Feed, MultirecessBearing, Operating, Restrictor, RestrictorKind};
 pub use coefficients::Coefficients;
 pub use equilibrium::MultirecessSolution;
 pub use model::{MultirecessModel, SolverUnits};
+pub use ports::LandState;

@@ -23,7 +23,8 @@
 //! nodes (`GridSpec::circumferential`, clustered towards the recess edges by
 //! `circumferential_clustering`). Axially, from the mid-plane: `max(3, m/4)` uniform nodes
 //! over the recess half length and `m` (`GridSpec::axial`) over the axial land (clustered by
-//! `axial_clustering`); mirrored for a full grid when `mid_plane_symmetry` is false.
+//! `axial_clustering`), or `m` uniform nodes over the half length when the (vented) recesses
+//! span the full length; mirrored for a full grid when `mid_plane_symmetry` is false.
 //!
 //! # Units
 //!
@@ -87,7 +88,7 @@ impl MultirecessModel {
         cavitation: Cavitation,
     ) -> Result<MultirecessModel, GeometryError> {
         bearing.validate()?;
-        op.validate()?;
+        op.validate_for(bearing)?;
         let grid = build_grid(bearing, spec)?;
         let dl = op.diameter_m / op.length_m;
         let solver = Reynolds::new(grid, dl * dl)?;
@@ -276,8 +277,13 @@ fn build_grid(b: &MultirecessBearing, spec: &GridSpec) -> Result<Grid, GeometryE
         theta.extend(segment(s + b.arc, e, n, spec.circumferential_clustering)?);
     }
     let lf = b.length_fraction;
-    let mut z = segment(0.0, lf, (m / 4).max(3), 0.0)?;
-    z.extend(Nodes::clustered(lf, 1.0, m, spec.axial_clustering)?.as_slice());
+    let z = if lf >= 1.0 {
+        Nodes::uniform(0.0, 1.0, m)?.as_slice().to_vec()
+    } else {
+        let mut z = segment(0.0, lf, (m / 4).max(3), 0.0)?;
+        z.extend(Nodes::clustered(lf, 1.0, m, spec.axial_clustering)?.as_slice());
+        z
+    };
     let theta = Nodes::from_vec(theta)?;
     Ok(if spec.mid_plane_symmetry {
         Grid::half(theta, Nodes::from_vec(z)?, true)?
@@ -292,7 +298,11 @@ fn footprints(b: &MultirecessBearing, g: &Grid) -> Vec<Vec<(usize, f64)>> {
     let mut out = vec![Vec::new(); b.recess_count];
     for j in 0..g.nz() {
         for i in 0..g.nt() {
-            if let Some(k) = inside(b, g.theta()[i], g.z()[j], EDGE_TOL) {
+            let z = g.z()[j];
+            if z.abs() >= 1.0 - EDGE_TOL {
+                continue;
+            }
+            if let Some(k) = inside(b, g.theta()[i], z, EDGE_TOL) {
                 out[k].push((g.idx(i, j), g.area(i, j)));
             }
         }
