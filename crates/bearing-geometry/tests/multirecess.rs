@@ -37,6 +37,9 @@ fn op(speed_rad_s: f64, feed: Feed, bulk: Option<f64>) -> Operating {
 }
 
 const PS: f64 = 2.0e6;
+/// "Exact" in this model: round-off amplified by the deep-film conductance ratio
+/// (`DEEP_FILM^3 = 1e6`) and the held ports (`HOLD = 1e12`); observed up to 3e-10.
+const EXACT: f64 = 1e-9;
 
 fn supplied() -> Feed {
     Feed::Supplied { pressure_pa: PS }
@@ -60,7 +63,7 @@ fn centred_at_rest_recesses_at_design_ratio() {
             .unwrap();
             let s = m.at_position(0.0, 0.0).unwrap();
             for (k, p) in s.recess_pressures_pa.iter().enumerate() {
-                println!("{k} {:.3e}", p / (0.4 * PS) - 1.0);
+                assert_close(*p, 0.4 * PS, EXACT, &format!("{kind:?} recess {k}"));
             }
             let q: f64 = s.supply_flow_m3_per_s();
             let want = 4.0 * m.land_conductance_m3_per_s_pa() * 0.4 * PS;
@@ -76,26 +79,64 @@ fn centred_at_rest_recesses_at_design_ratio() {
     }
 }
 
+fn model(b: &MultirecessBearing, o: &Operating, n: (usize, usize)) -> MultirecessModel {
+    MultirecessModel::new(b, o, &GridSpec::uniform(n.0, n.1), Cavitation::SwiftStieber).unwrap()
+}
+
+/// Central differences of the nonlinear force (recesses re-balanced by the closure):
+/// `-dF/dq` (N/m).
+fn fd_stiffness(m: &MultirecessModel, x: f64, y: f64, d: f64) -> [[f64; 2]; 2] {
+    let c = m.operating().clearance_m;
+    let mut k = [[0.0; 2]; 2];
+    for j in 0..2 {
+        let (dx, dy) = if j == 0 { (d, 0.0) } else { (0.0, d) };
+        let p = m.at_position(x + dx, y + dy).unwrap().force_n;
+        let q = m.at_position(x - dx, y - dy).unwrap().force_n;
+        for i in 0..2 {
+            k[i][j] = -(p[i] - q[i]) / (2.0 * d * c);
+        }
+    }
+    k
+}
+
+fn norm(k: &[[f64; 2]; 2]) -> f64 {
+    k.iter().flatten().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+fn matrix_close(got: &[[f64; 2]; 2], want: &[[f64; 2]; 2], tol: f64, what: &str) {
+    let scale = norm(want);
+    for i in 0..2 {
+        for j in 0..2 {
+            assert!(
+                (got[i][j] - want[i][j]).abs() <= tol * scale,
+                "{what}[{i}][{j}]: got {:.6e}, want {:.6e} (tolerance {tol:.1e} of the norm {scale:.3e})",
+                got[i][j],
+                want[i][j]
+            );
+        }
+    }
+}
+
+/// The stiffness of [`MultirecessModel::coefficients`] at zero frequency equals the central
+/// difference (step 1e-3 C) of the nonlinear force with the recesses re-balanced by the
+/// closure, at rest and at speed, capillary and orifice. Tolerance 2e-6 of the matrix norm:
+/// truncation O(d^2) and round-off of the closure (~1e-9 of the force, divided by 2d);
+/// observed <= 1.6e-6.
 #[test]
-fn explore_running() {
-    for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
-        let m = MultirecessModel::new(
-            &four(design(kind, 0.5)),
-            &op(300.0, supplied(), None),
-            &GridSpec::uniform(40, 20),
-            Cavitation::SwiftStieber,
-        )
-        .unwrap();
-        let s = m.at_position(0.3, 0.1).unwrap();
-        let c = m.coefficients(&s, 300.0).unwrap();
-        println!(
-            "{kind:?}: F = {:?}, P = {:?}, solves {}, facts {}, K = {:?}, B = {:?}",
-            s.force_n,
-            s.recess_pressures_pa,
-            s.land_solves,
-            s.factorizations,
-            c.stiffness_n_per_m,
-            c.damping_n_s_per_m
-        );
+fn stiffness_equals_finite_differences() {
+    for (speed, tol) in [(0.0, 2e-6), (300.0, 2e-6)] {
+        for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
+            let m = model(
+                &four(design(kind, 0.5)),
+                &op(speed, supplied(), None),
+                (40, 20),
+            );
+            let (x, y) = (0.25, 0.1);
+            let s = m.at_position(x, y).unwrap();
+            let k = m.coefficients(&s, 0.0).unwrap().stiffness_n_per_m;
+            let fd = fd_stiffness(&m, x, y, 1e-3);
+            println!("speed {speed}, {kind:?}: K = {k:?}\n   FD = {fd:?}");
+            matrix_close(&k, &fd, tol, &format!("K at speed {speed}, {kind:?}"));
+        }
     }
 }

@@ -21,7 +21,7 @@
 use super::equilibrium::MultirecessSolution;
 use super::model::MultirecessModel;
 use crate::error::GeometryError;
-use nalgebra::{Complex, DMatrix};
+use nalgebra::{Complex, DMatrix, DVector};
 use reynolds_core::integrate;
 
 /// Dimensionless frequency standing in for zero when the damping is evaluated.
@@ -158,5 +158,90 @@ impl MultirecessModel {
             ));
         }
         Ok(out)
+    }
+}
+
+/// The film's linear response with the recess pressures held (SI units): what a device
+/// feeding the recesses (restrictor, servo valve) closes on. `r` are the recess pressures,
+/// `q` the journal displacements (x, y), `Q_L` the flows from the recesses into the lands.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeldRecess {
+    /// `dF_i/dq_j` (N/m) and `dF_i/dq'_j` (N s/m), recess pressures held.
+    pub force_per_displacement: [[f64; 2]; 2],
+    pub force_per_velocity: [[f64; 2]; 2],
+    /// `dF_i/dr_k` (N/Pa), `[i][k]`.
+    pub force_per_recess_pressure: [Vec<f64>; 2],
+    /// `dQ_L,k/dq_j` (m^3/(s m)) and `dQ_L,k/dq'_j` (m^3/m), `[k][j]`.
+    pub flow_per_displacement: Vec<[f64; 2]>,
+    pub flow_per_velocity: Vec<[f64; 2]>,
+    /// `dQ_L,k/dr_l` (m^3/(s Pa)), `[k][l]`.
+    pub flow_per_recess_pressure: Vec<Vec<f64>>,
+}
+
+impl MultirecessModel {
+    /// The responses of a solution with the recess pressures held (see [`HeldRecess`]):
+    /// the port-held responses with the port pressures that keep every recess mean fixed,
+    /// `dP = -J^-1 a dq`.
+    pub fn held_recess(&self, s: &MultirecessSolution) -> Result<HeldRecess, GeometryError> {
+        let lin = &s.lin;
+        let grid = self.grid();
+        let n = lin.phi.len();
+        let mut j = DMatrix::<f64>::zeros(n, n);
+        for (col, f) in lin.phi.iter().enumerate() {
+            for (k, v) in self.means(f).into_iter().enumerate() {
+                j[(k, col)] = v;
+            }
+        }
+        let ji = j.try_inverse().ok_or_else(|| {
+            GeometryError::Invalid("recess closure: singular response matrix".into())
+        })?;
+        let fphi: Vec<[f64; 2]> = lin.phi.iter().map(|f| integrate::force(grid, f)).collect();
+        let u = self.units;
+        let (fu, qu, pu, lu, tu) = (
+            u.force_n,
+            u.flow_m3_per_s,
+            u.pressure_pa,
+            u.length_m,
+            u.time_s,
+        );
+        // Force and flow per unit recess pressure: dP = J^-1 dr.
+        let mut fr = [vec![0.0; n], vec![0.0; n]];
+        let mut qr = vec![vec![0.0; n]; n];
+        for l in 0..n {
+            for k in 0..n {
+                for i in 0..2 {
+                    fr[i][l] += fphi[k][i] * ji[(k, l)] * fu / pu;
+                }
+                let id = if k == l { 1.0 } else { 0.0 };
+                qr[k][l] = lin.g_dev[k] * (ji[(k, l)] - id) * qu / pu;
+            }
+        }
+        let column = |fields: &[Vec<f64>; 2], scale_f: f64, scale_q: f64| {
+            let mut f = [[0.0; 2]; 2];
+            let mut q = vec![[0.0; 2]; n];
+            for c in 0..2 {
+                let a = DVector::from_vec(self.means(&fields[c]));
+                let dp = -(&ji * a);
+                let f0 = integrate::force(grid, &fields[c]);
+                for i in 0..2 {
+                    let extra: f64 = (0..n).map(|k| fphi[k][i] * dp[k]).sum();
+                    f[i][c] = (f0[i] + extra) * scale_f;
+                }
+                for k in 0..n {
+                    q[k][c] = lin.g_dev[k] * dp[k] * scale_q;
+                }
+            }
+            (f, q)
+        };
+        let (fd, qd) = column(&lin.disp, fu / lu, qu / lu);
+        let (fv, qv) = column(&lin.vel, fu * tu / lu, qu * tu / lu);
+        Ok(HeldRecess {
+            force_per_displacement: fd,
+            force_per_velocity: fv,
+            force_per_recess_pressure: fr,
+            flow_per_displacement: qd,
+            flow_per_velocity: qv,
+            flow_per_recess_pressure: qr,
+        })
     }
 }

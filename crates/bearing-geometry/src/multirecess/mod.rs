@@ -41,7 +41,7 @@ pub mod ports;
 pub mod restrictor;
 
 pub use bearing::{Feed, MultirecessBearing, Operating, Restrictor, RestrictorKind};
-pub use coefficients::Coefficients;
+pub use coefficients::{Coefficients, HeldRecess};
 pub use equilibrium::MultirecessSolution;
 pub use model::{MultirecessModel, SolverUnits};
 pub use ports::LandState;
