@@ -140,3 +140,151 @@ fn stiffness_equals_finite_differences() {
         }
     }
 }
+
+use nalgebra::{Complex, DMatrix};
+
+const BULK: f64 = 1.5e9;
+const BETA: f64 = 0.5;
+
+/// Central differences of the lands at prescribed recess pressures check the held-recess
+/// responses: `dF/dq`, `dQ_L/dq` (step 1e-3 C) and `dF/dr`, `dQ_L/dr` (step 1e-3 r).
+fn check_held_against_lands(m: &MultirecessModel, s: &MultirecessSolution, h: &HeldRecess) {
+    let c = m.operating().clearance_m;
+    let r0 = s.recess_pressures_pa.clone();
+    let d = 1e-3;
+    let fscale = norm(&h.force_per_displacement);
+    for j in 0..2 {
+        let (dx, dy) = if j == 0 { (d, 0.0) } else { (0.0, d) };
+        let a = m.lands_at(s.x + dx, s.y + dy, &r0).unwrap();
+        let b = m.lands_at(s.x - dx, s.y - dy, &r0).unwrap();
+        for i in 0..2 {
+            let fd = (a.force_n[i] - b.force_n[i]) / (2.0 * d * c);
+            let got = h.force_per_displacement[i][j];
+            assert!(
+                (got - fd).abs() < 2e-5 * fscale,
+                "dF{i}/dq{j}: {got:e} vs FD {fd:e}"
+            );
+        }
+        for k in 0..r0.len() {
+            let fd = (a.land_flows_m3_per_s[k] - b.land_flows_m3_per_s[k]) / (2.0 * d * c);
+            let got = h.flow_per_displacement[k][j];
+            let scale = h
+                .flow_per_displacement
+                .iter()
+                .flatten()
+                .fold(0.0f64, |x, v| x.max(v.abs()));
+            assert!(
+                (got - fd).abs() < 2e-5 * scale,
+                "dQ{k}/dq{j}: {got:e} vs FD {fd:e}"
+            );
+        }
+    }
+    for l in 0..r0.len() {
+        let dr = 1e-3 * r0[l];
+        let (mut up, mut dn) = (r0.clone(), r0.clone());
+        up[l] += dr;
+        dn[l] -= dr;
+        let a = m.lands_at(s.x, s.y, &up).unwrap();
+        let b = m.lands_at(s.x, s.y, &dn).unwrap();
+        for i in 0..2 {
+            let fd = (a.force_n[i] - b.force_n[i]) / (2.0 * dr);
+            let got = h.force_per_recess_pressure[i][l];
+            let scale = h.force_per_recess_pressure[i]
+                .iter()
+                .fold(0.0f64, |x, v| x.max(v.abs()));
+            assert!(
+                (got - fd).abs() < 2e-5 * scale,
+                "dF{i}/dr{l}: {got:e} vs FD {fd:e}"
+            );
+        }
+        for k in 0..r0.len() {
+            let fd = (a.land_flows_m3_per_s[k] - b.land_flows_m3_per_s[k]) / (2.0 * dr);
+            let got = h.flow_per_recess_pressure[k][l];
+            let scale = h.flow_per_recess_pressure[k][k].abs();
+            assert!(
+                (got - fd).abs() < 2e-5 * scale,
+                "dQ{k}/dr{l}: {got:e} vs FD {fd:e}"
+            );
+        }
+    }
+}
+
+/// `Z = K + j w B` composed from the held-recess responses and the recess balances
+/// `-g_R dr - j w c dr = dQ_L` (a path independent of the model's port-held algebra).
+fn composed(h: &HeldRecess, g_r: &[f64], c: f64, w: f64) -> [[Complex<f64>; 2]; 2] {
+    let n = g_r.len();
+    let jw = Complex::new(0.0, w);
+    let a = DMatrix::from_fn(n, n, |k, l| {
+        let d = if k == l {
+            g_r[k] + jw * c
+        } else {
+            Complex::from(0.0)
+        };
+        Complex::from(h.flow_per_recess_pressure[k][l]) + d
+    });
+    let rhs = DMatrix::from_fn(n, 2, |k, j| {
+        -(Complex::from(h.flow_per_displacement[k][j]) + jw * h.flow_per_velocity[k][j])
+    });
+    let dr = a.lu().solve(&rhs).unwrap();
+    let mut z = [[Complex::from(0.0); 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            let mut v =
+                Complex::from(h.force_per_displacement[i][j]) + jw * h.force_per_velocity[i][j];
+            for l in 0..n {
+                v += h.force_per_recess_pressure[i][l] * dr[(l, j)];
+            }
+            z[i][j] = -v;
+        }
+    }
+    z
+}
+
+/// Orifice restrictor conductance `-dQ/dr` of the design (restrictor.rs's sizing).
+fn orifice_conductance(m: &MultirecessModel, r: f64) -> f64 {
+    let k = m.land_conductance_m3_per_s_pa() * BETA * PS / ((1.0 - BETA) * PS).sqrt();
+    0.5 * k / (PS - r).sqrt()
+}
+
+/// The coefficients at every frequency, with and without recess compressibility, at rest and
+/// at speed, equal the composition of the held-recess responses with the recess balances
+/// (orifice restrictor, displacement and velocity columns); the held-recess displacement and
+/// recess-pressure responses are checked against central differences of the nonlinear lands
+/// at prescribed recess pressures. Tolerance 1e-6 of the matrix norm for the composition
+/// (two algebraic paths on the same responses: round-off), 2e-5 for the differences
+/// (truncation O(d^2) and round-off of the closures, observed <= 7e-6).
+#[test]
+fn coefficients_equal_recess_balances_with_compressibility() {
+    for speed in [0.0, 300.0] {
+        for bulk in [None, Some(BULK)] {
+            let b = four(design(RestrictorKind::Orifice, BETA));
+            let m = model(&b, &op(speed, supplied(), bulk), (40, 20));
+            let s = m.at_position(0.25, 0.1).unwrap();
+            let h = m.held_recess(&s).unwrap();
+            check_held_against_lands(&m, &s, &h);
+            let g_r: Vec<f64> = s
+                .recess_pressures_pa
+                .iter()
+                .map(|&r| orifice_conductance(&m, r))
+                .collect();
+            let c = bulk.map_or(0.0, |k| m.recess_volume_m3() / k);
+            for w in [0.0, 300.0, 1e4, 1e5] {
+                let co = m.coefficients(&s, w).unwrap();
+                let wz = if w > 0.0 { w } else { 1e-6 };
+                let z = composed(&h, &g_r, c, wz);
+                let k: [[f64; 2]; 2] = [[z[0][0].re, z[0][1].re], [z[1][0].re, z[1][1].re]];
+                let bb: [[f64; 2]; 2] = [
+                    [z[0][0].im / wz, z[0][1].im / wz],
+                    [z[1][0].im / wz, z[1][1].im / wz],
+                ];
+                let what = format!("speed {speed}, bulk {bulk:?}, w {w}");
+                matrix_close(&co.stiffness_n_per_m, &k, 1e-6, &format!("K, {what}"));
+                matrix_close(&co.damping_n_s_per_m, &bb, 1e-6, &format!("B, {what}"));
+                println!(
+                    "{what}: Kxx {:.5e} Kxy {:.5e} Bxx {:.5e} Bxy {:.5e}",
+                    k[0][0], k[0][1], bb[0][0], bb[0][1]
+                );
+            }
+        }
+    }
+}
