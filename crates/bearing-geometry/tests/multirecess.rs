@@ -288,3 +288,105 @@ fn coefficients_equal_recess_balances_with_compressibility() {
         }
     }
 }
+
+/// Supply off, recesses vented, spanning the full length: the lands are exactly the lands of
+/// the axially grooved bearing of `journal/` with the same groove arcs (grooves at ambient
+/// pressure), solved on the same land nodes; force, stiffness and damping agree. A vented
+/// recess over part of the length is *not* a groove (the axial lands beside it carry film
+/// and close the land around it), so only the full-length case is an equivalence. Tolerance
+/// 1e-5 of the norms: the recess pressure is uniform only to the deep film's conductance
+/// ratio `DEEP_FILM^3 = 1e6` and the vent holds it at ambient to `1 / VENT = 1e-6` of the
+/// land flow; observed <= 3e-7 (force), 5e-8 (K, B).
+#[test]
+fn vented_full_length_recesses_are_the_grooved_bearing() {
+    use bearing_geometry::{JournalBearing, Model};
+    let (n, m_ax) = (40, 13);
+    let mut b = four(design(RestrictorKind::Capillary, 0.5));
+    b.arc = 30f64.to_radians();
+    b.length_fraction = 1.0;
+    for first in [45.0f64, 0.0] {
+        b.first_center = first.to_radians();
+        let mr = model(&b, &op(300.0, Feed::Vented, None), (n, m_ax));
+        let ld = mr.operating().length_m / mr.operating().diameter_m;
+        let jb = JournalBearing::grooved(ld, 4, 30.0, first, 0.0, 0.0, 0.5).unwrap();
+        let jm = Model::new(
+            &jb,
+            &GridSpec::uniform(n, 2 * (m_ax - 1)),
+            Cavitation::SwiftStieber,
+        )
+        .unwrap();
+        let u = mr.units();
+        for (x, y) in [(0.5, 0.2), (0.1, -0.3)] {
+            let s = mr.at_position(x, y).unwrap();
+            let co = mr.coefficients(&s, 300.0).unwrap();
+            let (js, _) = jm.at_position(x, y, None).unwrap();
+            let f = [s.force_n[0] / u.force_n, s.force_n[1] / u.force_n];
+            let ks = u.force_n / u.length_m;
+            let k = co.stiffness_n_per_m.map(|r| r.map(|v| v / ks));
+            let bd = co.damping_n_s_per_m.map(|r| r.map(|v| v / (ks * u.time_s)));
+            let fe =
+                (f[0] - js.force[0]).hypot(f[1] - js.force[1]) / js.force[0].hypot(js.force[1]);
+            println!("first {first}, ({x}, {y}): F {f:?} vs {:?} (rel {fe:.2e})\n K {k:?}\n vs {:?}\n B {bd:?}\n vs {:?}", js.force, js.stiffness, js.damping);
+            assert!(fe < 1e-5, "force off by {fe:e}");
+            matrix_close(&k, &js.stiffness, 1e-5, "K vented vs grooved");
+            matrix_close(&bd, &js.damping, 1e-5, "B vented vs grooved");
+            for p in &s.recess_pressures_pa {
+                assert!(p.abs() < 1e-5 * s.pmax_pa, "vented recess at {p} Pa");
+            }
+        }
+    }
+}
+
+/// Bad input is refused with the field named.
+#[test]
+fn bad_input_names_the_field() {
+    let expect = |r: Result<MultirecessModel, GeometryError>, field: &str| match r {
+        Err(GeometryError::Invalid(msg)) => assert!(msg.contains(field), "{msg} lacks {field}"),
+        other => panic!("expected an error naming {field}, got {other:?}"),
+    };
+    let g = GridSpec::uniform(12, 6);
+    let build = |b: &MultirecessBearing, o: &Operating| {
+        MultirecessModel::new(b, o, &g, Cavitation::SwiftStieber)
+    };
+    let good = four(design(RestrictorKind::Capillary, 0.5));
+    let o = op(0.0, supplied(), None);
+    let mut b = good.clone();
+    b.arc = 95f64.to_radians();
+    expect(build(&b, &o), "recesses.arc-deg");
+    b.arc = 90f64.to_radians();
+    expect(build(&b, &o), "recesses.arc-deg");
+    let mut b = good.clone();
+    b.length_fraction = 1.0;
+    expect(build(&b, &o), "recesses.length-fraction");
+    b.length_fraction = 0.0;
+    expect(build(&b, &o), "recesses.length-fraction");
+    for beta in [0.0, 1.0, -0.2, 1.5, f64::NAN] {
+        let mut b = good.clone();
+        b.restrictor = design(RestrictorKind::Orifice, beta);
+        expect(build(&b, &o), "restrictor.design-pressure-ratio");
+    }
+    let orifice = Restrictor::Orifice {
+        diameter_m: 5e-4,
+        discharge_coefficient: 0.6,
+        density_kg_m3: None,
+    };
+    let mut b = good.clone();
+    b.restrictor = orifice;
+    expect(build(&b, &o), "restrictor.density-kg-m3");
+    expect(
+        build(&good, &op(0.0, Feed::Vented, None)),
+        "supply.pressure-pa",
+    );
+    expect(build(&good, &op(-1.0, supplied(), None)), "operating.speed");
+    expect(
+        build(&good, &op(0.0, Feed::Supplied { pressure_pa: 0.0 }, None)),
+        "supply.pressure-pa",
+    );
+    expect(
+        build(&good, &op(0.0, supplied(), Some(-1.0))),
+        "lubricant.bulk-modulus-pa",
+    );
+    let mut b = good.clone();
+    b.depth_m = 0.0;
+    expect(build(&b, &o), "recesses.depth-m");
+}
