@@ -390,3 +390,88 @@ fn bad_input_names_the_field() {
     b.depth_m = 0.0;
     expect(build(&b, &o), "recesses.depth-m");
 }
+
+/// Closed form of a single recess in the short-bearing limit (docs/multirecess.md, section
+/// "Closed form"): `k_xx = 6 beta (1 - beta) P_s R L (1 + l) sin^2(alpha/2) / (alpha C)`.
+fn single_recess_stiffness(beta: f64, o: &Operating, l: f64, alpha: f64) -> f64 {
+    let r = o.radius_m();
+    6.0 * beta * (1.0 - beta) * PS * r * o.length_m * (1.0 + l) * (0.5 * alpha).sin().powi(2)
+        / (alpha * o.clearance_m)
+}
+
+fn single_recess_kxx(ld: f64, n: usize) -> (f64, f64) {
+    let alpha = 60f64.to_radians();
+    let l = 0.5;
+    let b = MultirecessBearing {
+        recess_count: 1,
+        arc: alpha,
+        length_fraction: l,
+        first_center: 0.0,
+        depth_m: 5e-4,
+        restrictor: design(RestrictorKind::Capillary, BETA),
+    };
+    let mut o = op(0.0, supplied(), None);
+    o.length_m = ld * o.diameter_m;
+    let mut g = GridSpec::uniform(n, n / 8);
+    g.circumferential_clustering = 6.0;
+    let m = MultirecessModel::new(&b, &o, &g, Cavitation::SwiftStieber).unwrap();
+    let s = m.at_position(0.0, 0.0).unwrap();
+    let k = m.coefficients(&s, 0.0).unwrap().stiffness_n_per_m[0][0];
+    (k, single_recess_stiffness(BETA, &o, l, alpha))
+}
+
+/// A single recess with a capillary restrictor reproduces the closed-form stiffness of the
+/// recessed pad (short-bearing limit, derivation in docs/multirecess.md): the model's error
+/// is first order in L/D (the circumferential leakage round the recess, absent from the
+/// 1-D axial-land pad), so the linear extrapolation from L/D = 0.05 and 0.025 must meet the
+/// closed form. Tolerance 1 %: grid error at 160 nodes per land (<= 0.3 %, the recess corners
+/// converge at order ~2/3) plus the O((L/D)^2) remainder of the extrapolation; observed 0.06 %.
+#[test]
+fn single_recess_matches_the_recessed_pad_closed_form() {
+    let (k1, w1) = single_recess_kxx(0.05, 160);
+    let (k2, w2) = single_recess_kxx(0.025, 160);
+    let (e1, e2) = (k1 / w1 - 1.0, k2 / w2 - 1.0);
+    let extrapolated = 2.0 * (k2 / w2) - k1 / w1;
+    println!("L/D 0.05: k/k_closed = {:.5}; L/D 0.025: {:.5}; extrapolated to L/D = 0: {extrapolated:.5}", k1 / w1, k2 / w2);
+    assert!((e1 / e2 - 2.0).abs() < 0.2, "error not first order in L/D: {e1:.4} vs {e2:.4}");
+    assert_close(extrapolated, 1.0, 1e-2, "single recess k_xx / closed form at L/D -> 0");
+}
+
+/// Observed order of `(f_2h - f_4h) / (f_h - f_2h)` over three grid doublings.
+fn observed_order(f: &[f64]) -> f64 {
+    ((f[1] - f[0]) / (f[2] - f[1])).abs().log2()
+}
+
+/// Load, stiffness and flow of the 4-recess bearing converge with the grid (20 to 160 nodes
+/// per land, axial nodes half as many), at rest (hydrostatic) and at speed (hybrid), journal
+/// at (0.3, 0.15) C. (On the x axis the hybrid film has no cavitation and its hydrodynamic
+/// part is antisymmetric: load along x, kxx and total flow are then exactly the hydrostatic
+/// ones, which the first version of this test showed to 11 digits.) The scheme is second order on smooth fields, but every recess corner is a
+/// re-entrant corner of the land (the land wraps 270 degrees round it), where the pressure
+/// behaves as `r^(2/3)`, and at speed the film thickness jumps at every recess edge: the
+/// corner and edge fluxes converge at about first order. Expected observed orders between
+/// 2/3 and 2 once the grid resolves the recesses; asserted on the finest triple (40, 80, 160):
+/// order > 0.8, and finest change below 1 %. Observed (printed): load 2.4 / 1.6 (rest /
+/// speed), kxx 3.2 / 1.3, flow 1.3 / 1.3.
+#[test]
+fn grid_convergence_of_load_stiffness_and_flow() {
+    for speed in [0.0, 300.0] {
+        let b = four(design(RestrictorKind::Capillary, BETA));
+        let o = op(speed, supplied(), None);
+        let mut rows = Vec::new();
+        for n in [20, 40, 80, 160] {
+            let m = model(&b, &o, (n, n / 2));
+            let s = m.at_position(0.3, 0.15).unwrap();
+            let k = m.coefficients(&s, 0.0).unwrap().stiffness_n_per_m[0][0];
+            rows.push([s.force_n[0].hypot(s.force_n[1]), k, s.supply_flow_m3_per_s()]);
+        }
+        for (q, name) in ["load", "kxx", "flow"].iter().enumerate() {
+            let f: Vec<f64> = rows.iter().map(|r| r[q]).collect();
+            let (p1, p2) = (observed_order(&f[0..3]), observed_order(&f[1..4]));
+            let last = (f[3] / f[2] - 1.0).abs();
+            println!("speed {speed}: {name} {f:?}: observed order {p1:.2}, {p2:.2}; last change {last:.2e}");
+            assert!(p2 > 0.8, "{name} at speed {speed}: orders {p1:.2}, {p2:.2}");
+            assert!(last < 1e-2, "{name} at speed {speed}: last change {last:e}");
+        }
+    }
+}
