@@ -433,8 +433,16 @@ fn single_recess_matches_the_recessed_pad_closed_form() {
     let (e1, e2) = (k1 / w1 - 1.0, k2 / w2 - 1.0);
     let extrapolated = 2.0 * (k2 / w2) - k1 / w1;
     println!("L/D 0.05: k/k_closed = {:.5}; L/D 0.025: {:.5}; extrapolated to L/D = 0: {extrapolated:.5}", k1 / w1, k2 / w2);
-    assert!((e1 / e2 - 2.0).abs() < 0.2, "error not first order in L/D: {e1:.4} vs {e2:.4}");
-    assert_close(extrapolated, 1.0, 1e-2, "single recess k_xx / closed form at L/D -> 0");
+    assert!(
+        (e1 / e2 - 2.0).abs() < 0.2,
+        "error not first order in L/D: {e1:.4} vs {e2:.4}"
+    );
+    assert_close(
+        extrapolated,
+        1.0,
+        1e-2,
+        "single recess k_xx / closed form at L/D -> 0",
+    );
 }
 
 /// Observed order of `(f_2h - f_4h) / (f_h - f_2h)` over three grid doublings.
@@ -463,7 +471,11 @@ fn grid_convergence_of_load_stiffness_and_flow() {
             let m = model(&b, &o, (n, n / 2));
             let s = m.at_position(0.3, 0.15).unwrap();
             let k = m.coefficients(&s, 0.0).unwrap().stiffness_n_per_m[0][0];
-            rows.push([s.force_n[0].hypot(s.force_n[1]), k, s.supply_flow_m3_per_s()]);
+            rows.push([
+                s.force_n[0].hypot(s.force_n[1]),
+                k,
+                s.supply_flow_m3_per_s(),
+            ]);
         }
         for (q, name) in ["load", "kxx", "flow"].iter().enumerate() {
             let f: Vec<f64> = rows.iter().map(|r| r[q]).collect();
@@ -473,5 +485,55 @@ fn grid_convergence_of_load_stiffness_and_flow() {
             assert!(p2 > 0.8, "{name} at speed {speed}: orders {p1:.2}, {p2:.2}");
             assert!(last < 1e-2, "{name} at speed {speed}: last change {last:e}");
         }
+    }
+}
+
+/// Benchmark (run with `--ignored --nocapture`; timing is not asserted on a shared machine):
+/// one 4-recess hybrid point, 40 x 20 nodes per land segment, at eps 0.5: the static closure
+/// plus the coefficients at one frequency, for both restrictors; prints the land solves and
+/// factorizations the closure needed.
+#[test]
+#[ignore]
+fn bench_hybrid_point() {
+    for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
+        let m = model(
+            &four(design(kind, BETA)),
+            &op(300.0, supplied(), Some(BULK)),
+            (40, 20),
+        );
+        let g = m.grid();
+        let reps = 20;
+        let t = std::time::Instant::now();
+        let mut last = None;
+        for _ in 0..reps {
+            let s = m.at_eccentricity(0.5, 0.6).unwrap();
+            let c = m.coefficients(&s, 300.0).unwrap();
+            last = Some((s, c));
+        }
+        let dt = t.elapsed().as_secs_f64() / reps as f64;
+        let (s, _) = last.unwrap();
+        println!(
+            "{kind:?}, cold: {:.2} ms per point ({} x {} nodes), {} land solves, {} factorizations (+{} coarse)",
+            dt * 1e3, g.nt(), g.nz(), s.land_solves, s.factorizations, s.coarse_factorizations
+        );
+        // Along a sweep: warm-started from the neighbouring point (attitude 0.01 rad away).
+        let t = std::time::Instant::now();
+        let mut w = None;
+        for _ in 0..reps {
+            let n = m
+                .at_position_near(0.5 * 0.61f64.cos(), 0.5 * 0.61f64.sin(), &s)
+                .unwrap();
+            let c = m.coefficients(&n, 300.0).unwrap();
+            w = Some((n, c));
+        }
+        let dt = t.elapsed().as_secs_f64() / reps as f64;
+        let (n, _) = w.unwrap();
+        println!(
+            "{kind:?}, warm: {:.2} ms per point, {} land solves, {} factorizations (+{} coarse)",
+            dt * 1e3,
+            n.land_solves,
+            n.factorizations,
+            n.coarse_factorizations
+        );
     }
 }

@@ -41,7 +41,9 @@ pub(crate) const REST_SCALE: f64 = 1e12;
 /// Most land solves of one recess closure.
 pub(crate) const MAX_CLOSURE: usize = 12;
 /// Relative change of the port pressures at which the closure stops.
-pub(crate) const CLOSURE_TOL: f64 = 1e-12;
+/// (The affine prediction is exact for a fixed cavitation set up to the round-off of the
+/// deep-film operator, ~1e-10.)
+pub(crate) const CLOSURE_TOL: f64 = 1e-9;
 
 /// The static solution at one journal position (physical units unless said otherwise).
 #[derive(Debug, Clone)]
@@ -129,14 +131,25 @@ pub(crate) struct LandSolve {
 }
 
 impl MultirecessModel {
-    /// Device conductances: the restrictor's own (capillary), its tangent at the design drop
-    /// (orifice).
+    /// Device conductances: the restrictor's own (capillary), its tangent at the centred
+    /// drop `(1 - beta) P_s` (orifice).
     pub(crate) fn device(&self) -> Vec<f64> {
+        let drop = (1.0 - self.centred_ratio) * self.supply;
         let g = match self.law {
             Law::Linear { g } => g,
-            Law::Sqrt { .. } => self.law.conductance(0.5 * self.supply, self.supply),
+            Law::Sqrt { .. } => self.law.conductance(drop, self.supply),
         };
         vec![g; self.recess.len()]
+    }
+
+    /// Starting port pressure: the device's tangent line through the restrictor's flow at the
+    /// centred recess pressure, `beta P_s + Q_R((1 - beta) P_s) / g` (`P_s` for capillaries).
+    fn first_port_pressure(&self, g: f64) -> f64 {
+        let drop = (1.0 - self.centred_ratio) * self.supply;
+        match self.law {
+            Law::Linear { .. } => self.supply,
+            Law::Sqrt { .. } => self.supply - drop + self.law.flow(drop) / g,
+        }
     }
 
     pub(crate) fn land_solve(
@@ -243,6 +256,17 @@ impl MultirecessModel {
         self.at_position_warm(x, y, None)
     }
 
+    /// [`MultirecessModel::at_position`] starting from the cavitation set of a nearby
+    /// solution (fewer active-set iterations along a sweep).
+    pub fn at_position_near(
+        &self,
+        x: f64,
+        y: f64,
+        near: &MultirecessSolution,
+    ) -> Result<MultirecessSolution, GeometryError> {
+        self.at_position_warm(x, y, near.lin.active.as_deref())
+    }
+
     /// [`MultirecessModel::at_position`] with a cavitation set to start from.
     pub(crate) fn at_position_warm(
         &self,
@@ -271,7 +295,7 @@ impl MultirecessModel {
         warm: Option<&[bool]>,
     ) -> Result<(Linearization, Tally), GeometryError> {
         let g = self.device();
-        let mut p = vec![self.supply; g.len()];
+        let mut p = vec![self.first_port_pressure(g[0]); g.len()];
         let mut tally = Tally::default();
         let mut warm: Option<Vec<bool>> = warm.map(|w| w.to_vec());
         for _ in 0..MAX_CLOSURE {

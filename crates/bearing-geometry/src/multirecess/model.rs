@@ -76,6 +76,8 @@ pub struct MultirecessModel {
     pub(crate) compliance: f64,
     /// Land conductance of one recess, journal centred (m^3/(s Pa)).
     land_conductance: f64,
+    /// Recess pressure ratio of the centred journal at rest (the design ratio).
+    pub(crate) centred_ratio: f64,
 }
 
 impl MultirecessModel {
@@ -105,6 +107,7 @@ impl MultirecessModel {
             supply: 0.0,
             compliance: 0.0,
             land_conductance: 0.0,
+            centred_ratio: 0.5,
         };
         let m_solver = model.centred_land_conductance()?;
         let to_phys = units.flow_m3_per_s / units.pressure_pa;
@@ -119,6 +122,7 @@ impl MultirecessModel {
                 );
                 model.law = law.scaled(units.pressure_pa, units.flow_m3_per_s);
                 model.supply = pressure_pa / units.pressure_pa;
+                model.centred_ratio = law.centred_ratio(model.land_conductance, pressure_pa);
             }
             Feed::Vented => model.law = Law::Linear { g: VENT * m_solver },
         }

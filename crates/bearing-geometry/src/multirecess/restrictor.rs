@@ -77,6 +77,20 @@ impl Law {
         }
     }
 
+    /// Recess pressure ratio `beta` with the journal centred at rest, lands of conductance `m`
+    /// per recess, supply `ps`: `Q(ps (1 - beta)) = m beta ps` (for the orifice, with
+    /// `u = sqrt(1 - beta)`: `m ps u^2 + k sqrt(ps) u - m ps = 0`).
+    pub fn centred_ratio(&self, m: f64, ps: f64) -> f64 {
+        match *self {
+            Law::Linear { g } => g / (g + m),
+            Law::Sqrt { k } => {
+                let b = k * ps.sqrt();
+                let u = (-b + (b * b + 4.0 * m * m * ps * ps).sqrt()) / (2.0 * m * ps);
+                1.0 - u * u
+            }
+        }
+    }
+
     /// The same law in solver units: pressures in `p_unit` (Pa), flows in `q_unit` (m^3/s).
     pub fn scaled(&self, p_unit: f64, q_unit: f64) -> Law {
         match *self {
@@ -106,6 +120,10 @@ mod tests {
             let law = Law::new(&r, 0.02, m, ps);
             let q = law.flow((1.0 - b) * ps);
             assert!((q / (m * b * ps) - 1.0).abs() < 1e-14, "{kind:?}: {q}");
+            assert!(
+                (law.centred_ratio(m, ps) - b).abs() < 1e-12,
+                "{kind:?} ratio"
+            );
         }
     }
 
