@@ -1,6 +1,9 @@
 //! Multirecess hybrid journal bearing (issue 12): recess closure, closed-form recessed pad,
 //! grid convergence, coefficients against finite differences, supply off, bad input.
 
+// Index loops over 2 x 2 matrices read as the formulas they check.
+#![allow(clippy::needless_range_loop)]
+
 use bearing_geometry::multirecess::*;
 use bearing_geometry::{GeometryError, GridSpec};
 use reynolds_core::Cavitation;
@@ -535,5 +538,31 @@ fn bench_hybrid_point() {
             n.factorizations,
             n.coarse_factorizations
         );
+    }
+}
+
+/// Equilibrium under a load along x: the film force balances the load to the Newton
+/// tolerance, at rest (by symmetry of the on-recess layout the journal moves along x only)
+/// and at speed (the hybrid journal moves towards +y, the direction of rotation, as a
+/// hydrodynamic bearing's does; observed attitude 54.5 deg at 5 kN, eps 0.24).
+#[test]
+fn equilibrium_balances_the_load() {
+    let opts = bearing_geometry::NewtonOptions::default();
+    for (speed, load) in [(0.0, 3000.0), (300.0, 5000.0)] {
+        let m = model(
+            &four(design(RestrictorKind::Orifice, BETA)),
+            &op(speed, supplied(), None),
+            (40, 20),
+        );
+        let s = m.equilibrium(load, &opts).unwrap();
+        let res = (s.force_n[0] + load).hypot(s.force_n[1]) / load;
+        println!("speed {speed}, load {load} N: eps {:.5}, attitude {:.3} deg, residual {res:.1e}, P_r {:?}", s.eccentricity(), s.attitude().to_degrees(), s.recess_pressures_pa);
+        assert!(res < 1e-8, "residual {res:e}");
+        assert!(s.x > 0.0);
+        if speed == 0.0 {
+            assert!(s.y.abs() < 1e-9, "y = {}", s.y);
+        } else {
+            assert!(s.y > 0.0, "attitude {} deg", s.attitude().to_degrees());
+        }
     }
 }
