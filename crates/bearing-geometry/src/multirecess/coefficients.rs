@@ -46,12 +46,7 @@ impl MultirecessModel {
         let grid = self.grid();
         let n = lin.phi.len();
         let jw = C64::new(0.0, w);
-        let mut jm = DMatrix::<C64>::zeros(n, n);
-        for (col, f) in lin.phi.iter().enumerate() {
-            for (k, v) in self.means(f).into_iter().enumerate() {
-                jm[(k, col)] = C64::from(v);
-            }
-        }
+        let jm = self.means_matrix(&lin.phi).map(C64::from);
         let mut a = DMatrix::<C64>::zeros(n, 2);
         let mut fq = [[C64::from(0.0); 2]; 2];
         for q in 0..2 {
@@ -186,13 +181,7 @@ impl MultirecessModel {
         let lin = &s.lin;
         let grid = self.grid();
         let n = lin.phi.len();
-        let mut j = DMatrix::<f64>::zeros(n, n);
-        for (col, f) in lin.phi.iter().enumerate() {
-            for (k, v) in self.means(f).into_iter().enumerate() {
-                j[(k, col)] = v;
-            }
-        }
-        let ji = j.try_inverse().ok_or_else(|| {
+        let ji = self.means_matrix(&lin.phi).try_inverse().ok_or_else(|| {
             GeometryError::Invalid("recess closure: singular response matrix".into())
         })?;
         let fphi: Vec<[f64; 2]> = lin.phi.iter().map(|f| integrate::force(grid, f)).collect();

@@ -169,13 +169,7 @@ impl MultirecessModel {
                 .solve_injected(&h, cav, &Edges::ambient(), Some(&inj), warm, &opts)?;
         let r = self.means(&sol.p);
         let phi = sol.port_responses()?;
-        let n = phi.len();
-        let mut j = DMatrix::zeros(n, n);
-        for (c, f) in phi.iter().enumerate() {
-            for (k, v) in self.means(f).into_iter().enumerate() {
-                j[(k, c)] = v;
-            }
-        }
+        let j = self.means_matrix(&phi);
         let facts = (sol.factorizations, sol.coarse_factorizations);
         Ok(LandSolve {
             sol,

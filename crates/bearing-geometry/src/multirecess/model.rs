@@ -198,6 +198,17 @@ impl MultirecessModel {
             .collect()
     }
 
+    /// The matrix `[w_k^T f_j]` of the recess means of node fields `f_j` (column `j`).
+    pub(crate) fn means_matrix(&self, fields: &[Vec<f64>]) -> nalgebra::DMatrix<f64> {
+        let mut m = nalgebra::DMatrix::zeros(self.recess.len(), fields.len());
+        for (c, f) in fields.iter().enumerate() {
+            for (k, v) in self.means(f).into_iter().enumerate() {
+                m[(k, c)] = v;
+            }
+        }
+        m
+    }
+
     /// One orifice per recess with conductance `g[k]`, fed by a port held at `p[k]`.
     pub(crate) fn injection(&self, g: &[f64], p: &[f64]) -> Injection {
         let orifices = self
