@@ -566,3 +566,33 @@ fn equilibrium_balances_the_load() {
         }
     }
 }
+
+/// A hybrid point whose lands cavitate (low supply, eps 0.63): the perturbation solves hold
+/// the rupture boundary fixed (Lund's practice, as every family of the crate), the central
+/// differences let it move, so they agree only to the grid's O(h) share of the moving
+/// boundary. Tolerance 2e-3 of the norm at 40 x 20: ten times the observed 2e-4 (a margin
+/// for that O(h) share, which is not known in closed form); 22 % of the film is cavitated
+/// (asserted > 5 %).
+#[test]
+fn stiffness_with_cavitation_close_to_finite_differences() {
+    let b = four(design(RestrictorKind::Capillary, BETA));
+    let m = model(
+        &b,
+        &op(300.0, Feed::Supplied { pressure_pa: 2e5 }, None),
+        (40, 20),
+    );
+    let (x, y) = (0.6, 0.2);
+    let s = m.at_position(x, y).unwrap();
+    let k = m.coefficients(&s, 0.0).unwrap().stiffness_n_per_m;
+    let fd = fd_stiffness(&m, x, y, 1e-3);
+    println!(
+        "K = {k:?}\nFD = {fd:?}; cavitated fraction {:.3}, P_r {:?}",
+        s.cavitated_fraction, s.recess_pressures_pa
+    );
+    assert!(
+        s.cavitated_fraction > 0.05,
+        "no cavitation: {}",
+        s.cavitated_fraction
+    );
+    matrix_close(&k, &fd, 2e-3, "K with cavitation");
+}

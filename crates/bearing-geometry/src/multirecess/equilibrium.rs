@@ -64,6 +64,9 @@ pub struct MultirecessSolution {
     /// Friction force on the journal surface (N): Couette shear `mu U / h` everywhere (with
     /// the recess depth over the recesses) plus the Poiseuille term on the lands; 0 at rest.
     pub friction_n: f64,
+    /// Fraction of the film area (control volumes off the bearing ends) at zero pressure:
+    /// the cavitated zone.
+    pub cavitated_fraction: f64,
     /// Land solves (static problems with ports held) the closure needed.
     pub land_solves: usize,
     /// Sparse factorizations of the film operator those solves performed on the film's grid
@@ -379,11 +382,30 @@ impl MultirecessModel {
             pmax_pa: integrate::peak(&lin.p) * u.pressure_pa,
             hmin_m: (1.0 - x.hypot(y)) * u.length_m,
             friction_n: self.friction(x, y, &lin.p),
+            cavitated_fraction: self.cavitated_fraction(&lin.p),
             land_solves: tally.solves,
             factorizations: tally.fine,
             coarse_factorizations: tally.coarse,
             lin,
         }
+    }
+
+    fn cavitated_fraction(&self, p: &[f64]) -> f64 {
+        let g = self.grid();
+        let (mut zero, mut all) = (0.0, 0.0);
+        for j in 0..g.nz() {
+            if g.z()[j].abs() >= 1.0 {
+                continue;
+            }
+            for i in 0..g.nt() {
+                let a = g.area(i, j);
+                all += a;
+                if p[g.idx(i, j)] <= 0.0 {
+                    zero += a;
+                }
+            }
+        }
+        zero / all
     }
 
     /// Friction force (N): see [`MultirecessSolution::friction_n`].
