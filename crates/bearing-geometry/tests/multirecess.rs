@@ -506,6 +506,19 @@ fn bench_hybrid_point() {
         );
         let g = m.grid();
         let reps = 20;
+        // The unit of cost: one Gumbel solve (one factorization) of the same grid, no ports.
+        let solver = reynolds_core::Reynolds::new(g.clone(), 1.0).unwrap();
+        let h = g.sample(&|t, _| 1.0 - 0.5 * t.cos());
+        let t = std::time::Instant::now();
+        for _ in 0..reps {
+            let e = reynolds_core::Edges::ambient();
+            solver.solve(&h, Cavitation::Gumbel, &e, None).unwrap();
+        }
+        let unit = t.elapsed().as_secs_f64() / reps as f64;
+        println!(
+            "one factorization + solve of the film grid: {:.2} ms",
+            unit * 1e3
+        );
         let t = std::time::Instant::now();
         let mut last = None;
         for _ in 0..reps {

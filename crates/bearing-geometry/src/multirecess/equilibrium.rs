@@ -15,8 +15,10 @@
 //!
 //! is then a small dense system in `P`, linear for capillaries (with `g_k = g_c`,
 //! `P_k = P_s` solves it exactly, so one land solve suffices) and solved by dense Newton for
-//! orifices. The land is solved again at the new `P` (warm-started) until the port pressures
-//! no longer move: two land solves for an orifice when the cavitation set does not change.
+//! orifices. The land is solved again at the new `P` until the port pressures no longer move
+//! and the cavitation set has settled: after a cold first solve (its set settled, started
+//! from the coarse grids), or from a warm start, each land solve is one active-set step (one
+//! factorization), so that the set and the port pressures settle together.
 //!
 //! # Journal at rest
 //!
@@ -38,8 +40,8 @@ use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, StaticSolution};
 
 /// Port scale of the solves of a journal at rest.
 pub(crate) const REST_SCALE: f64 = 1e12;
-/// Most land solves of one recess closure.
-pub(crate) const MAX_CLOSURE: usize = 12;
+/// Most land solves (active-set steps) of one recess closure.
+pub(crate) const MAX_CLOSURE: usize = 60;
 /// Relative change of the port pressures at which the closure stops.
 /// (The affine prediction is exact for a fixed cavitation set up to the round-off of the
 /// deep-film operator, ~1e-10.)
@@ -67,7 +69,8 @@ pub struct MultirecessSolution {
     /// Fraction of the film area (control volumes off the bearing ends) at zero pressure:
     /// the cavitated zone.
     pub cavitated_fraction: f64,
-    /// Land solves (static problems with ports held) the closure needed.
+    /// Land solves (static problems with ports held; after the first, one active-set step
+    /// each) the closure needed.
     pub land_solves: usize,
     /// Sparse factorizations of the film operator those solves performed on the film's grid
     /// (active-set iterations included).
@@ -164,12 +167,26 @@ impl MultirecessModel {
         cav: Cavitation,
         warm: Option<&[bool]>,
     ) -> Result<LandSolve, GeometryError> {
+        self.land_solve_with(x, y, g, p, cav, warm, &LcpOptions::default())
+    }
+
+    /// [`MultirecessModel::land_solve`] with explicit active-set options.
+    #[allow(clippy::too_many_arguments)]
+    fn land_solve_with(
+        &self,
+        x: f64,
+        y: f64,
+        g: &[f64],
+        p: &[f64],
+        cav: Cavitation,
+        warm: Option<&[bool]>,
+        opts: &LcpOptions,
+    ) -> Result<LandSolve, GeometryError> {
         let h = self.film_with(x, y, super::model::DEEP_FILM);
         let inj = self.injection(g, p);
-        let opts = LcpOptions::default();
-        let sol =
-            self.solver
-                .solve_injected(&h, cav, &Edges::ambient(), Some(&inj), warm, &opts)?;
+        let sol = self
+            .solver
+            .solve_injected(&h, cav, &Edges::ambient(), Some(&inj), warm, opts)?;
         let r = self.means(&sol.p);
         let phi = sol.port_responses()?;
         let j = self.means_matrix(&phi);
@@ -294,9 +311,23 @@ impl MultirecessModel {
         let g = self.device();
         let mut p = vec![self.first_port_pressure(g[0]); g.len()];
         let mut tally = Tally::default();
+        let cold_start = warm.is_none();
         let mut warm: Option<Vec<bool>> = warm.map(|w| w.to_vec());
-        for _ in 0..MAX_CLOSURE {
-            let ls = self.land_solve(x, y, &g, &p, self.cavitation, warm.as_deref())?;
+        // Without a warm start the first solve settles its cavitation set (started from the
+        // coarse grids' set); otherwise, and after it, one active-set step per closure step,
+        // so that the set and the port pressures settle together (one factorization each).
+        let step = LcpOptions {
+            max_iterations: 1,
+            return_unsettled: true,
+            ..LcpOptions::default()
+        };
+        for it in 0..MAX_CLOSURE {
+            let opts = if it == 0 && cold_start {
+                LcpOptions::default()
+            } else {
+                step
+            };
+            let ls = self.land_solve_with(x, y, &g, &p, self.cavitation, warm.as_deref(), &opts)?;
             tally.add(&ls);
             let next = self.close(&ls.r, &p, &ls.j, &g)?;
             let moved = next
@@ -304,7 +335,7 @@ impl MultirecessModel {
                 .zip(&p)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
-            if moved <= CLOSURE_TOL * self.supply.abs().max(1.0) {
+            if ls.sol.settled && moved <= CLOSURE_TOL * self.supply.abs().max(1.0) {
                 let dh = self.film_derivatives();
                 let per = ls.sol.perturb(&[&dh[0], &dh[1]])?;
                 let lin = Linearization {
