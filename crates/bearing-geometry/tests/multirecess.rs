@@ -609,3 +609,60 @@ fn stiffness_with_cavitation_close_to_finite_differences() {
     );
     matrix_close(&k, &fd, 2e-3, "K with cavitation");
 }
+
+/// A model moved to another speed, supply pressure and bulk modulus (`at_operating`, no
+/// factorization) gives the same solution and coefficients as a model built there, for a
+/// designed capillary (its size does not depend on P_s) and a physical orifice; a change of
+/// viscosity is refused with the field named. Tolerance: round-off (1e-9).
+#[test]
+fn at_operating_equals_a_new_model() {
+    let orifice = Restrictor::Orifice {
+        diameter_m: 4e-4,
+        discharge_coefficient: 0.62,
+        density_kg_m3: Some(860.0),
+    };
+    for r in [design(RestrictorKind::Capillary, BETA), orifice] {
+        let mut b = four(r);
+        b.restrictor = r;
+        let base = model(&b, &op(0.0, supplied(), None), (20, 10));
+        let there = op(200.0, Feed::Supplied { pressure_pa: 1.2e6 }, Some(BULK));
+        let moved = base.at_operating(&there).unwrap();
+        let fresh = model(&b, &there, (20, 10));
+        let (s1, s2) = (
+            moved.at_position(0.3, 0.2).unwrap(),
+            fresh.at_position(0.3, 0.2).unwrap(),
+        );
+        for i in 0..2 {
+            assert_close(
+                s1.force_n[i],
+                s2.force_n[i],
+                1e-9,
+                &format!("{r:?} force {i}"),
+            );
+        }
+        let (c1, c2) = (
+            moved.coefficients(&s1, 150.0).unwrap(),
+            fresh.coefficients(&s2, 150.0).unwrap(),
+        );
+        matrix_close(
+            &c1.stiffness_n_per_m,
+            &c2.stiffness_n_per_m,
+            1e-9,
+            "K moved vs fresh",
+        );
+        matrix_close(
+            &c1.damping_n_s_per_m,
+            &c2.damping_n_s_per_m,
+            1e-9,
+            "B moved vs fresh",
+        );
+        let mut bad = there;
+        bad.viscosity_pa_s = 0.03;
+        match base.at_operating(&bad) {
+            Err(GeometryError::Invalid(m)) => {
+                assert!(m.contains("operating.viscosity-pa-s"), "{m}")
+            }
+            other => panic!("viscosity change accepted: {other:?}"),
+        }
+    }
+}

@@ -78,6 +78,8 @@ pub struct MultirecessModel {
     land_conductance: f64,
     /// Recess pressure ratio of the centred journal at rest (the design ratio).
     pub(crate) centred_ratio: f64,
+    /// The restrictors' physical law (sized once; `None` while never supplied).
+    restrictor_law: Option<Law>,
 }
 
 impl MultirecessModel {
@@ -95,42 +97,91 @@ impl MultirecessModel {
         let dl = op.diameter_m / op.length_m;
         let solver = Reynolds::new(grid, dl * dl)?;
         let recess = footprints(bearing, solver.grid());
-        let units = solver_units(op);
         let mut model = MultirecessModel {
             bearing: bearing.clone(),
             op: *op,
             cavitation,
             solver,
             recess,
-            units,
+            units: solver_units(op),
             law: Law::Linear { g: 1.0 },
             supply: 0.0,
             compliance: 0.0,
             land_conductance: 0.0,
             centred_ratio: 0.5,
+            restrictor_law: None,
         };
         let m_solver = model.centred_land_conductance()?;
-        let to_phys = units.flow_m3_per_s / units.pressure_pa;
-        model.land_conductance = m_solver * to_phys;
-        match op.feed {
-            Feed::Supplied { pressure_pa } => {
-                let law = Law::new(
-                    &bearing.restrictor,
-                    op.viscosity_pa_s,
-                    model.land_conductance,
-                    pressure_pa,
-                );
-                model.law = law.scaled(units.pressure_pa, units.flow_m3_per_s);
-                model.supply = pressure_pa / units.pressure_pa;
-                model.centred_ratio = law.centred_ratio(model.land_conductance, pressure_pa);
-            }
-            Feed::Vented => model.law = Law::Linear { g: VENT * m_solver },
-        }
-        if let Some(k) = op.bulk_modulus_pa {
-            let v = model.recess_volume_m3();
-            model.compliance = v / k * units.pressure_pa / (units.flow_m3_per_s * units.time_s);
-        }
+        let u = model.units;
+        model.land_conductance = m_solver * u.flow_m3_per_s / u.pressure_pa;
+        model.restrictor_law = match op.feed {
+            Feed::Supplied { pressure_pa } => Some(Law::new(
+                &bearing.restrictor,
+                op.viscosity_pa_s,
+                model.land_conductance,
+                pressure_pa,
+            )),
+            Feed::Vented => None,
+        };
+        model.configure(op);
         Ok(model)
+    }
+
+    /// The same bearing and grid at another speed, supply pressure (or feed) and bulk
+    /// modulus, with the same restrictors (a designed restrictor keeps the size it got at
+    /// the model's first operating point), without any factorization: the land conductance
+    /// depends only on the geometry and the grid. Diameter, length, clearance and viscosity
+    /// must not change (build a new model for those).
+    pub fn at_operating(&self, op: &Operating) -> Result<MultirecessModel, GeometryError> {
+        op.validate_for(&self.bearing)?;
+        let o = &self.op;
+        let same = [
+            ("operating.diameter-m", o.diameter_m, op.diameter_m),
+            ("operating.length-m", o.length_m, op.length_m),
+            ("operating.clearance-m", o.clearance_m, op.clearance_m),
+            (
+                "operating.viscosity-pa-s",
+                o.viscosity_pa_s,
+                op.viscosity_pa_s,
+            ),
+        ];
+        if let Some((field, a, b)) = same.iter().find(|(_, a, b)| a != b) {
+            return Err(GeometryError::Invalid(format!(
+                "{field}: {b} differs from the model's {a}; build a new model"
+            )));
+        }
+        let mut m = self.clone();
+        if m.restrictor_law.is_none() {
+            if let Feed::Supplied { pressure_pa } = op.feed {
+                let r = &self.bearing.restrictor;
+                let law = Law::new(r, op.viscosity_pa_s, self.land_conductance, pressure_pa);
+                m.restrictor_law = Some(law);
+            }
+        }
+        m.configure(op);
+        Ok(m)
+    }
+
+    /// Units, scaled restrictor law, supply, compliance and centred ratio for `op`.
+    fn configure(&mut self, op: &Operating) {
+        self.op = *op;
+        self.units = solver_units(op);
+        let u = self.units;
+        let m_solver = self.land_conductance * u.pressure_pa / u.flow_m3_per_s;
+        match (op.feed, self.restrictor_law) {
+            (Feed::Supplied { pressure_pa }, Some(law)) => {
+                self.law = law.scaled(u.pressure_pa, u.flow_m3_per_s);
+                self.supply = pressure_pa / u.pressure_pa;
+                self.centred_ratio = law.centred_ratio(self.land_conductance, pressure_pa);
+            }
+            _ => {
+                self.law = Law::Linear { g: VENT * m_solver };
+                self.supply = 0.0;
+            }
+        }
+        self.compliance = op.bulk_modulus_pa.map_or(0.0, |k| {
+            self.recess_volume_m3() / k * u.pressure_pa / (u.flow_m3_per_s * u.time_s)
+        });
     }
 
     /// Land conductance of one recess with the journal centred (m^3/(s Pa)): the flow the
