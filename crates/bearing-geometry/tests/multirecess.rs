@@ -666,3 +666,28 @@ fn at_operating_equals_a_new_model() {
         }
     }
 }
+
+/// The full grid (no mid-plane symmetry) has the half grid's nodes mirrored: the same
+/// solution (forces, recess pressures, stiffness) to round-off, at speed. Tolerance 1e-8.
+#[test]
+fn full_grid_equals_half_grid() {
+    let b = four(design(RestrictorKind::Orifice, BETA));
+    let o = op(300.0, supplied(), None);
+    let half = model(&b, &o, (20, 10));
+    let mut spec = GridSpec::uniform(20, 10);
+    spec.mid_plane_symmetry = false;
+    let full = MultirecessModel::new(&b, &o, &spec, Cavitation::SwiftStieber).unwrap();
+    let (s1, s2) = (
+        half.at_position(0.4, 0.1).unwrap(),
+        full.at_position(0.4, 0.1).unwrap(),
+    );
+    for i in 0..2 {
+        assert_close(s2.force_n[i], s1.force_n[i], 1e-8, &format!("force {i}"));
+    }
+    for (a, b) in s2.recess_pressures_pa.iter().zip(&s1.recess_pressures_pa) {
+        assert_close(*a, *b, 1e-8, "recess pressure");
+    }
+    let k1 = half.coefficients(&s1, 0.0).unwrap().stiffness_n_per_m;
+    let k2 = full.coefficients(&s2, 0.0).unwrap().stiffness_n_per_m;
+    matrix_close(&k2, &k1, 1e-8, "K full vs half grid");
+}
