@@ -22,8 +22,29 @@ fn time_per<F: FnMut() -> anyhow::Result<()>>(reps: usize, mut f: F) -> anyhow::
     Ok(t.elapsed().as_secs_f64() / reps as f64)
 }
 
+/// Most repetitions of each timing (the fastest is repeated 20 times as often).
+pub const MAX_REPS: usize = 1000;
+
+/// Refuse a grid whose benchmark would need more memory than the limit: the model's two
+/// lands and the lone land timed beside them, factorized on up to two threads.
+fn check_memory(nt: usize, nz: usize) -> anyhow::Result<()> {
+    let nodes = nt as u128 * nz as u128;
+    let bytes = tablegen::limits::film_bytes(3 * nodes, 2 * nodes, 2);
+    tablegen::limits::check(
+        format!(
+            "bench --circumferential {nt} --axial {nz} (3 lands of {nt} x {nz} nodes, 2 threads)"
+        ),
+        bytes,
+    )?;
+    Ok(())
+}
+
 /// Run the benchmark at `nt` x `nz` nodes per land with `reps` repetitions.
 pub fn run(nt: usize, nz: usize, reps: usize) -> anyhow::Result<()> {
+    if reps > MAX_REPS {
+        anyhow::bail!("--reps {reps}: at most {MAX_REPS} repetitions");
+    }
+    check_memory(nt, nz)?;
     let b = bearing()?;
     let grid = GridSpec::uniform(nt, nz);
     let model = Model::new(&b, &grid, Cavitation::SwiftStieber)?;

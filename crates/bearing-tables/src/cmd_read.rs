@@ -579,6 +579,7 @@ fn parse_range(spec: &str) -> anyhow::Result<Vec<f64>> {
             "--speed-rpm-range {spec}: need MIN < MAX and COUNT >= 2 (or MIN = MAX and COUNT = 1)"
         ));
     }
+    tablegen::ross::size::check(count, 1)?;
     if count == 1 {
         return Ok(vec![min]);
     }

@@ -55,6 +55,38 @@ pub fn check(what: impl Into<String>, estimate_bytes: u64) -> Result<(), TooLarg
     Ok(())
 }
 
+/// Bytes a film domain holds per grid node for the whole sweep: its sparsity pattern and
+/// symbolic factorization (and those of its coarse levels).
+///
+/// Measured (peak RSS, `VmHWM` of `/proc/self/status`, read with `/usr/bin/time -f %M`) on
+/// one equilibrium point of a plain 360-degree bearing without mid-plane symmetry:
+/// 200 x 200 nodes 59 076 KB, 400 x 400 nodes 241 244 KB, 800 x 800 nodes 976 060 KB on one
+/// thread (1544 and 1562 bytes per node at 400 and 800, 1554 bytes per node between the two);
+/// two points at 400 x 400 on two threads 362 560 KB, so each further thread's
+/// factorization holds 776 bytes per node and the pattern the other ~780. Both constants are
+/// rounded up to 1 KiB, room for the slow growth of the fill-in with the grid.
+pub const BYTES_PER_NODE_HELD: u64 = 1024;
+
+/// Bytes per grid node of one numeric factorization in flight: each worker thread holds
+/// its own while it solves a point (see [`BYTES_PER_NODE_HELD`] for the measurement).
+pub const BYTES_PER_NODE_FACTORIZATION: u64 = 1024;
+
+/// Estimated bytes of the film domains of a sweep: `held_nodes` grid nodes kept for the
+/// whole sweep (every domain of every model), and `point_nodes` (the domains of one model)
+/// factorized at once by each of `threads` worker threads.
+pub fn film_bytes(held_nodes: u128, point_nodes: u128, threads: usize) -> u64 {
+    times(held_nodes, BYTES_PER_NODE_HELD).saturating_add(times(
+        point_nodes.saturating_mul(threads as u128),
+        BYTES_PER_NODE_FACTORIZATION,
+    ))
+}
+
+/// The worker threads the estimates assume: those of the rayon pool in force (one per core
+/// by default, `RAYON_NUM_THREADS` otherwise).
+pub fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
 /// `count * bytes_each`, saturating at `u64::MAX` (an estimate never wraps round to small).
 pub fn times(count: u128, bytes_each: u64) -> u64 {
     u64::try_from(count.saturating_mul(bytes_each as u128)).unwrap_or(u64::MAX)

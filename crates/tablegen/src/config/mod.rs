@@ -24,6 +24,7 @@
 //! ```
 
 pub mod active;
+pub mod budget;
 pub mod common;
 pub mod journal;
 pub mod operating;
@@ -266,7 +267,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
     let gains = active::gains(raw, family.as_ref())?;
     let (cavitation, grid, newton) = common::solver(&raw.solver)?;
     let name = common::output_name(&raw.output)?;
-    Ok(Plan {
+    let plan = Plan {
         name,
         family,
         bearing_kind,
@@ -278,5 +279,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         gains,
         operating,
         config_text: text.to_string(),
-    })
+    };
+    budget::check(&plan, raw)?;
+    Ok(plan)
 }

@@ -2,7 +2,7 @@
 //! arc, multi-lobe): one Reynolds model over its lands; the coefficients do not depend on
 //! the excitation frequency.
 
-use super::{Family, PointRow, PointSolver, PointSpec, SolveContext, Target};
+use super::{Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
 use bearing_geometry::{GeometryError, JournalBearing, Layout, Model};
 
 /// The mirror image y -> -y of a bearing's layout (each land keeps its number): a land
@@ -42,6 +42,17 @@ impl Family for Journal {
 
     fn length_to_diameter(&self) -> f64 {
         self.bearing.length_to_diameter
+    }
+
+    fn film_domains(&self, _n_speeds: usize) -> FilmDomains {
+        let per_model = match &self.bearing.layout {
+            Layout::Lands(lands) => lands.len(),
+            Layout::Full | Layout::FullFromMaxFilm => 1,
+        };
+        FilmDomains {
+            per_model,
+            models: 1,
+        }
     }
 
     fn solver<'a>(

@@ -36,6 +36,17 @@ pub struct SolveContext<'a> {
     pub gains: &'a GainAxes,
 }
 
+/// The film domains a family's solver builds over a sweep, for the memory estimate
+/// ([`crate::limits::film_bytes`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FilmDomains {
+    /// Domains (lands, pads) of one model: those a point is solved on.
+    pub per_model: usize,
+    /// Models the solver keeps for the whole sweep (one per running speed of a
+    /// speed-bound bearing, per chamber pressure, ...).
+    pub models: usize,
+}
+
 /// A geometry family, validated from a config (see the module doc).
 pub trait Family: Send + Sync + std::fmt::Debug {
     /// The family as `Any`, for code that needs its concrete type (see
@@ -69,6 +80,9 @@ pub trait Family: Send + Sync + std::fmt::Debug {
     fn active(&self) -> Option<&bearing_geometry::ActiveLubrication> {
         None
     }
+    /// The film domains its solver will build for a table over `n_speeds` running speeds
+    /// (0: not a table over speed).
+    fn film_domains(&self, n_speeds: usize) -> FilmDomains;
     /// The solver of the plan's points, built once per sweep.
     fn solver<'a>(
         &'a self,

@@ -3,7 +3,7 @@
 //! `[active]`, the actuation of [`crate::actuation`] on its pads. Grooved and lobed bearings
 //! with `[active]` come here too, their lands as locked pads (the actuation acts on pads).
 
-use super::{Extra, Family, PointRow, PointSolver, PointSpec, SolveContext, Target};
+use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
 use crate::table::Axis;
 use crate::whirl::whirl_fixed_point;
 use bearing_geometry::groups;
@@ -146,6 +146,20 @@ impl Family for TiltingPad {
             ),
         ));
         attributes
+    }
+
+    fn film_domains(&self, n_speeds: usize) -> FilmDomains {
+        // One model per speed of a speed-bound bearing and per chamber pressure; the
+        // supply pressures share their grids (`models_at`).
+        let speeds = if self.speed_bound() {
+            n_speeds.max(1)
+        } else {
+            1
+        };
+        FilmDomains {
+            per_model: self.bearing.pads.len(),
+            models: speeds * self.chamber_pressure_pa.len().max(1),
+        }
     }
 
     fn solver<'a>(

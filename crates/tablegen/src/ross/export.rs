@@ -112,6 +112,7 @@ pub fn ross_bearing(
     if speeds_rpm.is_empty() {
         return Err(RossError::BadSpeeds("no speeds given".into()));
     }
+    super::size::check(speeds_rpm.len(), 1)?;
     if let Some(v) = speeds_rpm.iter().find(|v| !(**v > 0.0) || !v.is_finite()) {
         return Err(RossError::BadSpeeds(format!(
             "speeds must be positive and finite, got {v} rpm"
@@ -142,6 +143,7 @@ pub fn ross_bearing(
         .map(|(n, v)| (n.as_str(), *v))
         .collect();
     let n_f = frequencies.as_ref().map_or(1, Vec::len);
+    super::size::check(speeds.len(), n_f)?;
     let empty = || vec![vec![0.0; n_f]; speeds.len()];
     let mut stiffness = [[empty(), empty()], [empty(), empty()]];
     let mut damping = [[empty(), empty()], [empty(), empty()]];

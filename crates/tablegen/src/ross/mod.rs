@@ -29,11 +29,13 @@
 //! Files: [`bearing`] (the physical bearing, its units and the recorded-value checks),
 //! [`export`] (a Sommerfeld table evaluated over speed and frequency), [`speed_load`]
 //! (a table over `speed_rpm` x `load_n`, which records its own bearing),
-//! [`file`] (the TOML that ROSS reads and writes).
+//! [`file`] (the TOML that ROSS reads and writes), [`size`] (the memory of an export,
+//! refused beyond the limit before it is computed).
 
 pub mod bearing;
 pub mod export;
 pub mod file;
+pub mod size;
 pub mod speed_load;
 #[cfg(test)]
 mod tests;
@@ -59,6 +61,8 @@ pub const DAMPING: [[&str; 2]; 2] = [["cxx", "cxy"], ["cyx", "cyy"]];
 pub enum RossError {
     #[error(transparent)]
     Interp(#[from] InterpError),
+    #[error(transparent)]
+    TooLarge(#[from] crate::limits::TooLarge),
     #[error("{name} must be positive and finite, got {value}")]
     BadInput { name: String, value: f64 },
     #[error("the bearing has L/D = {bearing} but the table is for L/D = {table}")]

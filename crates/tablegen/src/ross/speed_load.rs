@@ -236,6 +236,7 @@ pub fn ross_bearing_speed_load(
         .map(|(n, v)| (n.as_str(), *v))
         .collect();
     let n_f = frequencies.as_ref().map_or(1, Vec::len);
+    super::size::check(speeds.len(), n_f)?;
     let empty = || vec![vec![0.0; n_f]; speeds.len()];
     let mut stiffness = [[empty(), empty()], [empty(), empty()]];
     let mut damping = [[empty(), empty()], [empty(), empty()]];

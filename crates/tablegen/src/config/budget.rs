@@ -1,0 +1,92 @@
+//! The memory a plan will take, estimated when the config is read and refused beyond the
+//! limit ([`crate::limits`]) before any work: the grids of all film domains, and the table.
+//!
+//! Film domains: every domain (land, pad) of every model the family's solver keeps
+//! ([`crate::family::FilmDomains`]) holds [`limits::BYTES_PER_NODE_HELD`] per node for the
+//! whole sweep, and each worker thread factorizes the domains of one model at a time
+//! ([`limits::BYTES_PER_NODE_FACTORIZATION`] per node).
+//!
+//! Table: every row holds its quantities and its status; each equilibrium point its
+//! family's values (see [`table_bytes`]).
+
+use super::{rule, ConfigError, Plan, RawConfig};
+use crate::limits::{self, times};
+
+/// Quantities of a row other than the family's own values, rounded up: the axes, the
+/// dimensionless columns (8 static, 10 coefficient and stability columns, the frequency
+/// ratio) and their dimensional counterparts; 40 today.
+const COLUMNS_PER_ROW: u64 = 64;
+
+/// Bytes per table value: the value and one copy of it while a file is written.
+const BYTES_PER_VALUE: u64 = 16;
+
+/// Bytes per row beyond its values: the status string (24 bytes and its text) and the
+/// row's coefficients, stability and saturation flag in the point's result.
+const BYTES_PER_ROW: u64 = 160;
+
+/// Bytes per family value of an equilibrium point while the table is built (value,
+/// name, unit and description).
+const BYTES_PER_EXTRA: u64 = 256;
+
+/// Refuse a plan whose film grids or table would need more memory than the limit.
+pub fn check(plan: &Plan, raw: &RawConfig) -> Result<(), ConfigError> {
+    check_films(plan)?;
+    check_table(plan, raw)
+}
+
+fn check_films(plan: &Plan) -> Result<(), ConfigError> {
+    let d = plan.family.film_domains(plan.speeds_rad_s().len());
+    let nodes = (plan.grid.circumferential as u128) * (plan.grid.axial as u128);
+    let point_nodes = nodes * d.per_model as u128;
+    let threads = limits::threads();
+    let bytes = limits::film_bytes(point_nodes * d.models as u128, point_nodes, threads);
+    let what = format!(
+        "the grids of {} film domains ({} per model x {} models) of {} x {} nodes, factorized on {threads} threads,",
+        d.per_model * d.models,
+        d.per_model,
+        d.models,
+        plan.grid.circumferential,
+        plan.grid.axial
+    );
+    limits::check(what, bytes).map_err(|e| rule("solver.grid", e.to_string()))
+}
+
+/// The estimated bytes of a plan's table.
+pub fn table_bytes(plan: &Plan) -> u64 {
+    let points = plan.n_equilibrium_points() as u128;
+    let rows = points * plan.n_algebra_points() as u128;
+    let dofs = plan.family.unknowns().len() as u64;
+    // Per point: pad tilts and radial displacements, two full matrices, port values.
+    let extras = 2 * dofs * dofs + 4 * dofs;
+    let per_row = (COLUMNS_PER_ROW + extras) * BYTES_PER_VALUE + BYTES_PER_ROW;
+    times(rows, per_row).saturating_add(times(points, extras * BYTES_PER_EXTRA))
+}
+
+fn check_table(plan: &Plan, raw: &RawConfig) -> Result<(), ConfigError> {
+    let rows = plan.n_equilibrium_points() as u128 * plan.n_algebra_points() as u128;
+    let keys = axis_keys(raw).join(", ");
+    limits::check(format!("a table of {rows} rows"), table_bytes(plan))
+        .map_err(|e| rule(&keys, format!("{e}; fewer values along these axes")))
+}
+
+/// The `[sweep]` keys that span the table (those given).
+fn axis_keys(raw: &RawConfig) -> Vec<&'static str> {
+    let s = &raw.sweep;
+    [
+        ("sweep.eccentricity", s.eccentricity.is_some()),
+        ("sweep.sommerfeld", s.sommerfeld.is_some()),
+        ("sweep.speed-rpm", s.speed_rpm.is_some()),
+        ("sweep.load-n", s.load_n.is_some()),
+        ("sweep.chamber-pressure-pa", s.chamber_pressure_pa.is_some()),
+        ("sweep.supply-pressure-pa", s.supply_pressure_pa.is_some()),
+        ("sweep.gain-p", s.gain_p.is_some()),
+        ("sweep.gain-d", s.gain_d.is_some()),
+        ("sweep.gain-pressure", s.gain_pressure.is_some()),
+        ("sweep.gain-sets", s.gain_sets.is_some()),
+        ("sweep.frequency-ratio", s.frequency_ratio.is_some()),
+        ("sweep.frequency-hz", s.frequency_hz.is_some()),
+    ]
+    .into_iter()
+    .filter_map(|(k, given)| given.then_some(k))
+    .collect()
+}
