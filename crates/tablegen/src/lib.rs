@@ -10,6 +10,7 @@ pub mod interp;
 pub mod io;
 pub mod limits;
 pub mod merge;
+pub mod number;
 pub mod plot;
 pub mod read;
 pub mod ross;

@@ -12,6 +12,7 @@ use bearing_geometry::GeometryError;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
+pub use crate::assemble::finite::NON_FINITE;
 pub use crate::assemble::{
     build_table, DEFINITIONS, EQUILIBRIUM_AXES_ATTRIBUTE, FRAME, FRICTION_MODEL,
 };
@@ -38,6 +39,19 @@ fn failure_kind(e: &GeometryError) -> &'static str {
         GeometryError::NotConverged { .. } => "equilibrium did not converge",
         GeometryError::OutsideClearance { .. } => "no equilibrium inside the clearance",
         GeometryError::NoLoad { .. } => "no load capacity",
+    }
+}
+
+/// Add to `failures` the points with a row that the table builder failed for a non-finite
+/// value ([`crate::assemble::finite`]).
+fn count_non_finite(table: &Table, rows_per_point: usize, failures: &mut BTreeMap<String, usize>) {
+    let mut points: Vec<usize> = (0..table.status.len())
+        .filter(|&r| table.status[r].starts_with(NON_FINITE))
+        .map(|r| r / rows_per_point.max(1))
+        .collect();
+    points.dedup();
+    if !points.is_empty() {
+        *failures.entry(NON_FINITE.to_string()).or_insert(0) += points.len();
     }
 }
 
@@ -117,6 +131,7 @@ pub fn run_shard(
         rows[i] = r.map_err(|e| e.to_string());
     }
     let mut table = build_table(plan, &rows);
+    count_non_finite(&table, plan.n_algebra_points(), &mut failures);
     if let Some(s) = shard {
         table.attributes.push((
             SHARD_ATTRIBUTE.to_string(),

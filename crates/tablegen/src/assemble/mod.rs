@@ -7,6 +7,7 @@
 
 pub mod columns;
 pub mod dimensional;
+pub mod finite;
 
 use crate::config::{FrequencyAxis, Plan, PointAxis};
 use crate::family::{Coefficients, PointRow};
@@ -408,12 +409,14 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
                 .map(|e| e.name.clone()),
         );
     }
-    Table {
+    let mut table = Table {
         name: plan.name.clone(),
         axes,
         quantities,
         status: r.status(),
         csv_columns,
         attributes: attributes(plan, n_equilibrium_axes),
-    }
+    };
+    finite::fail_non_finite(&mut table);
+    table
 }

@@ -3,7 +3,7 @@
 //! ([`on_pads`]; grooved and lobed bearings through their lands as locked pads,
 //! [`on_lands`]), and the gain axes of `[sweep]` ([`gains`]).
 
-use super::{common, rule, ConfigError, GainAxes, GainSet, RawConfig, Section};
+use super::{common, ranges, rule, ConfigError, GainAxes, GainSet, RawConfig, Section};
 use crate::family::Family;
 use bearing_geometry::active::{Mode, OrificeSite, ValveLine};
 use bearing_geometry::{ActiveLubrication, Physical, TiltingPadBearing};
@@ -119,6 +119,50 @@ fn thesis_fraction() -> f64 {
     servo::THESIS_AMPLITUDE_FRACTION
 }
 
+/// The documented ranges of the valve's keys ([`ranges`]).
+fn valve_ranges(v: &RawValve) -> Result<(), ConfigError> {
+    for (key, x, bounds) in [
+        (
+            "gain-m3-per-s-per-v",
+            v.gain_m3_per_s_per_v,
+            ranges::VALVE_GAIN,
+        ),
+        (
+            "natural-frequency-hz",
+            v.natural_frequency_hz,
+            ranges::VALVE_NATURAL_FREQUENCY_HZ,
+        ),
+        (
+            "damping-ratio",
+            v.damping_ratio,
+            ranges::VALVE_DAMPING_RATIO,
+        ),
+        (
+            "pressure-flow-m3-per-s-per-pa",
+            v.pressure_flow_m3_per_s_per_pa,
+            ranges::VALVE_CONDUCTANCE,
+        ),
+        (
+            "leakage-m3-per-s-per-pa",
+            v.leakage_m3_per_s_per_pa,
+            ranges::VALVE_CONDUCTANCE,
+        ),
+        (
+            "line-capacitance-m3-per-pa",
+            v.line_capacitance_m3_per_pa,
+            ranges::VALVE_CONDUCTANCE,
+        ),
+        (
+            "pressure-gain-v-per-pa",
+            v.pressure_gain_v_per_pa,
+            ranges::PRESSURE_GAIN,
+        ),
+    ] {
+        bounds.check(&format!("active.valve.{key}"), x)?;
+    }
+    Ok(())
+}
+
 /// The mode, the valve and the supply pressures (the first sets the valve's static state).
 struct Valve {
     mode: Mode,
@@ -143,33 +187,7 @@ fn valve_of(a: &RawActive, sweep: &common::RawSweep) -> Result<Valve, ConfigErro
         ));
     }
     let v = &a.valve;
-    for (key, x) in [
-        ("active.valve.gain-m3-per-s-per-v", v.gain_m3_per_s_per_v),
-        ("active.valve.natural-frequency-hz", v.natural_frequency_hz),
-        ("active.valve.damping-ratio", v.damping_ratio),
-    ] {
-        if !(x > 0.0) || !x.is_finite() {
-            return Err(rule(key, format!("must be positive and finite, got {x}")));
-        }
-    }
-    for (key, x) in [
-        (
-            "active.valve.pressure-flow-m3-per-s-per-pa",
-            v.pressure_flow_m3_per_s_per_pa,
-        ),
-        (
-            "active.valve.leakage-m3-per-s-per-pa",
-            v.leakage_m3_per_s_per_pa,
-        ),
-        (
-            "active.valve.line-capacitance-m3-per-pa",
-            v.line_capacitance_m3_per_pa,
-        ),
-    ] {
-        if !(x >= 0.0) || !x.is_finite() {
-            return Err(rule(key, format!("must be finite and >= 0, got {x}")));
-        }
-    }
+    valve_ranges(v)?;
     let under_lapped = v.leakage_m3_per_s_per_pa > 0.0;
     let chambers = a.actuator == RawActuator::Chambers;
     if chambers && sweep.supply_pressure_pa.is_some() {
@@ -259,18 +277,8 @@ fn valve_lines(a: &RawActive, v: &Valve, n_pads: usize) -> Result<Vec<ValveLine>
     }
     let chamber_cap = match (chambers, a.chamber_volume_m3, a.bulk_modulus_pa) {
         (true, Some(v), Some(b)) => {
-            if !(v > 0.0) || !v.is_finite() {
-                return Err(rule(
-                    "active.chamber-volume-m3",
-                    format!("must be positive, got {v}"),
-                ));
-            }
-            if !(b > 0.0) || !b.is_finite() {
-                return Err(rule(
-                    "active.bulk-modulus-pa",
-                    format!("must be positive, got {b}"),
-                ));
-            }
+            ranges::CHAMBER_VOLUME_M3.check("active.chamber-volume-m3", v)?;
+            ranges::BULK_MODULUS_PA.check("active.bulk-modulus-pa", b)?;
             v / b
         }
         (true, _, _) => {
@@ -287,12 +295,6 @@ fn valve_lines(a: &RawActive, v: &Valve, n_pads: usize) -> Result<Vec<ValveLine>
             ))
         }
     };
-    if !v.pressure_gain_v_per_pa.is_finite() {
-        return Err(rule(
-            "active.valve.pressure-gain-v-per-pa",
-            "must be finite",
-        ));
-    }
     if mode != Mode::Active && v.pressure_gain_v_per_pa != 0.0 {
         return Err(rule(
             "active.valve.pressure-gain-v-per-pa",
@@ -659,6 +661,7 @@ pub fn gains(raw: &RawConfig, family: &dyn Family) -> Result<GainAxes, ConfigErr
     };
     if let Some(g) = &raw.sweep.gain_pressure {
         common::axis("sweep.gain-pressure", g, common::Range::Finite)?;
+        ranges::PRESSURE_GAIN.check_all("sweep.gain-pressure", g)?;
         // As the P and D gains: a feedback gain acts only in active mode.
         let active_mode = family.active().is_some_and(|a| a.mode == Mode::Active);
         if !active_mode && g.iter().any(|&x| x != 0.0) {

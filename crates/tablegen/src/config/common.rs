@@ -362,11 +362,12 @@ pub fn frequency(
             "sweep.frequency-hz",
             "give frequency-ratio or frequency-hz, not both",
         )),
-        (Some(r), None) => Ok(FrequencyAxis::Ratio(axis(
-            "sweep.frequency-ratio",
-            r,
-            Range::NonNegative,
-        )?)),
+        (Some(r), None) => {
+            let key = "sweep.frequency-ratio";
+            let values = axis(key, r, Range::NonNegative)?;
+            super::ranges::FREQUENCY_RATIO.check_all(key, &values)?;
+            Ok(FrequencyAxis::Ratio(values))
+        }
         (None, None) => Ok(FrequencyAxis::Ratio(vec![1.0])),
         (None, Some(f)) => {
             let has_speed = matches!(points, PointAxis::SpeedLoad { .. })
@@ -377,11 +378,9 @@ pub fn frequency(
                     "frequencies in hertz need the running speed: operating.speed-rpm, or sweep.speed-rpm with load-n",
                 ));
             }
-            Ok(FrequencyAxis::Hertz(axis(
-                "sweep.frequency-hz",
-                f,
-                Range::NonNegative,
-            )?))
+            let values = axis("sweep.frequency-hz", f, Range::NonNegative)?;
+            super::ranges::FREQUENCY_HZ.check_all("sweep.frequency-hz", &values)?;
+            Ok(FrequencyAxis::Hertz(values))
         }
     }
 }

@@ -28,6 +28,7 @@ pub mod budget;
 pub mod common;
 pub mod journal;
 pub mod operating;
+pub mod ranges;
 pub mod tilting;
 
 pub use crate::actuation::{GainAxes, GainSet};

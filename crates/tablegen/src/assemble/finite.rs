@@ -1,0 +1,47 @@
+//! The last guard of a table: a row whose status says its values are valid (`"ok"`,
+//! [`SATURATED`]) holds finite values only. Whatever input got through validation and
+//! overflowed inside a solve, such a row becomes a failed row: status
+//! `non-finite result: <quantity> = <value>` naming its first non-finite quantity, and NaN
+//! in every quantity, as any failed row.
+
+use crate::table::{is_failure, Table};
+
+#[cfg(doc)]
+use crate::table::SATURATED;
+
+/// Quantities whose infinite value is a result, not an overflow: Lund's critical mass
+/// (`mcrit = inf`: stable for any rotor mass).
+pub const MAY_BE_INFINITE: &[&str] = &["mcrit"];
+
+/// Start of the status of a row failed by this guard.
+pub const NON_FINITE: &str = "non-finite result";
+
+/// The first quantity of row `r` whose value is not a valid result, with the value.
+fn first_non_finite(table: &Table, r: usize) -> Option<(&str, f64)> {
+    table.quantities.iter().find_map(|q| {
+        let x = q.values[r];
+        let allowed = x == f64::INFINITY && MAY_BE_INFINITE.contains(&q.name.as_str());
+        (!x.is_finite() && !allowed).then_some((q.name.as_str(), x))
+    })
+}
+
+/// Fail every valid-status row of `table` that holds a non-finite value; returns the rows
+/// failed.
+pub fn fail_non_finite(table: &mut Table) -> Vec<usize> {
+    let mut failed = Vec::new();
+    for r in 0..table.status.len() {
+        if is_failure(&table.status[r]) {
+            continue;
+        }
+        if let Some((name, x)) = first_non_finite(table, r) {
+            table.status[r] = format!("{NON_FINITE}: {name} = {x:?}");
+            failed.push(r);
+        }
+    }
+    for q in &mut table.quantities {
+        for &r in &failed {
+            q.values[r] = f64::NAN;
+        }
+    }
+    failed
+}
