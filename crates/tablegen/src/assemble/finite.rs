@@ -34,7 +34,7 @@ pub fn fail_non_finite(table: &mut Table) -> Vec<usize> {
             continue;
         }
         if let Some((name, x)) = first_non_finite(table, r) {
-            table.status[r] = format!("{NON_FINITE}: {name} = {x:?}");
+            table.status[r] = format!("{NON_FINITE}: {name} = {}", crate::number::num(x));
             failed.push(r);
         }
     }

@@ -5,6 +5,7 @@
 
 use super::{common, ranges, rule, ConfigError, GainAxes, GainSet, RawConfig, Section};
 use crate::family::Family;
+use crate::number::num;
 use bearing_geometry::active::{Mode, OrificeSite, ValveLine};
 use bearing_geometry::{ActiveLubrication, Physical, TiltingPadBearing};
 use serde::Deserialize;
@@ -183,7 +184,7 @@ fn valve_of(a: &RawActive, sweep: &common::RawSweep) -> Result<Valve, ConfigErro
     if !(a.cells_across_orifice >= 1.0 && a.cells_across_orifice <= 20.0) {
         return Err(rule(
             "active.cells-across-orifice",
-            format!("must be in [1, 20], got {}", a.cells_across_orifice),
+            format!("must be in [1, 20], got {}", num(a.cells_across_orifice)),
         ));
     }
     let v = &a.valve;
@@ -431,13 +432,13 @@ fn check_orifice(
     if !(o.position > 0.0 && o.position < 1.0) {
         return Err(rule(
             &format!("{key}.position"),
-            format!("must be in (0, 1) of the arc, got {}", o.position),
+            format!("must be in (0, 1) of the arc, got {}", num(o.position)),
         ));
     }
     if !(o.zbar.abs() < 1.0) {
         return Err(rule(
             &format!("{key}.zbar"),
-            format!("must be in (-1, 1), got {}", o.zbar),
+            format!("must be in (-1, 1), got {}", num(o.zbar)),
         ));
     }
     if !(o.diameter_m > 0.0)
@@ -505,13 +506,13 @@ fn active_of(
         if !(r.max_voltage_v > 0.0) || !r.max_voltage_v.is_finite() {
             return Err(rule(
                 "active.linear-range.max-voltage-v",
-                format!("must be positive and finite, got {}", r.max_voltage_v),
+                format!("must be positive and finite, got {}", num(r.max_voltage_v)),
             ));
         }
         if !(r.amplitude_fraction > 0.0 && r.amplitude_fraction <= 1.0) {
             return Err(rule(
                 "active.linear-range.amplitude-fraction",
-                format!("must be in (0, 1], got {}", r.amplitude_fraction),
+                format!("must be in (0, 1], got {}", num(r.amplitude_fraction)),
             ));
         }
     }

@@ -1,7 +1,8 @@
 //! The sections every table has: the point and frequency axes of `[sweep]`, `[solver]` and
 //! `[output]`, and the one rule set that every axis of a table obeys ([`axis`]).
 
-use super::{rule, ConfigError, Operating};
+use super::{ranges, rule, ConfigError, Operating};
+use crate::number::num;
 use bearing_geometry::{GridSpec, NewtonOptions};
 use reynolds_core::Cavitation;
 use serde::Deserialize;
@@ -14,6 +15,23 @@ pub const MIN_CIRCUMFERENTIAL: usize = 8;
 pub const MIN_AXIAL: usize = 5;
 /// Most nodes of one domain (keeps a mistyped grid from exhausting memory).
 pub const MAX_NODES: usize = 4_000_000;
+/// Most Newton iterations of an equilibrium (`solver.max-iterations`): a count beyond it is
+/// a typo that would never end on a point that does not converge.
+pub const MAX_ITERATIONS: i64 = 1000;
+/// Longest `output.name`, bytes: every file written for it fits the 255-byte file names of
+/// common file systems. The longest is the temporary `.<name>.shard-K-of-N.h5.tmp-<pid>-<n>`
+/// of a shard (K, N and n of up to 20 digits, the process id of up to 10): 91 bytes more.
+pub const MAX_NAME_BYTES: usize = 255
+    - (".".len()
+        + ".shard-".len()
+        + 20
+        + "-of-".len()
+        + 20
+        + ".h5".len()
+        + ".tmp-".len()
+        + 10
+        + "-".len()
+        + 20);
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
@@ -159,7 +177,7 @@ pub fn axis(key: &str, values: &[f64], range: Range) -> Result<Vec<f64>, ConfigE
         return Err(rule(key, "must list at least one value"));
     }
     if let Some(x) = values.iter().find(|x| !x.is_finite()) {
-        return Err(rule(key, format!("values must be finite, got {x}")));
+        return Err(rule(key, format!("values must be finite, got {}", num(*x))));
     }
     let (ok, what): (fn(f64) -> bool, &str) = match range {
         Range::Finite => (|_| true, ""),
@@ -168,7 +186,7 @@ pub fn axis(key: &str, values: &[f64], range: Range) -> Result<Vec<f64>, ConfigE
         Range::UnitInterval => (|x| (0.0..1.0).contains(&x), "values must be in [0, 1)"),
     };
     if let Some(x) = values.iter().find(|&&x| !ok(x)) {
-        return Err(rule(key, format!("{what}, got {x}")));
+        return Err(rule(key, format!("{what}, got {}", num(*x))));
     }
     let mut sorted = values.to_vec();
     sorted.sort_by(f64::total_cmp);
@@ -273,7 +291,7 @@ pub fn check_length_to_diameter(bearing: &toml::Table) -> Result<(), ConfigError
     if !(ld > 0.0) || !ld.is_finite() {
         return Err(rule(
             "bearing.length-to-diameter",
-            format!("must be positive and finite, got {ld}"),
+            format!("must be positive and finite, got {}", num(ld)),
         ));
     }
     Ok(())
@@ -304,11 +322,9 @@ pub fn points(s: &RawSweep, op: Option<&Operating>) -> Result<PointAxis, ConfigE
         }
         (None, Some(v), None) => {
             no_speed_axis(s)?;
-            Ok(PointAxis::Sommerfeld(axis(
-                "sweep.sommerfeld",
-                v,
-                Range::Positive,
-            )?))
+            let values = axis("sweep.sommerfeld", v, Range::Positive)?;
+            ranges::SOMMERFELD.check_all("sweep.sommerfeld", &values)?;
+            Ok(PointAxis::Sommerfeld(values))
         }
         (None, None, Some(w)) => speed_load(s, w, op),
     }
@@ -332,6 +348,7 @@ fn speed_load(s: &RawSweep, w: &[f64], op: Option<&Operating>) -> Result<PointAx
         ));
     };
     let load_n = axis("sweep.load-n", w, Range::Positive)?;
+    ranges::LOAD_N.check_all("sweep.load-n", &load_n)?;
     let speed_rpm = match (&s.speed_rpm, op.speed_rpm) {
         (Some(_), Some(_)) => {
             return Err(rule(
@@ -339,7 +356,11 @@ fn speed_load(s: &RawSweep, w: &[f64], op: Option<&Operating>) -> Result<PointAx
                 "give the speed in sweep.speed-rpm (an axis) or operating.speed-rpm, not both",
             ))
         }
-        (Some(v), None) => axis("sweep.speed-rpm", v, Range::Positive)?,
+        (Some(v), None) => {
+            let values = axis("sweep.speed-rpm", v, Range::Positive)?;
+            ranges::SPEED_RPM.check_all("sweep.speed-rpm", &values)?;
+            values
+        }
         (None, Some(n)) => vec![n],
         (None, None) => {
             return Err(rule(
@@ -365,7 +386,7 @@ pub fn frequency(
         (Some(r), None) => {
             let key = "sweep.frequency-ratio";
             let values = axis(key, r, Range::NonNegative)?;
-            super::ranges::FREQUENCY_RATIO.check_all(key, &values)?;
+            ranges::FREQUENCY_RATIO.check_all(key, &values)?;
             Ok(FrequencyAxis::Ratio(values))
         }
         (None, None) => Ok(FrequencyAxis::Ratio(vec![1.0])),
@@ -379,7 +400,7 @@ pub fn frequency(
                 ));
             }
             let values = axis("sweep.frequency-hz", f, Range::NonNegative)?;
-            super::ranges::FREQUENCY_HZ.check_all("sweep.frequency-hz", &values)?;
+            ranges::FREQUENCY_HZ.check_all("sweep.frequency-hz", &values)?;
             Ok(FrequencyAxis::Hertz(values))
         }
     }
@@ -399,10 +420,10 @@ pub fn solver(s: &RawSolver) -> Result<(Cavitation, GridSpec, NewtonOptions), Co
     let grid = grid(&s.grid)?;
     let mut newton = NewtonOptions::default();
     if let Some(n) = s.max_iterations {
-        if n < 1 {
+        if !(1..=MAX_ITERATIONS).contains(&n) {
             return Err(rule(
                 "solver.max-iterations",
-                format!("must be at least 1, got {n}"),
+                format!("must be between 1 and {MAX_ITERATIONS}, got {n}"),
             ));
         }
         newton.max_iterations = n as usize;
@@ -411,7 +432,7 @@ pub fn solver(s: &RawSolver) -> Result<(Cavitation, GridSpec, NewtonOptions), Co
         if !(t > 0.0) || !(t < 1e-2) {
             return Err(rule(
                 "solver.tolerance",
-                format!("must be in (0, 1e-2), got {t}"),
+                format!("must be in (0, 1e-2), got {}", num(t)),
             ));
         }
         newton.tolerance = t;
@@ -449,7 +470,7 @@ fn grid(g: &RawGrid) -> Result<GridSpec, ConfigError> {
         ("solver.grid.axial-clustering", g.axial_clustering),
     ] {
         if !(0.0..=10.0).contains(&v) {
-            return Err(rule(key, format!("must be in [0, 10], got {v}")));
+            return Err(rule(key, format!("must be in [0, 10], got {}", num(v))));
         }
     }
     Ok(GridSpec {
@@ -473,6 +494,15 @@ pub fn output_name(o: &RawOutput) -> Result<String, ConfigError> {
         return Err(rule(
             "output.name",
             format!("must be a plain file name of letters, digits, '_', '-', '.', got {name:?}"),
+        ));
+    }
+    if name.len() > MAX_NAME_BYTES {
+        return Err(rule(
+            "output.name",
+            format!(
+                "must be at most {MAX_NAME_BYTES} characters (the files written for it, such as the temporary .<name>.shard-K-of-N.h5.tmp-<pid>-<n>, must fit 255 bytes), got {}",
+                name.len()
+            ),
         ));
     }
     Ok(name)

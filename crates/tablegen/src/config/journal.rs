@@ -6,6 +6,7 @@ use super::{active, operating, rule, ConfigError, Section};
 use crate::family::journal::Journal;
 use crate::family::tilting::TiltingPad;
 use crate::family::Family;
+use crate::number::num;
 use bearing_geometry::{JournalBearing, Pivot, TiltingPadBearing};
 use serde::Deserialize;
 use std::sync::Arc;
@@ -95,7 +96,7 @@ fn grooves(g: &RawGrooves) -> Result<Grooves, ConfigError> {
             "bearing.grooves.width-deg",
             format!(
                 "must be positive and below the groove pitch {pitch} deg, got {}",
-                g.width_deg
+                num(g.width_deg)
             ),
         ));
     }
@@ -105,7 +106,7 @@ fn grooves(g: &RawGrooves) -> Result<Grooves, ConfigError> {
     if !(g.pressure >= 0.0) || !g.pressure.is_finite() {
         return Err(rule(
             "bearing.grooves.pressure",
-            format!("must be finite and >= 0, got {}", g.pressure),
+            format!("must be finite and >= 0, got {}", num(g.pressure)),
         ));
     }
     Ok(Grooves {
@@ -191,7 +192,7 @@ pub fn read_plain(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
             if !(a.arc_deg > 0.0) || !(a.arc_deg < 360.0) {
                 return Err(rule(
                     "bearing.partial-arc.arc-deg",
-                    format!("must be in (0, 360), got {}", a.arc_deg),
+                    format!("must be in (0, 360), got {}", num(a.arc_deg)),
                 ));
             }
             if !a.center_deg.is_finite() {
@@ -239,13 +240,13 @@ pub fn read_lobed(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     if !(0.0..1.0).contains(&l.preload) {
         return Err(rule(
             "bearing.lobes.preload",
-            format!("must be in [0, 1), got {}", l.preload),
+            format!("must be in [0, 1), got {}", num(l.preload)),
         ));
     }
     if !(0.0..=1.0).contains(&l.offset) {
         return Err(rule(
             "bearing.lobes.offset",
-            format!("must be in [0, 1], got {}", l.offset),
+            format!("must be in [0, 1], got {}", num(l.offset)),
         ));
     }
     let bearing = JournalBearing::grooved(

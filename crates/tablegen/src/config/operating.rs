@@ -2,6 +2,7 @@
 //! L/D), an optional single running speed, and the direction of rotation.
 
 use super::{rule, ConfigError, RawConfig};
+use crate::number::num;
 use bearing_geometry::Physical;
 use serde::Deserialize;
 
@@ -97,8 +98,14 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
         ("operating.speed-rpm", o.speed_rpm.unwrap_or(1.0)),
     ] {
         if !(v > 0.0) || !v.is_finite() {
-            return Err(rule(key, format!("must be positive and finite, got {v}")));
+            return Err(rule(
+                key,
+                format!("must be positive and finite, got {}", num(v)),
+            ));
         }
+    }
+    if let Some(n) = o.speed_rpm {
+        super::ranges::SPEED_RPM.check("operating.speed-rpm", n)?;
     }
     if !(o.pad_thickness_m >= 0.0) || !o.pad_thickness_m.is_finite() {
         return Err(rule("operating.pad-thickness-m", "must be finite and >= 0"));

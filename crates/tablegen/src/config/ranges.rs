@@ -49,6 +49,12 @@ pub const BULK_MODULUS_PA: Bounds = within(1e5, 1e12);
 /// Pressure-feedback gains (V/Pa), `active.valve.pressure-gain-v-per-pa` and
 /// `sweep.gain-pressure`: [-1, 1].
 pub const PRESSURE_GAIN: Bounds = within(-1.0, 1.0);
+/// Sommerfeld number of a point (`sweep.sommerfeld`): [1e-6, 1e6].
+pub const SOMMERFELD: Bounds = within(1e-6, 1e6);
+/// Running speed (rpm), `sweep.speed-rpm` and `operating.speed-rpm`: (0, 1e7].
+pub const SPEED_RPM: Bounds = positive_up_to(1e7);
+/// Static load (N), `sweep.load-n`: (0, 1e10].
+pub const LOAD_N: Bounds = positive_up_to(1e10);
 /// Excitation frequency ratio: [0, 1000].
 pub const FREQUENCY_RATIO: Bounds = within(0.0, 1000.0);
 /// Excitation frequency (Hz): [0, 1e6].
@@ -68,7 +74,7 @@ impl Bounds {
     /// The range as the messages and the README write it: `(0, 1]`, `[0, 1e-6]`.
     pub fn text(&self) -> String {
         let open = if self.positive { '(' } else { '[' };
-        format!("{open}{:?}, {:?}]", self.min, self.max)
+        format!("{open}{}, {}]", num(self.min), num(self.max))
     }
 
     /// Refuse `x` outside the range, naming `key`.

@@ -5,6 +5,7 @@
 use super::{active, common, rule, ConfigError, Section};
 use crate::family::tilting::TiltingPad;
 use crate::family::Family;
+use crate::number::num;
 use bearing_geometry::{Pad, Physical, Pivot, TiltingPadBearing};
 use serde::Deserialize;
 use std::sync::Arc;
@@ -152,20 +153,20 @@ fn pads(p: &RawPads) -> Result<Pads, ConfigError> {
             "bearing.pads.arc-deg",
             format!(
                 "must be positive and below the pad pitch {pitch} deg, got {}",
-                p.arc_deg
+                num(p.arc_deg)
             ),
         ));
     }
     if !(0.0..=1.0).contains(&p.offset) {
         return Err(rule(
             "bearing.pads.offset",
-            format!("must be in [0, 1], got {}", p.offset),
+            format!("must be in [0, 1], got {}", num(p.offset)),
         ));
     }
     if !(0.0..1.0).contains(&p.preload) {
         return Err(rule(
             "bearing.pads.preload",
-            format!("must be in [0, 1), got {}", p.preload),
+            format!("must be in [0, 1), got {}", num(p.preload)),
         ));
     }
     let first_pivot_deg = match (p.load, p.first_pivot_deg) {
@@ -195,7 +196,10 @@ fn pads(p: &RawPads) -> Result<Pads, ConfigError> {
 
 fn non_negative(key: &str, v: f64) -> Result<f64, ConfigError> {
     if !(v >= 0.0) || !v.is_finite() {
-        return Err(rule(key, format!("must be finite and >= 0, got {v}")));
+        return Err(rule(
+            key,
+            format!("must be finite and >= 0, got {}", num(v)),
+        ));
     }
     Ok(v)
 }
@@ -220,7 +224,7 @@ fn overrides(
             if !(0.0..1.0).contains(&m) {
                 return Err(rule(
                     &format!("{key}.preload"),
-                    format!("must be in [0, 1), got {m}"),
+                    format!("must be in [0, 1), got {}", num(m)),
                 ));
             }
             pad.preload = m;
@@ -405,13 +409,13 @@ fn pivot_of(raw: &RawPivot, key: &str) -> Result<Pivot, ConfigError> {
             if !(*stiffness_n_per_m > 0.0) || !stiffness_n_per_m.is_finite() {
                 return Err(rule(
                     &format!("{key}.stiffness-n-per-m"),
-                    format!("must be positive, got {stiffness_n_per_m}"),
+                    format!("must be positive, got {}", num(*stiffness_n_per_m)),
                 ));
             }
             if !(*damping_n_s_per_m >= 0.0) || !damping_n_s_per_m.is_finite() {
                 return Err(rule(
                     &format!("{key}.damping-n-s-per-m"),
-                    format!("must be >= 0, got {damping_n_s_per_m}"),
+                    format!("must be >= 0, got {}", num(*damping_n_s_per_m)),
                 ));
             }
             Pivot::Flexible {
@@ -428,7 +432,7 @@ fn pivot_of(raw: &RawPivot, key: &str) -> Result<Pivot, ConfigError> {
             if !(*membrane_stiffness_n_per_m > 0.0) || !membrane_stiffness_n_per_m.is_finite() {
                 return Err(rule(
                     &format!("{key}.membrane-stiffness-n-per-m"),
-                    format!("must be positive, got {membrane_stiffness_n_per_m}"),
+                    format!("must be positive, got {}", num(*membrane_stiffness_n_per_m)),
                 ));
             }
             if !(*area_m2 > 0.0) || !area_m2.is_finite() {
