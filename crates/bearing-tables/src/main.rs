@@ -219,7 +219,14 @@ fn sweep(
     let start = Instant::now();
     let result = pool
         .install(|| tablegen::sweep::run_shard(&plan, shard, &|| bar.inc(1)))
-        .map_err(|e| anyhow::anyhow!("cannot set up the bearing model: {e}"))?;
+        .map_err(|e| {
+            // What validation cannot see (it does not build the grids): the model of the
+            // keys of [bearing], [active] and solver.grid.
+            anyhow::anyhow!(
+                "invalid config {}: [bearing], [active], solver.grid: cannot set up the bearing model: {e}",
+                config.display()
+            )
+        })?;
     bar.finish_and_clear();
     let elapsed = start.elapsed();
 

@@ -448,6 +448,7 @@ fn check_orifice(
     {
         return Err(rule(&key, "diameter-m and length-m must be positive"));
     }
+    ranges::ORIFICE_DIAMETER_M.check(&format!("{key}.diameter-m"), o.diameter_m)?;
     if !(o.diameter_m < 0.5 * ph.length_m) {
         return Err(rule(
             &format!("{key}.diameter-m"),
@@ -467,7 +468,7 @@ fn check_orifice(
             &format!("{key}.position"),
             format!(
                 "the orifice (diameter {} m) must lie on the pad: its edge reaches past the arc",
-                o.diameter_m
+                num(o.diameter_m)
             ),
         ));
     }

@@ -42,6 +42,16 @@ pub const VALVE_DAMPING_RATIO: Bounds = positive_up_to(100.0);
 /// Pressure-flow coefficient, leakage and line capacitance of a valve (m^3/s/Pa, m^3/Pa):
 /// [0, 1e-6].
 pub const VALVE_CONDUCTANCE: Bounds = within(0.0, 1e-6);
+/// Orifice diameter (m): [1e-5, 1] (below about 1e-7 m the refined pad grid puts no node
+/// inside the orifice; real orifices are 0.5 to 3 mm; the upper end is also bounded by
+/// the bearing length).
+pub const ORIFICE_DIAMETER_M: Bounds = within(1e-5, 1.0);
+/// Area of a pivot's hydraulic chamber (m^2): (0, 1] (a pad of a 0.1 m bearing has
+/// 3.5e-3 m^2; at 1e300 the equilibrium search does not end).
+pub const CHAMBER_AREA_M2: Bounds = positive_up_to(1.0);
+/// Static pressure of a pivot's chamber (Pa, gauge), `pivot.pressure-pa` and
+/// `sweep.chamber-pressure-pa`: [-1e9, 1e9].
+pub const CHAMBER_PRESSURE_PA: Bounds = within(-1e9, 1e9);
 /// Volume of a hydraulic chamber and its line (m^3): (0, 1].
 pub const CHAMBER_VOLUME_M3: Bounds = positive_up_to(1.0);
 /// Bulk modulus of the oil (Pa): [1e5, 1e12].

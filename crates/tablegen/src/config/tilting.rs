@@ -2,7 +2,7 @@
 //! pivots (rigid, flexible, chamber), pad mass and inertia, per-pad overrides, and the
 //! chamber-pressure axis; `[active]` attaches the actuation to the pads.
 
-use super::{active, common, rule, ConfigError, Section};
+use super::{active, common, ranges, rule, ConfigError, Section};
 use crate::family::tilting::TiltingPad;
 use crate::family::Family;
 use crate::number::num;
@@ -366,7 +366,10 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     let pressurized = pressurized(&b, &mut bearing, p.count)?;
     let chamber_pressure_pa = match (&s.raw.sweep.chamber_pressure_pa, pivot) {
         (Some(v), Pivot::Chamber { .. }) => {
-            common::axis("sweep.chamber-pressure-pa", v, common::Range::Finite)?
+            let key = "sweep.chamber-pressure-pa";
+            let values = common::axis(key, v, common::Range::Finite)?;
+            ranges::CHAMBER_PRESSURE_PA.check_all(key, &values)?;
+            values
         }
         (Some(_), _) => {
             return Err(rule(
@@ -435,15 +438,8 @@ fn pivot_of(raw: &RawPivot, key: &str) -> Result<Pivot, ConfigError> {
                     format!("must be positive, got {}", num(*membrane_stiffness_n_per_m)),
                 ));
             }
-            if !(*area_m2 > 0.0) || !area_m2.is_finite() {
-                return Err(rule(
-                    &format!("{key}.area-m2"),
-                    format!("must be positive, got {area_m2}"),
-                ));
-            }
-            if !pressure_pa.is_finite() {
-                return Err(rule(&format!("{key}.pressure-pa"), "must be finite"));
-            }
+            ranges::CHAMBER_AREA_M2.check(&format!("{key}.area-m2"), *area_m2)?;
+            ranges::CHAMBER_PRESSURE_PA.check(&format!("{key}.pressure-pa"), *pressure_pa)?;
             Pivot::Chamber {
                 membrane_stiffness_n_per_m: *membrane_stiffness_n_per_m,
                 area_m2: *area_m2,
