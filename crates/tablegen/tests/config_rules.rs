@@ -108,3 +108,67 @@ fn a_pressure_feedback_gain_outside_active_mode_is_refused() {
         }
     }
 }
+
+fn rule_error(text: &str) -> (String, String) {
+    match tablegen::parse(text) {
+        Err(ConfigError::Rule { key, rule }) => (key, rule),
+        other => panic!("expected a rule error, got {other:?}"),
+    }
+}
+
+#[test]
+fn huge_values_are_printed_compactly_in_messages() {
+    // `{}` of 1e300 prints 301 digits.
+    let text = tilting("", "").replace("sommerfeld = [1.0]", "sommerfeld = [1.0, 1e300]");
+    let (key, rule) = rule_error(&text);
+    assert_eq!(key, "sweep.sommerfeld");
+    assert!(rule.ends_with("got 1e300") && rule.len() < 80, "{rule}");
+    let text = tilting("", "").replace("preload = 0.25", "preload = 1e300");
+    let (key, rule) = rule_error(&text);
+    assert_eq!(key, "bearing.pads.preload");
+    assert!(rule.ends_with("got 1e300"), "{rule}");
+}
+
+#[test]
+fn an_output_name_too_long_for_its_files_is_refused() {
+    let max = tablegen::config::common::MAX_NAME_BYTES;
+    // The longest file: `.<name>.shard-K-of-N.h5.tmp-<pid>-<n>` with 20-digit K, N, n and
+    // a 10-digit process id fits 255 bytes at the limit.
+    let longest = format!(
+        ".{0}.shard-{1}-of-{1}.h5.tmp-{2}-{1}",
+        "n".repeat(max),
+        usize::MAX,
+        u32::MAX
+    );
+    assert!(longest.len() <= 255, "{}", longest.len());
+    let named = |n: usize| {
+        tilting("", "").replace("name = \"t\"", &format!("name = \"{}\"", "n".repeat(n)))
+    };
+    tablegen::parse(&named(max)).unwrap();
+    let (key, rule) = rule_error(&named(240));
+    assert_eq!(key, "output.name");
+    assert!(
+        rule.contains(&format!("at most {max} characters")),
+        "{rule}"
+    );
+}
+
+#[test]
+fn counts_have_an_upper_bound() {
+    let (key, rule) = rule_error(&tilting("", "max-iterations = 1000000000"));
+    assert_eq!(key, "solver.max-iterations");
+    assert!(rule.contains("between 1 and 1000"), "{rule}");
+    tablegen::parse(&tilting("", "max-iterations = 1000")).unwrap();
+}
+
+#[test]
+fn values_the_model_could_not_be_built_from_are_refused_at_validation() {
+    // An orifice of 1e-9 m covered no grid node ("cannot set up the bearing model"); a
+    // chamber of 1e300 m^2 made the equilibrium search run forever.
+    let active = include_str!("../../../configs/active_tpjb_4pad_lbp.toml");
+    let (key, rule) = rule_error(&active.replace("diameter-m = 2.0e-3", "diameter-m = 1e-9"));
+    assert_eq!(key, "active.orifices[0].diameter-m", "{rule}");
+    let chamber = include_str!("../../../configs/tpjb_4pad_chamber.toml");
+    let (key, rule) = rule_error(&chamber.replace("area-m2 = 4.0e-4", "area-m2 = 1e300"));
+    assert_eq!(key, "bearing.pivot.area-m2", "{rule}");
+}
