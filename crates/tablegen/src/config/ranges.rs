@@ -92,10 +92,12 @@ impl Bounds {
         if self.contains(x) {
             return Ok(());
         }
-        Err(rule(
-            key,
-            format!("must be in {}, got {}", self.text(), num(x)),
-        ))
+        let what = match (self.positive, self.min == 0.0) {
+            (true, _) => "must be positive and finite, in",
+            (false, true) => "must be finite and >= 0, in",
+            (false, false) => "must be in",
+        };
+        Err(rule(key, format!("{what} {}, got {}", self.text(), num(x))))
     }
 
     /// Refuse any value of `values` outside the range, naming `key`.
