@@ -40,11 +40,13 @@ fn check_films(plan: &Plan) -> Result<(), ConfigError> {
     let point_nodes = nodes * d.per_model as u128;
     let threads = limits::threads();
     let bytes = limits::film_bytes(point_nodes * d.models as u128, point_nodes, threads);
+    let models = match d.models {
+        1 => String::new(),
+        m => format!(" ({} per model x {m} models)", d.per_model),
+    };
     let what = format!(
-        "the grids of {} film domains ({} per model x {} models) of {} x {} nodes, factorized on {threads} threads,",
+        "the grids of {} film domains{models} of {} x {} nodes, factorized on {threads} threads,",
         d.per_model * d.models,
-        d.per_model,
-        d.models,
         plan.grid.circumferential,
         plan.grid.axial
     );
