@@ -3,8 +3,9 @@
 //! ([`on_pads`]; grooved and lobed bearings through their lands as locked pads,
 //! [`on_lands`]), and the gain axes of `[sweep]` ([`gains`]).
 
-use super::{common, rule, ConfigError, GainAxes, GainSet, RawConfig, Section};
+use super::{common, ranges, rule, ConfigError, GainAxes, GainSet, RawConfig, Section};
 use crate::family::Family;
+use crate::number::num;
 use bearing_geometry::active::{Mode, OrificeSite, ValveLine};
 use bearing_geometry::{ActiveLubrication, Physical, TiltingPadBearing};
 use serde::Deserialize;
@@ -119,6 +120,50 @@ fn thesis_fraction() -> f64 {
     servo::THESIS_AMPLITUDE_FRACTION
 }
 
+/// The documented ranges of the valve's keys ([`ranges`]).
+fn valve_ranges(v: &RawValve) -> Result<(), ConfigError> {
+    for (key, x, bounds) in [
+        (
+            "gain-m3-per-s-per-v",
+            v.gain_m3_per_s_per_v,
+            ranges::VALVE_GAIN,
+        ),
+        (
+            "natural-frequency-hz",
+            v.natural_frequency_hz,
+            ranges::VALVE_NATURAL_FREQUENCY_HZ,
+        ),
+        (
+            "damping-ratio",
+            v.damping_ratio,
+            ranges::VALVE_DAMPING_RATIO,
+        ),
+        (
+            "pressure-flow-m3-per-s-per-pa",
+            v.pressure_flow_m3_per_s_per_pa,
+            ranges::VALVE_CONDUCTANCE,
+        ),
+        (
+            "leakage-m3-per-s-per-pa",
+            v.leakage_m3_per_s_per_pa,
+            ranges::VALVE_CONDUCTANCE,
+        ),
+        (
+            "line-capacitance-m3-per-pa",
+            v.line_capacitance_m3_per_pa,
+            ranges::VALVE_CONDUCTANCE,
+        ),
+        (
+            "pressure-gain-v-per-pa",
+            v.pressure_gain_v_per_pa,
+            ranges::PRESSURE_GAIN,
+        ),
+    ] {
+        bounds.check(&format!("active.valve.{key}"), x)?;
+    }
+    Ok(())
+}
+
 /// The mode, the valve and the supply pressures (the first sets the valve's static state).
 struct Valve {
     mode: Mode,
@@ -139,37 +184,11 @@ fn valve_of(a: &RawActive, sweep: &common::RawSweep) -> Result<Valve, ConfigErro
     if !(a.cells_across_orifice >= 1.0 && a.cells_across_orifice <= 20.0) {
         return Err(rule(
             "active.cells-across-orifice",
-            format!("must be in [1, 20], got {}", a.cells_across_orifice),
+            format!("must be in [1, 20], got {}", num(a.cells_across_orifice)),
         ));
     }
     let v = &a.valve;
-    for (key, x) in [
-        ("active.valve.gain-m3-per-s-per-v", v.gain_m3_per_s_per_v),
-        ("active.valve.natural-frequency-hz", v.natural_frequency_hz),
-        ("active.valve.damping-ratio", v.damping_ratio),
-    ] {
-        if !(x > 0.0) || !x.is_finite() {
-            return Err(rule(key, format!("must be positive and finite, got {x}")));
-        }
-    }
-    for (key, x) in [
-        (
-            "active.valve.pressure-flow-m3-per-s-per-pa",
-            v.pressure_flow_m3_per_s_per_pa,
-        ),
-        (
-            "active.valve.leakage-m3-per-s-per-pa",
-            v.leakage_m3_per_s_per_pa,
-        ),
-        (
-            "active.valve.line-capacitance-m3-per-pa",
-            v.line_capacitance_m3_per_pa,
-        ),
-    ] {
-        if !(x >= 0.0) || !x.is_finite() {
-            return Err(rule(key, format!("must be finite and >= 0, got {x}")));
-        }
-    }
+    valve_ranges(v)?;
     let under_lapped = v.leakage_m3_per_s_per_pa > 0.0;
     let chambers = a.actuator == RawActuator::Chambers;
     if chambers && sweep.supply_pressure_pa.is_some() {
@@ -259,18 +278,8 @@ fn valve_lines(a: &RawActive, v: &Valve, n_pads: usize) -> Result<Vec<ValveLine>
     }
     let chamber_cap = match (chambers, a.chamber_volume_m3, a.bulk_modulus_pa) {
         (true, Some(v), Some(b)) => {
-            if !(v > 0.0) || !v.is_finite() {
-                return Err(rule(
-                    "active.chamber-volume-m3",
-                    format!("must be positive, got {v}"),
-                ));
-            }
-            if !(b > 0.0) || !b.is_finite() {
-                return Err(rule(
-                    "active.bulk-modulus-pa",
-                    format!("must be positive, got {b}"),
-                ));
-            }
+            ranges::CHAMBER_VOLUME_M3.check("active.chamber-volume-m3", v)?;
+            ranges::BULK_MODULUS_PA.check("active.bulk-modulus-pa", b)?;
             v / b
         }
         (true, _, _) => {
@@ -287,12 +296,6 @@ fn valve_lines(a: &RawActive, v: &Valve, n_pads: usize) -> Result<Vec<ValveLine>
             ))
         }
     };
-    if !v.pressure_gain_v_per_pa.is_finite() {
-        return Err(rule(
-            "active.valve.pressure-gain-v-per-pa",
-            "must be finite",
-        ));
-    }
     if mode != Mode::Active && v.pressure_gain_v_per_pa != 0.0 {
         return Err(rule(
             "active.valve.pressure-gain-v-per-pa",
@@ -429,13 +432,13 @@ fn check_orifice(
     if !(o.position > 0.0 && o.position < 1.0) {
         return Err(rule(
             &format!("{key}.position"),
-            format!("must be in (0, 1) of the arc, got {}", o.position),
+            format!("must be in (0, 1) of the arc, got {}", num(o.position)),
         ));
     }
     if !(o.zbar.abs() < 1.0) {
         return Err(rule(
             &format!("{key}.zbar"),
-            format!("must be in (-1, 1), got {}", o.zbar),
+            format!("must be in (-1, 1), got {}", num(o.zbar)),
         ));
     }
     if !(o.diameter_m > 0.0)
@@ -445,6 +448,7 @@ fn check_orifice(
     {
         return Err(rule(&key, "diameter-m and length-m must be positive"));
     }
+    ranges::ORIFICE_DIAMETER_M.check(&format!("{key}.diameter-m"), o.diameter_m)?;
     if !(o.diameter_m < 0.5 * ph.length_m) {
         return Err(rule(
             &format!("{key}.diameter-m"),
@@ -464,7 +468,7 @@ fn check_orifice(
             &format!("{key}.position"),
             format!(
                 "the orifice (diameter {} m) must lie on the pad: its edge reaches past the arc",
-                o.diameter_m
+                num(o.diameter_m)
             ),
         ));
     }
@@ -503,13 +507,13 @@ fn active_of(
         if !(r.max_voltage_v > 0.0) || !r.max_voltage_v.is_finite() {
             return Err(rule(
                 "active.linear-range.max-voltage-v",
-                format!("must be positive and finite, got {}", r.max_voltage_v),
+                format!("must be positive and finite, got {}", num(r.max_voltage_v)),
             ));
         }
         if !(r.amplitude_fraction > 0.0 && r.amplitude_fraction <= 1.0) {
             return Err(rule(
                 "active.linear-range.amplitude-fraction",
-                format!("must be in (0, 1], got {}", r.amplitude_fraction),
+                format!("must be in (0, 1], got {}", num(r.amplitude_fraction)),
             ));
         }
     }
@@ -659,6 +663,7 @@ pub fn gains(raw: &RawConfig, family: &dyn Family) -> Result<GainAxes, ConfigErr
     };
     if let Some(g) = &raw.sweep.gain_pressure {
         common::axis("sweep.gain-pressure", g, common::Range::Finite)?;
+        ranges::PRESSURE_GAIN.check_all("sweep.gain-pressure", g)?;
         // As the P and D gains: a feedback gain acts only in active mode.
         let active_mode = family.active().is_some_and(|a| a.mode == Mode::Active);
         if !active_mode && g.iter().any(|&x| x != 0.0) {

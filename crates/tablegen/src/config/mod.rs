@@ -24,9 +24,11 @@
 //! ```
 
 pub mod active;
+pub mod budget;
 pub mod common;
 pub mod journal;
 pub mod operating;
+pub mod ranges;
 pub mod tilting;
 
 pub use crate::actuation::{GainAxes, GainSet};
@@ -266,7 +268,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
     let gains = active::gains(raw, family.as_ref())?;
     let (cavitation, grid, newton) = common::solver(&raw.solver)?;
     let name = common::output_name(&raw.output)?;
-    Ok(Plan {
+    let plan = Plan {
         name,
         family,
         bearing_kind,
@@ -278,5 +280,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         gains,
         operating,
         config_text: text.to_string(),
-    })
+    };
+    budget::check(&plan, raw)?;
+    Ok(plan)
 }
