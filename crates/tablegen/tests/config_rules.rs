@@ -172,3 +172,20 @@ fn values_the_model_could_not_be_built_from_are_refused_at_validation() {
     let (key, rule) = rule_error(&chamber.replace("area-m2 = 4.0e-4", "area-m2 = 1e300"));
     assert_eq!(key, "bearing.pivot.area-m2", "{rule}");
 }
+
+#[test]
+fn length_to_diameter_has_a_range() {
+    // L/D = 1e-300 was accepted and failed only when the model was built ("axial coefficient
+    // (D/L)^2 must be positive and finite, got inf"), found by tests/fuzz_config.rs.
+    let plain = include_str!("../../../configs/plain_ld1.toml");
+    for bad in ["1e-300", "0.001", "1000.0"] {
+        let (key, rule) = rule_error(&plain.replace(
+            "length-to-diameter = 1.0",
+            &format!("length-to-diameter = {bad}"),
+        ));
+        assert_eq!(key, "bearing.length-to-diameter", "{rule}");
+        assert!(rule.contains("[0.01, 100]"), "{rule}");
+    }
+    tablegen::parse(&plain.replace("length-to-diameter = 1.0", "length-to-diameter = 0.01"))
+        .unwrap();
+}

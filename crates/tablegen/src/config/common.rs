@@ -283,15 +283,27 @@ pub fn length_to_diameter(bearing: &toml::Table) -> Option<f64> {
     }
 }
 
+/// Smallest and largest L/D accepted: real journal bearings lie within 0.1 to 2; beyond
+/// 1e-2 and 1e2 the film's axial coefficient (D/L)^2 spans more than eight decades from the
+/// circumferential one, where the discretization means little.
+pub const LENGTH_TO_DIAMETER_RANGE: (f64, f64) = (0.01, 100.0);
+
 /// L/D, read before the family so that every family shares its rule.
 pub fn check_length_to_diameter(bearing: &toml::Table) -> Result<(), ConfigError> {
     let Some(ld) = length_to_diameter(bearing) else {
         return Ok(());
     };
+    let (lo, hi) = LENGTH_TO_DIAMETER_RANGE;
     if !(ld > 0.0) || !ld.is_finite() {
         return Err(rule(
             "bearing.length-to-diameter",
             format!("must be positive and finite, got {}", num(ld)),
+        ));
+    }
+    if !(lo..=hi).contains(&ld) {
+        return Err(rule(
+            "bearing.length-to-diameter",
+            format!("must be in [{}, {}], got {}", num(lo), num(hi), num(ld)),
         ));
     }
     Ok(())
