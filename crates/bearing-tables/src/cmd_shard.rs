@@ -198,13 +198,9 @@ pub fn merge(args: MergeArgs) -> anyhow::Result<()> {
     })?;
     let h5 = args.output_dir.join(format!("{}.h5", merged.name));
     let csv = args.output_dir.join(format!("{}.csv", merged.name));
-    // Both tables are written to temporary files before either is renamed into place (as
-    // `sweep` does).
-    io::write_atomically(&h5, |p| {
-        io::write_hdf5(&merged, p)?;
-        io::write_atomically(&csv, |q| io::write_csv(&merged, q))
-    })
-    .map_err(anyhow::Error::from)?;
+    // Both tables are written and synced as temporaries before either is renamed into
+    // place (as `sweep` does), so a failed write leaves both previous files untouched.
+    io::write_table_pair(&merged, &h5, &csv).map_err(anyhow::Error::from)?;
 
     let s = tablegen::merge::summary(&merged);
     let count = tables.len();

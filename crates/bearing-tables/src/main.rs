@@ -130,6 +130,10 @@ impl From<anyhow::Error> for Failure {
 }
 
 fn main() -> ExitCode {
+    // Ctrl-C and SIGTERM remove this run's temporary files and exit with 130 and 143.
+    if let Err(e) = io::install_signal_cleanup() {
+        eprintln!("warning: cannot install the SIGINT/SIGTERM handler: {e}");
+    }
     let cli = Cli::parse();
     if let Some(gib) = cli.max_memory {
         if !(gib > 0.0) || !gib.is_finite() {
@@ -234,13 +238,9 @@ fn sweep(
     } else {
         let h5 = output_dir.join(format!("{}.h5", plan.name));
         let csv = output_dir.join(format!("{}.csv", plan.name));
-        // Both tables are written to temporary files before either is renamed into place,
-        // so a failed write leaves no new file of one kind beside an old one of the other.
-        io::write_atomically(&h5, |p| {
-            io::write_hdf5(&result.table, p)?;
-            io::write_atomically(&csv, |q| io::write_csv(&result.table, q))
-        })
-        .map_err(anyhow::Error::from)?;
+        // Both tables are written and synced as temporaries before either is renamed into
+        // place, so a failed write leaves both previous files untouched.
+        io::write_table_pair(&result.table, &h5, &csv).map_err(anyhow::Error::from)?;
         written.push(h5);
         written.push(csv);
     }

@@ -168,15 +168,22 @@ fn csv_text_is_as_specified() {
     let (csv, _) = write_both(dir.path(), &sample_table());
     let text = std::fs::read_to_string(&csv).unwrap();
     let lines: Vec<&str> = text.lines().collect();
+    let id = tablegen::io::table_id(&sample_table());
     assert_eq!(
         lines[0],
-        "eccentricity,attitude_deg,freq_ratio,kxx,kxy,mcrit,status"
+        "eccentricity,attitude_deg,freq_ratio,kxx,kxy,mcrit,status,table_id"
     );
     assert_eq!(lines.len(), 7, "header + 6 points:\n{text}");
-    assert_eq!(lines[1], "0.2,74.1,0.5,1.234,-3.5,inf,ok");
-    assert_eq!(lines[2], "0.2,74.1,1.0,1.5,4.0,10.5,ok");
-    assert_eq!(lines[3], "0.5,56.8,0.5,0.30000000000000004,-0.0,3.25,ok");
-    assert_eq!(lines[6], format!("0.8,NaN,1.0,NaN,NaN,NaN,\"{FAILED}\""));
+    assert_eq!(lines[1], format!("0.2,74.1,0.5,1.234,-3.5,inf,ok,{id}"));
+    assert_eq!(lines[2], format!("0.2,74.1,1.0,1.5,4.0,10.5,ok,{id}"));
+    assert_eq!(
+        lines[3],
+        format!("0.5,56.8,0.5,0.30000000000000004,-0.0,3.25,ok,{id}")
+    );
+    assert_eq!(
+        lines[6],
+        format!("0.8,NaN,1.0,NaN,NaN,NaN,\"{FAILED}\",{id}")
+    );
     assert!(text.ends_with('\n') && !text.contains('\r'));
 }
 

@@ -10,7 +10,11 @@
 //! - on every dataset the string attributes `units` and `description`;
 //! - on the root group one string attribute per entry of [`Table::attributes`] (`config`,
 //!   `tool_version`, `frame`, ...) and the layout attributes `name`, `axes`, `quantities`
-//!   and `csv_columns` (names in order, comma-separated).
+//!   and `csv_columns` (names in order, comma-separated), and the identities `table_id`
+//!   and `file_digest` ([`super::identity`]);
+//! - every `f64` dataset chunked ([`chunk_shape`]) with HDF5's Fletcher32 checksum filter,
+//!   so a corrupted chunk fails to read instead of giving changed values (HDF5 applies no
+//!   filter to the variable-length strings of `status`: the identities cover it).
 //!
 //! All attributes are scalar variable-length UTF-8 strings, which h5py reads as `str`.
 //! Object modification times are not recorded, so the file depends only on the table.
@@ -19,11 +23,12 @@ use std::ffi::{c_char, c_uint, CString};
 use std::path::Path;
 use std::str::FromStr;
 
-use ::hdf5::types::{TypeDescriptor, VarLenAscii, VarLenUnicode};
+use ::hdf5::types::VarLenUnicode;
 use ::hdf5::{Dataset, File, Location};
 
-use super::{check_table, IoError, BOOKKEEPING_ATTRIBUTES, STATUS};
-use crate::table::{Axis, FlatTable, Quantity, Table};
+use super::identity::{file_digest, table_id, FILE_DIGEST, TABLE_ID};
+use super::{check_table, IoError, STATUS};
+use crate::table::Table;
 
 /// The two HDF5 high-level dimension-scale functions this module needs; hdf5-metno has no
 /// safe API for them. They live in `libhdf5_hl`, which `hdf5-sys` links with its `hl`
@@ -84,7 +89,7 @@ fn attach_scale(
 }
 
 /// The current HDF5 error stack as text, for a failed raw call.
-fn hdf5_stack() -> String {
+pub(super) fn hdf5_stack() -> String {
     match ::hdf5::Error::query() {
         Ok(e) => e.to_string(),
         Err(_) => "no HDF5 error stack available".to_string(),
@@ -119,6 +124,40 @@ fn write_str_attr(
         })
 }
 
+/// Largest chunk, in elements (1 MiB of `f64`): small tables are one chunk, large ones
+/// are split so that a read never holds more than a few chunks beyond the data.
+pub const MAX_CHUNK_ELEMENTS: usize = 1 << 17;
+
+/// Chunk shape of a dataset of `shape`: the whole dataset up to [`MAX_CHUNK_ELEMENTS`];
+/// beyond, whole trailing dimensions and as many leading rows as fit (the last dimension
+/// itself split when it alone is larger). `None` for a dataset with no elements, which
+/// HDF5 cannot chunk (it has no data to protect).
+pub fn chunk_shape(shape: &[usize]) -> Option<Vec<usize>> {
+    if shape.is_empty() || shape.contains(&0) {
+        return None;
+    }
+    let mut chunk = shape.to_vec();
+    for d in 0..shape.len() {
+        let inner: usize = shape[d + 1..].iter().product();
+        if inner <= MAX_CHUNK_ELEMENTS {
+            chunk[d] = shape[d].min((MAX_CHUNK_ELEMENTS / inner).max(1));
+            break;
+        }
+        chunk[d] = 1;
+    }
+    Some(chunk)
+}
+
+/// A builder of an `f64` dataset with the layout every dataset of a table gets:
+/// chunked by [`chunk_shape`] with the Fletcher32 checksum filter.
+fn checked_layout(file: &File, shape: &[usize]) -> ::hdf5::DatasetBuilderEmpty {
+    let builder = file.new_dataset::<f64>();
+    match chunk_shape(shape) {
+        Some(chunk) => builder.chunk(chunk).fletcher32(),
+        None => builder,
+    }
+}
+
 /// Create an N-D `f64` dataset `name` of `shape` holding `values` (row-major).
 fn write_f64_dataset(
     file: &File,
@@ -127,7 +166,7 @@ fn write_f64_dataset(
     values: &[f64],
     path: &Path,
 ) -> Result<Dataset, IoError> {
-    file.new_dataset::<f64>()
+    checked_layout(file, shape)
         .shape(shape.to_vec())
         .create(name)
         .and_then(|ds| ds.write_raw(values).map(|()| ds))
@@ -163,6 +202,9 @@ pub fn write_hdf5(table: &Table, path: &Path) -> Result<(), IoError> {
     write_str_attr(&file, root, "axes", &axes, path)?;
     write_str_attr(&file, root, "quantities", &quantities, path)?;
     write_str_attr(&file, root, "csv_columns", &columns, path)?;
+    let id = table_id(table);
+    write_str_attr(&file, root, TABLE_ID, &id, path)?;
+    write_str_attr(&file, root, FILE_DIGEST, &file_digest(table, &id), path)?;
 
     let mut scales = Vec::with_capacity(table.axes.len());
     for axis in &table.axes {
@@ -195,6 +237,8 @@ pub fn write_hdf5(table: &Table, path: &Path) -> Result<(), IoError> {
         .enumerate()
         .map(|(i, s)| to_vlu(s, &format!("the status of point {i}"), path))
         .collect::<Result<Vec<_>, _>>()?;
+    // HDF5 applies no filter to variable-length strings: the status has no Fletcher32
+    // checksum; `table_id` and `file_digest` cover it.
     let ds = file
         .new_dataset::<VarLenUnicode>()
         .shape(shape.clone())
@@ -223,201 +267,4 @@ pub fn write_hdf5(table: &Table, path: &Path) -> Result<(), IoError> {
         what: "the end of the file (close)".to_string(),
         detail: e.to_string(),
     })
-}
-
-/// Read a scalar string attribute (variable-length UTF-8 or ASCII) `name` of `loc`.
-fn read_str_attr(loc: &Location, owner: &str, name: &str, path: &Path) -> Result<String, IoError> {
-    let what = format!("attribute {name:?} of {owner}");
-    let read_err = |e: ::hdf5::Error| IoError::Read {
-        path: path.to_path_buf(),
-        what: what.clone(),
-        detail: e.to_string(),
-    };
-    let attr = loc.attr(name).map_err(|_| IoError::Malformed {
-        path: path.to_path_buf(),
-        reason: format!("{what} is missing"),
-    })?;
-    let desc = attr
-        .dtype()
-        .and_then(|t| t.to_descriptor())
-        .map_err(read_err)?;
-    if !attr.is_scalar() {
-        return Err(IoError::Malformed {
-            path: path.to_path_buf(),
-            reason: format!("{what} is not a scalar"),
-        });
-    }
-    match desc {
-        TypeDescriptor::VarLenUnicode => attr
-            .read_scalar::<VarLenUnicode>()
-            .map(|s| s.as_str().to_string())
-            .map_err(read_err),
-        TypeDescriptor::VarLenAscii => attr
-            .read_scalar::<VarLenAscii>()
-            .map(|s| s.as_str().to_string())
-            .map_err(read_err),
-        other => Err(IoError::Malformed {
-            path: path.to_path_buf(),
-            reason: format!("{what} is not a variable-length string but {other:?}"),
-        }),
-    }
-}
-
-/// Split a comma-separated name list ("" is the empty list).
-fn split_names(list: &str) -> Vec<String> {
-    if list.is_empty() {
-        Vec::new()
-    } else {
-        list.split(',').map(str::to_string).collect()
-    }
-}
-
-/// Open dataset `name` and check its shape.
-fn open_dataset(
-    file: &File,
-    name: &str,
-    what: &str,
-    shape: Option<&[usize]>,
-    path: &Path,
-) -> Result<Dataset, IoError> {
-    let ds = file.dataset(name).map_err(|_| IoError::Malformed {
-        path: path.to_path_buf(),
-        reason: format!("the dataset {name:?} of {what} is missing"),
-    })?;
-    let got = ds.shape();
-    if let Some(want) = shape {
-        if got != want {
-            return Err(IoError::Malformed {
-                path: path.to_path_buf(),
-                reason: format!(
-                    "the dataset {name:?} of {what} has shape {got:?}, expected {want:?}"
-                ),
-            });
-        }
-    } else if got.len() != 1 {
-        return Err(IoError::Malformed {
-            path: path.to_path_buf(),
-            reason: format!("the dataset {name:?} of {what} has shape {got:?}, expected 1-D"),
-        });
-    }
-    Ok(ds)
-}
-
-fn read_f64(ds: &Dataset, name: &str, path: &Path) -> Result<Vec<f64>, IoError> {
-    ds.read_raw::<f64>().map_err(|e| IoError::Read {
-        path: path.to_path_buf(),
-        what: format!("dataset {name:?}"),
-        detail: e.to_string(),
-    })
-}
-
-/// Read an HDF5 table written by [`write_hdf5`] back into a [`Table`].
-///
-/// Axes, quantities (with units and descriptions), status, name and CSV column order are
-/// restored exactly. [`Table::attributes`] holds every root attribute except the layout
-/// attributes ([`BOOKKEEPING_ATTRIBUTES`]), **sorted by name** (HDF5 does not keep the
-/// order in which attributes were written).
-pub fn read_hdf5_table(path: &Path) -> Result<Table, IoError> {
-    let file = File::open(path).map_err(|e| IoError::Open {
-        path: path.to_path_buf(),
-        detail: e.to_string(),
-    })?;
-    let root = "the root group";
-    let name = read_str_attr(&file, root, "name", path)?;
-    let axis_names = split_names(&read_str_attr(&file, root, "axes", path)?);
-    let quantity_names = split_names(&read_str_attr(&file, root, "quantities", path)?);
-    let csv_columns = split_names(&read_str_attr(&file, root, "csv_columns", path)?);
-
-    let mut axes = Vec::with_capacity(axis_names.len());
-    for axis_name in axis_names {
-        let what = format!("axis {axis_name:?}");
-        let ds = open_dataset(&file, &axis_name, &what, None, path)?;
-        axes.push(Axis {
-            unit: read_str_attr(&ds, &what, "units", path)?,
-            description: read_str_attr(&ds, &what, "description", path)?,
-            values: read_f64(&ds, &axis_name, path)?,
-            name: axis_name,
-        });
-    }
-    let shape: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
-
-    let mut quantities = Vec::with_capacity(quantity_names.len());
-    for q_name in quantity_names {
-        let what = format!("quantity {q_name:?}");
-        let ds = open_dataset(&file, &q_name, &what, Some(&shape), path)?;
-        quantities.push(Quantity {
-            unit: read_str_attr(&ds, &what, "units", path)?,
-            description: read_str_attr(&ds, &what, "description", path)?,
-            values: read_f64(&ds, &q_name, path)?,
-            name: q_name,
-        });
-    }
-
-    let ds = open_dataset(&file, STATUS, "the status", Some(&shape), path)?;
-    let status_err = |e: ::hdf5::Error| IoError::Read {
-        path: path.to_path_buf(),
-        what: format!("dataset {STATUS:?}"),
-        detail: e.to_string(),
-    };
-    let is_ascii = matches!(
-        ds.dtype().and_then(|t| t.to_descriptor()),
-        Ok(TypeDescriptor::VarLenAscii)
-    );
-    let status: Vec<String> = if is_ascii {
-        ds.read_raw::<VarLenAscii>()
-            .map_err(status_err)?
-            .iter()
-            .map(|s| s.as_str().to_string())
-            .collect()
-    } else {
-        ds.read_raw::<VarLenUnicode>()
-            .map_err(status_err)?
-            .iter()
-            .map(|s| s.as_str().to_string())
-            .collect()
-    };
-
-    let names = file.attr_names().map_err(|e| IoError::Read {
-        path: path.to_path_buf(),
-        what: "the list of root attributes".to_string(),
-        detail: e.to_string(),
-    })?;
-    let mut attributes = Vec::new();
-    for attr_name in names {
-        if BOOKKEEPING_ATTRIBUTES.contains(&attr_name.as_str()) {
-            continue;
-        }
-        let value = read_str_attr(&file, root, &attr_name, path)?;
-        attributes.push((attr_name, value));
-    }
-    attributes.sort();
-
-    let table = Table {
-        name,
-        axes,
-        quantities,
-        status,
-        csv_columns,
-        attributes,
-    };
-    for c in &table.csv_columns {
-        let known = table.axes.iter().any(|a| &a.name == c)
-            || table.quantities.iter().any(|q| &q.name == c);
-        if !known {
-            return Err(IoError::Malformed {
-                path: path.to_path_buf(),
-                reason: format!(
-                    "CSV column {c:?} of the csv_columns attribute is neither an axis nor a quantity"
-                ),
-            });
-        }
-    }
-    Ok(table)
-}
-
-/// Read an HDF5 table as flat columns: columns in the order of the `csv_columns` root
-/// attribute, axes expanded to one value per point in row-major order, exactly as
-/// [`read_csv`](super::read_csv) presents the CSV file of the same table.
-pub fn read_hdf5(path: &Path) -> Result<FlatTable, IoError> {
-    read_hdf5_table(path).map(|t| FlatTable::from_table(&t))
 }

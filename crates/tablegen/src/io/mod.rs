@@ -2,41 +2,64 @@
 //! over the axes, with the axes attached as dimension scales).
 //!
 //! Writers take a [`Table`] and write one file; they do not protect the destination.
-//! Wrap them in [`write_atomically`] so that an interrupted run never leaves a
-//! half-written table under the final name:
+//! [`write_table_pair`] writes the HDF5 and the CSV file of a table as one unit through
+//! [`write_files_atomically`]: both temporaries are written and synced before either is
+//! renamed, so a failure leaves both previous files untouched and an interrupted run
+//! never leaves a half-written table under the final name:
 //!
 //! ```no_run
 //! # fn demo(table: &tablegen::Table) -> Result<(), tablegen::io::IoError> {
 //! use std::path::Path;
-//! use tablegen::io::{write_atomically, write_csv, write_hdf5};
-//! write_atomically(Path::new("tables/plain.h5"), |tmp| write_hdf5(table, tmp))?;
-//! write_atomically(Path::new("tables/plain.csv"), |tmp| write_csv(table, tmp))?;
+//! use tablegen::io::write_table_pair;
+//! write_table_pair(table, Path::new("tables/plain.h5"), Path::new("tables/plain.csv"))?;
 //! # Ok(()) }
 //! ```
+//!
+//! Every table carries a content identity, `table_id` ([`identity`]): the HDF5 file as a
+//! root attribute, the CSV file as its last column. The readers recompute it and refuse a
+//! file whose content does not match; files without it (older tables, hand-made CSV
+//! files) are read as before. Temporaries left by a killed run are removed by the next
+//! write into their directory, and on SIGINT/SIGTERM by [`install_signal_cleanup`].
 //!
 //! Readers return a [`FlatTable`] (columns in the file's CSV column order, axes expanded
 //! to one value per point, row-major), so that a CSV file and an HDF5 file of the same
 //! table read back equal and can be compared with [`crate::compare`].
 //! [`read_hdf5_table`] gives the full structure back.
 
+mod atomic;
+mod cleanup;
 mod csv;
 mod hdf5;
+mod hdf5_read;
+pub mod identity;
+mod temp;
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::table::{FlatTable, Table};
 
+pub use self::atomic::{write_atomically, write_files_atomically, PendingFile};
+pub use self::cleanup::{install_signal_cleanup, remove_stale_temporaries};
 pub use self::csv::{read_csv, write_csv};
-pub use self::hdf5::{read_hdf5, read_hdf5_table, write_hdf5};
+pub use self::hdf5::write_hdf5;
+pub use self::hdf5_read::{read_hdf5, read_hdf5_table};
+pub use self::identity::{flat_table_id, table_id, FILE_DIGEST, TABLE_ID};
+pub use self::temp::parse_temp_name;
 
 /// Name of the per-point status column (CSV) and dataset (HDF5).
 pub const STATUS: &str = "status";
 
 /// Root attributes that the HDF5 writer adds to describe the layout. They are not part of
 /// [`Table::attributes`] and a table may not define them itself.
-pub const BOOKKEEPING_ATTRIBUTES: [&str; 4] = ["name", "axes", "quantities", "csv_columns"];
+pub const BOOKKEEPING_ATTRIBUTES: [&str; 6] = [
+    "name",
+    "axes",
+    "quantities",
+    "csv_columns",
+    TABLE_ID,
+    FILE_DIGEST,
+];
 
 /// Everything that can go wrong while reading or writing a table. Each variant names the
 /// file and what failed; `detail` is the message of the underlying library (operating
@@ -75,6 +98,13 @@ pub enum IoError {
         path.display()
     )]
     UnknownFormat { path: PathBuf },
+    /// The file's table would need more memory than the limit in force
+    /// ([`crate::limits`]); nothing was read.
+    #[error("cannot read table {}: {limit}", path.display())]
+    TooLarge {
+        path: PathBuf,
+        limit: crate::limits::TooLarge,
+    },
     /// The temporary file of [`write_atomically`] could not be renamed onto the target.
     #[error("cannot move temporary file {} onto {}: {detail}", temp.display(), path.display())]
     Replace {
@@ -100,80 +130,36 @@ pub fn read_flat(path: &Path) -> Result<FlatTable, IoError> {
     }
 }
 
-/// Distinguishes temporary files of concurrent writes within one process.
-static TEMP_COUNTER: AtomicUsize = AtomicUsize::new(0);
-
-/// Removes the temporary file on drop unless disarmed (also when the writer panics).
-struct TempGuard {
-    path: PathBuf,
-    armed: bool,
+/// Write the HDF5 file `h5` and the CSV file `csv` of `table` as one unit
+/// ([`write_files_atomically`]).
+pub fn write_table_pair(table: &Table, h5: &Path, csv: &Path) -> Result<(), IoError> {
+    write_files_atomically(vec![
+        PendingFile::new(h5, |p| write_hdf5(table, p)),
+        PendingFile::new(csv, |p| write_csv(table, p)),
+    ])
 }
 
-impl Drop for TempGuard {
-    fn drop(&mut self) {
-        if self.armed {
-            // Best effort: the file may not exist if the writer failed before creating it.
-            let _ = std::fs::remove_file(&self.path);
-        }
-    }
-}
-
-/// Write a file through a temporary and rename it onto `path`.
-///
-/// `write` is called with the path of a temporary file `.<name>.tmp-<pid>-<n>` in the
-/// same directory as `path` (so the final rename stays on one file system and is atomic).
-/// When `write` succeeds the temporary is synced to disk and renamed onto `path`, replacing
-/// any previous file. When it fails (or panics) the temporary is removed and an existing
-/// file at `path` is left untouched; the writer's error is returned.
-pub fn write_atomically(
-    path: &Path,
-    write: impl FnOnce(&Path) -> Result<(), IoError>,
-) -> Result<(), IoError> {
-    let file_name = path.file_name().ok_or_else(|| IoError::Create {
-        path: path.to_path_buf(),
-        detail: "the path does not name a file".to_string(),
-    })?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut temp_name = std::ffi::OsString::from(".");
-    temp_name.push(file_name);
-    temp_name.push(format!(
-        ".tmp-{}-{}",
-        std::process::id(),
-        TEMP_COUNTER.fetch_add(1, Ordering::Relaxed)
-    ));
-    let mut guard = TempGuard {
-        path: dir.join(temp_name),
-        armed: true,
-    };
-
-    write(&guard.path)?;
-
-    let sync = std::fs::File::open(&guard.path).and_then(|f| f.sync_all());
-    if let Err(e) = sync {
-        return Err(IoError::Write {
+/// The `table_id` a table file records, without reading its values (`None` when it
+/// records none: an older table or a hand-made CSV file). Not verified: the readers do
+/// that.
+pub fn stored_table_id(path: &Path) -> Result<Option<String>, IoError> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
+    match ext.as_deref() {
+        Some("h5") | Some("hdf5") => hdf5_read::stored_table_id(path),
+        Some("csv") => csv::stored_table_id(path),
+        _ => Err(IoError::UnknownFormat {
             path: path.to_path_buf(),
-            what: "data to disk (sync of the temporary file)".to_string(),
-            detail: e.to_string(),
-        });
+        }),
     }
-    if let Err(e) = std::fs::rename(&guard.path, path) {
-        return Err(IoError::Replace {
-            path: path.to_path_buf(),
-            temp: guard.path.clone(),
-            detail: e.to_string(),
-        });
-    }
-    guard.armed = false;
-    Ok(())
 }
 
 /// Check that a table is consistent enough to be written and read back unambiguously.
 ///
 /// Rules: every quantity and the status have one entry per point; axis and quantity names
-/// are non-empty, unique, not `status`, and contain no `,` (the HDF5 name lists are
+/// are non-empty, unique, not `status` or `table_id`, and contain no `,` (the HDF5 name lists are
 /// comma-separated), no `/` (HDF5 path separator), no NUL and are not `.`; every CSV column
 /// names an axis or a quantity, once; attribute names are unique, non-empty and not one of
 /// [`BOOKKEEPING_ATTRIBUTES`]; no text (name, units, descriptions, status, attribute values)
@@ -196,9 +182,9 @@ pub(crate) fn check_table(table: &Table, path: &Path) -> Result<(), IoError> {
                 "invalid axis or quantity name {name:?} (must be non-empty, not \".\", without ',', '/' or NUL)"
             )));
         }
-        if name == STATUS {
+        if name == STATUS || name == TABLE_ID {
             return Err(invalid(format!(
-                "{STATUS:?} is reserved for the status column and cannot name an axis or quantity"
+                "{name:?} is reserved for a column of its own and cannot name an axis or quantity"
             )));
         }
         if !names.insert(name) {
