@@ -432,6 +432,9 @@ pub fn info(args: InfoArgs) -> anyhow::Result<()> {
         read::source_name(table.source())
     );
     let _ = writeln!(out, "{:<12} {}", "name", t.name);
+    for (label, text) in read::identity::identity_lines(&args.table) {
+        let _ = writeln!(out, "{label:<12} {text}");
+    }
     if csv {
         let _ = writeln!(
             out,

@@ -1,7 +1,8 @@
 //! Reading tables for the reading commands (`interp`, `info`, `export ross`): opening a
 //! table ([`open`]), interpolating it at a point, optionally for a physical bearing
 //! ([`point::interpolate`], a [`Query`] in, an [`Answer`] out), a table's failed points by
-//! reason ([`failure_reasons`]), and the one-line JSON of an answer ([`json::to_line`]).
+//! reason ([`failure_reasons`]), a table's identity beside its other file
+//! ([`identity::identity_lines`]), and the one-line JSON of an answer ([`json::to_line`]).
 //!
 //! ```
 //! use std::path::Path;
@@ -16,6 +17,7 @@
 //! assert!(tablegen::read::json::to_line(&answer).contains("\"kxx\": {\"value\": "));
 //! ```
 
+pub mod identity;
 pub mod json;
 pub mod open;
 pub mod point;
