@@ -29,7 +29,7 @@ mod golden;
 mod help;
 
 /// The CSV columns of a fixed-geometry journal bearing table, in DESIGN.md order
-/// ("Table contents"), `status` last.
+/// ("Table contents"), then `status` and the table's identity `table_id`.
 /// Axis columns that bearing types add to the documented list.
 const EXTRA_AXES: [&str; 5] = [
     "chamber_pressure",
@@ -58,7 +58,7 @@ const DIMENSIONAL_COLUMNS: [&str; 14] = [
     "cyy_n_s_per_m",
 ];
 
-const CSV_HEADER: [&str; 20] = [
+const CSV_HEADER: [&str; 21] = [
     "sommerfeld",
     "eccentricity",
     "attitude_deg",
@@ -79,6 +79,7 @@ const CSV_HEADER: [&str; 20] = [
     "wfr",
     "mcrit",
     "status",
+    "table_id",
 ];
 
 /// Exit status of `bearing-tables compare` when the tables differ.

@@ -34,11 +34,11 @@ fn csv_header_is_the_documented_column_list() {
                 .collect();
             assert_eq!(core, CSV_HEADER, "{}", path.display());
             if physical {
-                // The dimensional block stands just before `status`, in the documented
-                // order ("load_n" first where the load is not an axis).
+                // The dimensional block stands just before `status` and `table_id`, in
+                // the documented order ("load_n" first where the load is not an axis).
                 let n = header.len();
                 let m = dimensional.len();
-                assert_eq!(header[n - 1 - m..n - 1], dimensional, "{}", path.display());
+                assert_eq!(header[n - 2 - m..n - 2], dimensional, "{}", path.display());
             }
             let fr = header.iter().position(|h| h == "freq_ratio").unwrap();
             for (k, h) in header.iter().enumerate() {
@@ -53,12 +53,18 @@ fn csv_header_is_the_documented_column_list() {
             assert!(!rows.is_empty(), "{}: no rows", path.display());
             for (i, r) in rows.iter().enumerate() {
                 for (name, f) in header.iter().zip(r) {
-                    if name != "status" {
+                    if name != "status" && name != "table_id" {
                         number(f, &format!("{} row {i} {name}", path.display()));
                     }
                 }
                 // "saturated": a valid row whose valve reached its linear range's limit.
-                let status = &r[header.len() - 1];
+                let status = &r[header.len() - 2];
+                let id = &r[header.len() - 1];
+                assert!(
+                    id.len() == 64 && id == &rows[0][header.len() - 1],
+                    "{} row {i}: table_id {id:?}",
+                    path.display()
+                );
                 assert!(
                     status == "ok" || status == "saturated",
                     "{} row {i}: {status}",

@@ -45,6 +45,7 @@ fn sweep_rows(config_text: &str, threads: &str) -> (Vec<Row>, String, Vec<u8>) {
     assert_eq!(header, CSV_HEADER);
     let s = column(&header, "sommerfeld");
     let st = column(&header, "status");
+    let id = column(&header, "table_id");
     let rows = rows
         .iter()
         .map(|r| Row {
@@ -53,7 +54,7 @@ fn sweep_rows(config_text: &str, threads: &str) -> (Vec<Row>, String, Vec<u8>) {
             values: r
                 .iter()
                 .enumerate()
-                .filter(|&(i, _)| i != s && i != st && header[i] != "freq_ratio")
+                .filter(|&(i, _)| i != s && i != st && i != id && header[i] != "freq_ratio")
                 .map(|(i, f)| number(f, &header[i]))
                 .collect(),
         })

@@ -183,7 +183,9 @@ fn write_f64_dataset(
 pub fn write_hdf5(table: &Table, path: &Path) -> Result<(), IoError> {
     check_table(table, path)?;
     let file = File::with_options()
-        .with_fcpl(|p| p.obj_track_times(false))
+        // A chunk index node per dataset of the smallest size (the datasets are one chunk
+        // or few): chunking with the default size would make small tables 4x larger.
+        .with_fcpl(|p| p.obj_track_times(false).istore_k(1))
         .create(path)
         .map_err(|e| IoError::Create {
             path: path.to_path_buf(),

@@ -38,17 +38,26 @@ fn read_str_attr(loc: &Location, owner: &str, name: &str, path: &Path) -> Result
     match desc {
         TypeDescriptor::VarLenUnicode => attr
             .read_scalar::<VarLenUnicode>()
-            .map(|s| s.as_str().to_string())
-            .map_err(read_err),
+            .map_err(read_err)
+            .and_then(|s| utf8(s.as_bytes(), &what, path)),
         TypeDescriptor::VarLenAscii => attr
             .read_scalar::<VarLenAscii>()
-            .map(|s| s.as_str().to_string())
-            .map_err(read_err),
+            .map_err(read_err)
+            .and_then(|s| utf8(s.as_bytes(), &what, path)),
         other => Err(IoError::Malformed {
             path: path.to_path_buf(),
             reason: format!("{what} is not a variable-length string but {other:?}"),
         }),
     }
+}
+
+/// The text of an HDF5 string, refused when it is not UTF-8 (hdf5-metno's `as_str` does
+/// not check: a corrupted file would give an invalid `str`).
+fn utf8(bytes: &[u8], what: &str, path: &Path) -> Result<String, IoError> {
+    String::from_utf8(bytes.to_vec()).map_err(|_| IoError::Malformed {
+        path: path.to_path_buf(),
+        reason: format!("{what} is not valid UTF-8 text"),
+    })
 }
 
 /// Split a comma-separated name list ("" is the empty list).
@@ -181,19 +190,20 @@ fn read_status(ds: &Dataset, path: &Path) -> Result<Vec<String>, IoError> {
         ds.dtype().and_then(|t| t.to_descriptor()),
         Ok(TypeDescriptor::VarLenAscii)
     );
-    Ok(if is_ascii {
-        ds.read_raw::<VarLenAscii>()
-            .map_err(status_err)?
-            .iter()
-            .map(|s| s.as_str().to_string())
+    let what = |i: usize| format!("the status of point {i}");
+    if is_ascii {
+        let raw = ds.read_raw::<VarLenAscii>().map_err(status_err)?;
+        raw.iter()
+            .enumerate()
+            .map(|(i, s)| utf8(s.as_bytes(), &what(i), path))
             .collect()
     } else {
-        ds.read_raw::<VarLenUnicode>()
-            .map_err(status_err)?
-            .iter()
-            .map(|s| s.as_str().to_string())
+        let raw = ds.read_raw::<VarLenUnicode>().map_err(status_err)?;
+        raw.iter()
+            .enumerate()
+            .map(|(i, s)| utf8(s.as_bytes(), &what(i), path))
             .collect()
-    })
+    }
 }
 
 /// The root attributes that are not layout or identity, sorted by name.
