@@ -64,10 +64,15 @@ fn golden_tables_exist_for_exactly_the_bundled_configs() {
 }
 
 /// Multiply the `kxx` value of data row `row` of the CSV at `from` by `factor`; return the
-/// new file's path and the row's Sommerfeld number.
+/// row's Sommerfeld number. The new file has no `table_id` column, as a hand-edited file
+/// (one that keeps it is refused as edited: tests/integrity.rs).
 fn perturb_csv(from: &Path, to: &Path, row: usize, factor: f64) -> f64 {
     let text = fs::read_to_string(from).unwrap();
-    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut lines: Vec<String> = text
+        .lines()
+        .map(|l| l.rsplit_once(',').map_or(l, |(rest, _)| rest).to_string())
+        .collect();
+    assert!(text.lines().next().unwrap().ends_with(",table_id"));
     let header = split_csv_line(&lines[0]);
     let k = column(&header, "kxx");
     let s = column(&header, "sommerfeld");
