@@ -121,3 +121,39 @@ fn a_ross_export_of_1e8_speeds_is_refused() {
     );
     assert!(file_names(dir.path()).is_empty());
 }
+
+/// The estimate counts one factorization per worker thread of the run (`--threads`), not
+/// per core: the config is parsed inside the sweep's thread pool.
+#[test]
+fn the_estimate_counts_the_threads_of_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let plain = fs::read_to_string(repo_root().join("configs/plain_ld1.toml")).unwrap();
+    let big: String = plain
+        .lines()
+        .map(|l| {
+            if l.starts_with("grid") {
+                "grid = { circumferential = 1000, axial = 500 }"
+            } else {
+                l
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let config = write_config(dir.path(), "big", &big);
+    let out = dir.path().join("out").to_string_lossy().into_owned();
+    for (threads, expect) in [("1", "on 1 thread,"), ("3", "on 3 threads,")] {
+        refused(
+            &[
+                "--max-memory",
+                "0.1",
+                "sweep",
+                &config,
+                "-o",
+                &out,
+                "-j",
+                threads,
+            ],
+            &["solver.grid", expect],
+        );
+    }
+}

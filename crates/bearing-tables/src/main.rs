@@ -190,14 +190,6 @@ fn sweep(
     let shard = shard.map(parse_shard).transpose()?;
     let text = std::fs::read_to_string(config)
         .with_context(|| format!("cannot read config {}", config.display()))?;
-    let plan = tablegen::parse(&text)
-        .map_err(|e| anyhow::anyhow!("invalid config {}: {e}", config.display()))?;
-    let n = match shard {
-        Some(s) => (0..plan.n_equilibrium_points())
-            .filter(|&i| s.owns(i))
-            .count(),
-        None => plan.n_equilibrium_points(),
-    };
     let pool = {
         let mut b = rayon::ThreadPoolBuilder::new();
         if let Some(t) = threads {
@@ -207,6 +199,17 @@ fn sweep(
             b = b.num_threads(t);
         }
         b.build().context("cannot start worker threads")?
+    };
+    // Parsed inside the pool: the memory estimate counts one factorization per worker
+    // thread of this run (--threads), not per core.
+    let plan = pool
+        .install(|| tablegen::parse(&text))
+        .map_err(|e| anyhow::anyhow!("invalid config {}: {e}", config.display()))?;
+    let n = match shard {
+        Some(s) => (0..plan.n_equilibrium_points())
+            .filter(|&i| s.owns(i))
+            .count(),
+        None => plan.n_equilibrium_points(),
     };
     let bar = if no_progress {
         indicatif::ProgressBar::hidden()

@@ -44,11 +44,14 @@ fn check_films(plan: &Plan) -> Result<(), ConfigError> {
         1 => String::new(),
         m => format!(" ({} per model x {m} models)", d.per_model),
     };
+    let domains = d.per_model * d.models;
+    let plural = |n: usize| if n == 1 { "" } else { "s" };
     let what = format!(
-        "the grids of {} film domains{models} of {} x {} nodes, factorized on {threads} threads,",
-        d.per_model * d.models,
+        "the grids of {domains} film domain{}{models} of {} x {} nodes, factorized on {threads} thread{},",
+        plural(domains),
         plan.grid.circumferential,
-        plan.grid.axial
+        plan.grid.axial,
+        plural(threads),
     );
     limits::check(what, bytes).map_err(|e| rule("solver.grid", e.to_string()))
 }
