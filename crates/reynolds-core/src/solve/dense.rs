@@ -15,7 +15,8 @@ pub struct DenseSystem {
     /// Node of each unknown.
     pub node: Vec<usize>,
     /// Row-major `n x n` operator with the port pressures held: the film operator of the
-    /// factored cavitation set (identity rows and columns on cavitated unknowns) plus
+    /// factored cavitation set (identity rows and columns on cavitated unknowns; the cut faces
+    /// of the sub-cell rupture boundary where [`StaticSolution::perturb`] uses them) plus
     /// `12 sum_o G_o w_o w_o^T` on the free unknowns (grid units).
     pub matrix: Vec<f64>,
     /// Right-hand sides per film derivative: displacement and velocity (as
@@ -47,8 +48,13 @@ impl StaticSolution {
         let n = pat.node.len();
         let (gt, gz) = pat.conductances(&self.film, None);
         let mut a = vec![0.0; n * n];
+        let shift = super::rupture::diagonal_shift(pat, &gt, &gz, &self.rupture_cuts());
         for (u, fs) in pat.faces.iter().enumerate() {
-            a[u * n + u] = fs.iter().map(|&(f, _)| Pattern::g_of(f, &gt, &gz)).sum();
+            a[u * n + u] = fs
+                .iter()
+                .map(|&(f, _)| Pattern::g_of(f, &gt, &gz))
+                .sum::<f64>()
+                + shift[u];
         }
         for (&(col, e), &row) in pat.entries.iter().zip(&pat.row_idx) {
             if let Entry::Off(f) = e {

@@ -138,6 +138,7 @@ impl Reynolds {
                 }
                 sol.set_injection(woodbury);
                 sol.coarse_factorizations = coarse_factorizations;
+                sol.subcell = opts.subcell_rupture;
                 return Ok(sol);
             }
             active = next;
@@ -352,6 +353,7 @@ impl Reynolds {
             factorizations,
             coarse_factorizations: 0,
             settled,
+            subcell: false,
             llt,
             woodbury: None,
             port_pressures: Vec::new(),
@@ -426,33 +428,49 @@ impl Reynolds {
         gz: &[f64],
         active: &[bool],
     ) -> Result<Llt<usize, f64>, ReynoldsError> {
-        FACTORIZATIONS.with(|c| c.set(c.get() + 1));
-        let pat = &*self.pattern;
-        let n = pat.node.len();
-        let mut diag = vec![0.0; n];
-        for (u, fs) in pat.faces.iter().enumerate() {
-            diag[u] = fs.iter().map(|&(f, _)| Pattern::g_of(f, gt, gz)).sum();
-        }
-        let values: Vec<f64> = pat
-            .entries
-            .iter()
-            .zip(&pat.row_idx)
-            .map(|(&(col, e), &row)| match e {
-                Entry::Diag => diag[col],
-                Entry::Off(f) => {
-                    if active[col] || active[row] {
-                        0.0
-                    } else {
-                        -Pattern::g_of(f, gt, gz)
-                    }
-                }
-            })
-            .collect();
-        let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
-        let mat = SparseColMatRef::new(sym, &values);
-        Llt::try_new_with_symbolic(pat.symbolic.clone(), mat, Side::Lower)
-            .map_err(|e| ReynoldsError::Factorization(format!("{e:?}")))
+        factorize_shifted(&self.pattern, gt, gz, active, None)
     }
+}
+
+/// [`Reynolds::factorize`] with an optional increment of the diagonal per unknown (the cut
+/// faces of the sub-cell rupture boundary, [`super::rupture`]).
+pub(super) fn factorize_shifted(
+    pat: &Pattern,
+    gt: &[f64],
+    gz: &[f64],
+    active: &[bool],
+    shift: Option<&[f64]>,
+) -> Result<Llt<usize, f64>, ReynoldsError> {
+    FACTORIZATIONS.with(|c| c.set(c.get() + 1));
+    let n = pat.node.len();
+    let mut diag = vec![0.0; n];
+    for (u, fs) in pat.faces.iter().enumerate() {
+        diag[u] = fs.iter().map(|&(f, _)| Pattern::g_of(f, gt, gz)).sum();
+    }
+    if let Some(s) = shift {
+        for (d, v) in diag.iter_mut().zip(s) {
+            *d += v;
+        }
+    }
+    let values: Vec<f64> = pat
+        .entries
+        .iter()
+        .zip(&pat.row_idx)
+        .map(|(&(col, e), &row)| match e {
+            Entry::Diag => diag[col],
+            Entry::Off(f) => {
+                if active[col] || active[row] {
+                    0.0
+                } else {
+                    -Pattern::g_of(f, gt, gz)
+                }
+            }
+        })
+        .collect();
+    let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
+    let mat = SparseColMatRef::new(sym, &values);
+    Llt::try_new_with_symbolic(pat.symbolic.clone(), mat, Side::Lower)
+        .map_err(|e| ReynoldsError::Factorization(format!("{e:?}")))
 }
 
 thread_local! {

@@ -21,6 +21,7 @@ mod dense;
 mod injection_tests;
 mod lcp;
 mod perturb;
+mod rupture;
 
 pub use dense::{DenseOrifice, DenseSystem};
 pub use lcp::factorizations_on_this_thread;
@@ -54,6 +55,11 @@ pub struct LcpOptions {
     /// of an error. An outer Newton iteration uses this to update the journal position and the
     /// active set together, one factorization per iteration.
     pub return_unsettled: bool,
+    /// Locate the rupture boundary inside its cell and hold the perturbation pressures at
+    /// zero there (a cut-cell Dirichlet condition, [`rupture`] module docs) instead of on the
+    /// first cavitated node: second-order dynamic coefficients. Applies to settled solutions
+    /// without injection; the static solution is the same either way.
+    pub subcell_rupture: bool,
 }
 
 impl Default for LcpOptions {
@@ -62,6 +68,7 @@ impl Default for LcpOptions {
             max_iterations: 60,
             tol: 1e-10,
             return_unsettled: false,
+            subcell_rupture: true,
         }
     }
 }
@@ -89,6 +96,9 @@ pub struct StaticSolution {
     /// Factorizations of the coarser grids used to find the starting cavitation set (each
     /// a quarter or half the size of the next finer one).
     pub coarse_factorizations: usize,
+    /// Whether the perturbation solves use the sub-cell rupture boundary
+    /// ([`LcpOptions::subcell_rupture`]).
+    subcell: bool,
     /// Whether the active set satisfied the complementarity conditions (always true for
     /// Gumbel and unless [`LcpOptions::return_unsettled`] was asked for).
     pub settled: bool,
@@ -120,6 +130,25 @@ impl StaticSolution {
     /// The active (cavitated) set per unknown, to warm-start a nearby solve.
     pub fn active_set(&self) -> &[bool] {
         &self.active
+    }
+
+    /// The sub-cell rupture boundary: one point `(theta, zbar)` per face joining a free node
+    /// to a cavitated one (empty unless the perturbation solves use it: Swift-Stieber,
+    /// settled, no injection, [`LcpOptions::subcell_rupture`]).
+    pub fn rupture_points(&self) -> Vec<(f64, f64)> {
+        rupture::points(&self.pattern, &self.rupture_cuts())
+    }
+
+    /// The cut faces the perturbation solves use (see [`StaticSolution::rupture_points`]).
+    fn rupture_cuts(&self) -> Vec<rupture::Cut> {
+        if self.cavitation != Cavitation::SwiftStieber
+            || !self.subcell
+            || !self.settled
+            || self.woodbury.is_some()
+        {
+            return Vec::new();
+        }
+        rupture::cuts(&self.pattern, &self.p, &self.factored)
     }
 
     /// Film force on the journal `[Fx, Fy] = -sum p (cos, sin) dA` (dimensionless,

@@ -1,7 +1,8 @@
 //! Lund's perturbation solves on the factorization of a converged static solution, and the
 //! film's responses to the port pressures of an injection.
 
-use super::StaticSolution;
+use super::lcp::factorize_shifted;
+use super::{rupture, StaticSolution};
 use crate::error::ReynoldsError;
 use crate::grid::Field;
 use faer::linalg::solvers::Solve;
@@ -24,14 +25,66 @@ impl StaticSolution {
     /// Displacement: `A p_q = -6 dz (dh_e - dh_w) - (dA/dq) p0`, where `dA/dq` has the face
     /// conductances of `3 h^2 dh/dq`. Velocity: `A p_q' = -12 (dh/dq) dth dz`. With
     /// Swift-Stieber both are zero on the cavitated nodes (the rupture boundary is held
-    /// fixed, as in the classical tables); with Gumbel they are solved on the whole domain
+    /// fixed, as in the classical tables; its first-order motion contributes nothing, the
+    /// static gradient vanishing there); with Gumbel they are solved on the whole domain
     /// and discarded where the linear static pressure is negative.
+    ///
+    /// With [`crate::LcpOptions::subcell_rupture`] (the default) a settled Swift-Stieber
+    /// solution without injection holds them at zero on the sub-cell rupture boundary instead
+    /// of the first cavitated node (the cut-cell condition of the `rupture` module; one
+    /// factorization of the cut-cell operator), and the cavitated nodes that this boundary
+    /// puts inside the film carry the linear profile's value.
     pub fn perturb(&self, dh: &[&Field]) -> Result<Vec<Perturbation>, ReynoldsError> {
+        let pat = &*self.pattern;
+        let n = pat.node.len();
+        let k = dh.len();
+        let mut rhs = self.perturbation_rhs(dh)?;
+        let cuts = self.rupture_cuts();
+        if cuts.is_empty() {
+            self.llt.solve_in_place(rhs.as_mut());
+        } else {
+            // The cut-cell operator: the static one with the cut faces' diagonal terms.
+            let (gt, gz) = pat.conductances(&self.film, None);
+            let shift = rupture::diagonal_shift(pat, &gt, &gz, &cuts);
+            let llt = factorize_shifted(pat, &gt, &gz, &self.factored, Some(&shift))?;
+            llt.solve_in_place(rhs.as_mut());
+        }
+        if let Some(wb) = &self.woodbury {
+            let c_held = wb.lumped.c_held();
+            for c in 0..2 * k {
+                let mut y: Vec<f64> = (0..n).map(|u| rhs[(u, c)]).collect();
+                wb.correct(&c_held, &mut y)?;
+                for u in 0..n {
+                    rhs[(u, c)] = y[u];
+                }
+            }
+        }
+        let field = |c: usize| {
+            let mut f = vec![0.0; pat.grid.len()];
+            for u in 0..n {
+                let m = pat.node[u];
+                if !self.cavitated[m] {
+                    f[m] = rhs[(u, c)];
+                }
+            }
+            rupture::extend(pat, &cuts, &mut f);
+            f
+        };
+        Ok((0..k)
+            .map(|c| Perturbation {
+                displacement: field(2 * c),
+                velocity: field(2 * c + 1),
+            })
+            .collect())
+    }
+
+    /// Right-hand sides of the perturbation solves, two columns (displacement, velocity) per
+    /// film derivative, zero on the factored cavitated unknowns.
+    fn perturbation_rhs(&self, dh: &[&Field]) -> Result<Mat<f64>, ReynoldsError> {
         let pat = &*self.pattern;
         let g = &pat.grid;
         let n = pat.node.len();
-        let k = dh.len();
-        let mut rhs = Mat::<f64>::zeros(n, 2 * k);
+        let mut rhs = Mat::<f64>::zeros(n, 2 * dh.len());
         for (c, d) in dh.iter().enumerate() {
             pat.check_field(d, "film derivative")?;
             let (dgt, dgz) = pat.conductances(&self.film, Some(d));
@@ -47,35 +100,7 @@ impl StaticSolution {
                 rhs[(u, 2 * c + 1)] = -12.0 * d.node[m] * g.area(i, j);
             }
         }
-        self.llt.solve_in_place(rhs.as_mut());
-        if let Some(wb) = &self.woodbury {
-            let c_held = wb.lumped.c_held();
-            for c in 0..2 * k {
-                let mut y: Vec<f64> = (0..n).map(|u| rhs[(u, c)]).collect();
-                wb.correct(&c_held, &mut y)?;
-                for u in 0..n {
-                    rhs[(u, c)] = y[u];
-                }
-            }
-        }
-        let out = (0..k)
-            .map(|c| {
-                let mut disp = vec![0.0; g.len()];
-                let mut vel = vec![0.0; g.len()];
-                for u in 0..n {
-                    let m = pat.node[u];
-                    if !self.cavitated[m] {
-                        disp[m] = rhs[(u, 2 * c)];
-                        vel[m] = rhs[(u, 2 * c + 1)];
-                    }
-                }
-                Perturbation {
-                    displacement: disp,
-                    velocity: vel,
-                }
-            })
-            .collect();
-        Ok(out)
+        Ok(rhs)
     }
 }
 

@@ -1,0 +1,156 @@
+//! Grid convergence of the Swift-Stieber coefficients with the sub-cell rupture boundary
+//! (issue 11, part 3; `reynolds_core` module `solve::rupture`, docs/rupture-boundary.md).
+//!
+//! Two-axial-groove bearings (20-degree grooves centred at 90 and 270 deg, ambient groove
+//! pressure, the bearing of Lund & Thomsen 1978), heavily loaded (S <= 0.2), equilibrium for
+//! the load on grids of 40 x 20, 80 x 40 and 160 x 80 nodes per land. For every coefficient
+//! (Kxx .. Byy) and the static quantities (eccentricity, attitude, friction, inlet flow) the
+//! observed order `p = log2(|f40 - f80| / |f80 - f160|)` is printed and, where the coarse
+//! difference is not negligible, asserted >= [`MIN_ORDER`]; the 40 x 20 value is checked
+//! against the Richardson extrapolation of the two fine grids (second order assumed, the
+//! order observed) within [`COARSE_REL_TOL`] or [`COARSE_ABS_TOL`] of its matrix's largest
+//! entry.
+//!
+//! Run with `cargo test --release -p bearing-tables --test rupture_order -- --nocapture` to see
+//! the table. The full table over every heavily loaded row of both L/D (and a 320 x 160
+//! reference) is `#[ignore]`d for time and transcribed in docs/rupture-boundary.md.
+
+mod common;
+
+use bearing_geometry::{GridSpec, JournalBearing, Model};
+use common::{max_abs, Checks};
+use reynolds_core::Cavitation;
+
+/// Observed order to reach: the scheme is second order; 1.8 allows for the pre-asymptotic
+/// range (the issue's figure).
+const MIN_ORDER: f64 = 1.8;
+/// 40 x 20 error against the grid-converged value: 1 % (the issue's figure) ...
+const COARSE_REL_TOL: f64 = 0.01;
+/// ... or 0.1 % of the largest coefficient of its matrix (K or B) for small entries.
+const COARSE_ABS_TOL: f64 = 0.001;
+/// A coefficient whose 40/80 difference is below this fraction of its matrix's largest
+/// entry is converged already: its order is not asserted (its differences are at the level
+/// where the equilibrium tolerance and roundoff decide them), the coarse-grid rule is.
+const NEGLIGIBLE: f64 = 1e-4;
+
+const NAMES: [&str; 12] = [
+    "eps", "att_deg", "friction", "flow_in", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy",
+];
+
+/// The quantities of one equilibrium, in the order of [`NAMES`].
+fn quantities(ld: f64, s: f64, nt: usize, nz: usize) -> [f64; 12] {
+    let b = JournalBearing::grooved(ld, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let m = Model::new(&b, &GridSpec::uniform(nt, nz), Cavitation::SwiftStieber).expect("model");
+    let d = m
+        .at_sommerfeld(s, &Default::default())
+        .expect("equilibrium")
+        .dimensionless();
+    [
+        d.eccentricity,
+        d.attitude_deg,
+        d.friction,
+        d.flow_in,
+        d.k[0][0],
+        d.k[0][1],
+        d.k[1][0],
+        d.k[1][1],
+        d.c[0][0],
+        d.c[0][1],
+        d.c[1][0],
+        d.c[1][1],
+    ]
+}
+
+/// Scale of quantity `q` for the negligible and small-entry rules: the largest entry of its
+/// matrix for a coefficient, its own magnitude for a static quantity.
+fn scale(f: &[f64; 12], q: usize) -> f64 {
+    let m = |o: usize| max_abs(&[[f[o], f[o + 1]], [f[o + 2], f[o + 3]]]);
+    match q {
+        4..=7 => m(4),
+        8..=11 => m(8),
+        _ => f[q].abs(),
+    }
+}
+
+/// Check one bearing row on three grids doubling from `base` (nodes per land).
+fn check_row(
+    checks: &mut Checks,
+    ld: f64,
+    s: f64,
+    base: (usize, usize),
+    reference: Option<[f64; 12]>,
+) {
+    let f: Vec<[f64; 12]> = (0..3)
+        .map(|k| quantities(ld, s, base.0 << k, base.1 << k))
+        .collect();
+    eprintln!(
+        "L/D {ld}, S {s}: {} x {} .. {} x {}",
+        base.0,
+        base.1,
+        base.0 << 2,
+        base.1 << 2
+    );
+    for q in 0..12 {
+        let (d1, d2) = ((f[0][q] - f[1][q]).abs(), (f[1][q] - f[2][q]).abs());
+        let p = (d1 / d2).log2();
+        let sc = scale(&f[2], q);
+        // Grid-converged value: Richardson from the two fine grids with order 2, or the
+        // reference solve when given.
+        let conv = reference.map_or(f[2][q] + (f[2][q] - f[1][q]) / 3.0, |r| r[q]);
+        let err = (f[0][q] - conv) / conv.abs();
+        eprintln!(
+            "  {:>8}: {:>10.5} {:>10.5} {:>10.5}  order {:>5.2}  coarse err {:>+7.3} %  conv {:.5}",
+            NAMES[q],
+            f[0][q],
+            f[1][q],
+            f[2][q],
+            p,
+            100.0 * err,
+            conv
+        );
+        let label = format!("L/D {ld}, S {s}, {}", NAMES[q]);
+        if d1 > NEGLIGIBLE * sc {
+            checks.in_range(
+                p,
+                MIN_ORDER,
+                f64::INFINITY,
+                &format!("{label}: observed order"),
+            );
+        }
+        let abs = if q >= 4 { COARSE_ABS_TOL * sc } else { 0.0 };
+        checks.close(
+            f[0][q],
+            conv,
+            COARSE_REL_TOL,
+            abs,
+            &format!("{label}: {} x {} against converged", base.0, base.1),
+        );
+    }
+}
+
+/// The heavily loaded rows the issue names: L/D 1 at S = 0.108 (measured on main: Bxy 2.7 %
+/// and Byy 2.5 % off at 40 x 20) and Lund & Thomsen's L/D 0.5 row S = 0.151; three grids,
+/// 40 x 20 to 160 x 80 nodes per land.
+#[test]
+fn heavily_loaded_two_groove_rows_converge_at_second_order() {
+    let mut checks = Checks::new();
+    check_row(&mut checks, 1.0, 0.108, (40, 20), None);
+    check_row(&mut checks, 0.5, 0.151, (40, 20), None);
+    checks.finish("sub-cell rupture: observed order");
+}
+
+/// Every heavily loaded row of Lund & Thomsen's L/D 0.5 table (S <= 0.2) and the same S at
+/// L/D 1, three grids, against 320 x 160 solves (slow: minutes; the table of
+/// docs/rupture-boundary.md).
+#[test]
+#[ignore]
+fn full_table_heavily_loaded_rows() {
+    let mut checks = Checks::informational();
+    for ld in [0.5, 1.0] {
+        for s in [0.194, 0.151, 0.133, 0.126, 0.116, 0.108, 0.086, 0.042] {
+            let r = quantities(ld, s, 320, 160);
+            check_row(&mut checks, ld, s, (40, 20), Some(r));
+        }
+    }
+    checks.finish("sub-cell rupture: full table");
+}
