@@ -154,3 +154,14 @@ fn full_table_heavily_loaded_rows() {
     }
     checks.finish("sub-cell rupture: full table");
 }
+
+#[test]
+#[ignore]
+fn debug_cuts() {
+    for (nt, nz) in [(40, 20), (80, 40), (160, 80)] {
+        let b = JournalBearing::grooved(1.0, 2, 20.0, 90.0, 0.0, 0.0, 0.5).unwrap();
+        let m = Model::new(&b, &GridSpec::uniform(nt, nz), Cavitation::SwiftStieber).unwrap();
+        eprintln!("grid {nt}");
+        let _ = m.at_position(0.6, 0.5, None).unwrap();
+    }
+}

@@ -48,7 +48,13 @@ impl StaticSolution {
         let n = pat.node.len();
         let (gt, gz) = pat.conductances(&self.film, None);
         let mut a = vec![0.0; n * n];
-        let shift = super::rupture::diagonal_shift(pat, &gt, &gz, &self.rupture_cuts());
+        // The cut-cell film where the perturbation solves use one (never with injection).
+        let cc = self.cut_cell();
+        let cuts = cc.as_ref().map_or(&[][..], |c| &c.cuts);
+        let (outside, p0) = cc
+            .as_ref()
+            .map_or((&self.factored, &self.p_linear), |c| (&c.outside, &c.p));
+        let shift = super::rupture::diagonal_shift(pat, &gt, &gz, cuts);
         for (u, fs) in pat.faces.iter().enumerate() {
             a[u * n + u] = fs
                 .iter()
@@ -58,7 +64,7 @@ impl StaticSolution {
         }
         for (&(col, e), &row) in pat.entries.iter().zip(&pat.row_idx) {
             if let Entry::Off(f) = e {
-                if !(self.factored[col] || self.factored[row]) {
+                if !(outside[col] || outside[row]) {
                     a[row * n + col] = -Pattern::g_of(f, &gt, &gz);
                 }
             }
@@ -93,13 +99,14 @@ impl StaticSolution {
             pat.check_field(d, "film derivative")?;
             let (dgt, dgz) = pat.conductances(&self.film, Some(d));
             let dcouette = pat.couette(d);
-            let dap = pat.apply(&dgt, &dgz, &self.p_linear);
+            let mut dap = pat.apply(&dgt, &dgz, p0);
+            for c in cuts {
+                let (f, _) = pat.faces[c.u][c.side];
+                dap[c.u] -= Pattern::g_of(f, &dgt, &dgz) * c.ghost;
+            }
             let mut rd = vec![0.0; n];
             let mut rv = vec![0.0; n];
-            for u in 0..n {
-                if self.factored[u] {
-                    continue;
-                }
+            for u in (0..n).filter(|&u| !outside[u]) {
                 let m = pat.node[u];
                 let (i, j) = (m % g.nt(), m / g.nt());
                 rd[u] = dcouette[u] - dap[u];

@@ -2,7 +2,14 @@
 //! Swift-Stieber (the complementarity problem by the primal-dual active-set iteration of the
 //! [`super`] docs), with injection eliminated by the Woodbury identity.
 
-use super::{Cavitation, LcpOptions, StaticSolution};
+use super::{rupture, Cavitation, LcpOptions, StaticSolution};
+
+/// Most solves of the ghost-value iteration of a settled Swift-Stieber solution, and the
+/// change of the pressures (relative to the largest) at which it stops.
+const GHOST_ITERATIONS: usize = 30;
+const GHOST_TOL: f64 = 1e-11;
+/// Relaxation of the ghost values between solves.
+const GHOST_RELAX: f64 = 0.5;
 use crate::assembly::{Edges, Entry, Pattern, Reynolds};
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
@@ -108,6 +115,9 @@ impl Reynolds {
                         iterations,
                         changed,
                     });
+                }
+                if settled && opts.subcell_rupture && prob.lumped.is_none() {
+                    self.ghost_correct(&mut prob, &active, &llt);
                 }
                 let mut p = prob.p;
                 if settled {
@@ -238,6 +248,47 @@ impl Reynolds {
             prob.p[pat.node[u]] = x[(u, 0)];
         }
         Ok(woodbury)
+    }
+
+    /// The static pressures with the ghost values of the sub-cell rupture boundary at the
+    /// first cavitated nodes (see [`super::rupture`]), by repeated solves on the factorization
+    /// of the settled set until the ghost values settle.
+    fn ghost_correct(&self, prob: &mut Problem, active: &[bool], llt: &Llt<usize, f64>) {
+        let pat = &*self.pattern;
+        let n = pat.node.len();
+        let pscale = prob.p.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
+        let mut prev: Vec<rupture::Cut> = Vec::new();
+        for _ in 0..GHOST_ITERATIONS {
+            let mut cuts = rupture::cuts(pat, &prob.p, active);
+            // Under-relaxed: the map from ghost values to ghost values has a derivative near
+            // -1 where the boundary lies well before the cavitated node.
+            if prev.len() == cuts.len() {
+                for (c, o) in cuts.iter_mut().zip(&prev) {
+                    if (c.u, c.side) == (o.u, o.side) {
+                        c.ghost = GHOST_RELAX * c.ghost + (1.0 - GHOST_RELAX) * o.ghost;
+                    }
+                }
+            }
+            let mut x = Mat::<f64>::zeros(n, 1);
+            for u in (0..n).filter(|&u| !active[u]) {
+                x[(u, 0)] = prob.b[u];
+            }
+            for c in &cuts {
+                let (f, _) = pat.faces[c.u][c.side];
+                x[(c.u, 0)] += Pattern::g_of(f, &prob.gt, &prob.gz) * c.ghost;
+            }
+            llt.solve_in_place(x.as_mut());
+            let mut change = 0.0f64;
+            for u in 0..n {
+                let m = pat.node[u];
+                change = change.max((x[(u, 0)] - prob.p[m]).abs());
+                prob.p[m] = x[(u, 0)];
+            }
+            prev = cuts;
+            if change <= GHOST_TOL * pscale {
+                break;
+            }
+        }
     }
 
     /// One active-set update: free nodes with negative pressure join the cavitated set,

@@ -132,23 +132,26 @@ impl StaticSolution {
         &self.active
     }
 
-    /// The sub-cell rupture boundary: one point `(theta, zbar)` per face joining a free node
-    /// to a cavitated one (empty unless the perturbation solves use it: Swift-Stieber,
+    /// The sub-cell rupture boundary: one point `(theta, zbar)` per face joining a node of the
+    /// film to one outside it (empty unless the perturbation solves use it: Swift-Stieber,
     /// settled, no injection, [`LcpOptions::subcell_rupture`]).
     pub fn rupture_points(&self) -> Vec<(f64, f64)> {
-        rupture::points(&self.pattern, &self.rupture_cuts())
+        self.cut_cell()
+            .map_or_else(Vec::new, |c| rupture::points(&self.pattern, &c.cuts))
     }
 
-    /// The cut faces the perturbation solves use (see [`StaticSolution::rupture_points`]).
-    fn rupture_cuts(&self) -> Vec<rupture::Cut> {
+    /// The cut-cell film of the perturbation solves, when they use one (see
+    /// [`StaticSolution::rupture_points`]).
+    fn cut_cell(&self) -> Option<rupture::CutCell> {
         if self.cavitation != Cavitation::SwiftStieber
             || !self.subcell
             || !self.settled
             || self.woodbury.is_some()
+            || !self.factored.iter().any(|&c| c)
         {
-            return Vec::new();
+            return None;
         }
-        rupture::cuts(&self.pattern, &self.p, &self.factored)
+        Some(rupture::cut_cell(&self.pattern, &self.p, &self.factored))
     }
 
     /// Film force on the journal `[Fx, Fy] = -sum p (cos, sin) dA` (dimensionless,

@@ -3,6 +3,7 @@
 
 use super::lcp::factorize_shifted;
 use super::{rupture, StaticSolution};
+use crate::assembly::Pattern;
 use crate::error::ReynoldsError;
 use crate::grid::Field;
 use faer::linalg::solvers::Solve;
@@ -38,16 +39,18 @@ impl StaticSolution {
         let pat = &*self.pattern;
         let n = pat.node.len();
         let k = dh.len();
-        let mut rhs = self.perturbation_rhs(dh)?;
-        let cuts = self.rupture_cuts();
-        if cuts.is_empty() {
-            self.llt.solve_in_place(rhs.as_mut());
-        } else {
-            // The cut-cell operator: the static one with the cut faces' diagonal terms.
-            let (gt, gz) = pat.conductances(&self.film, None);
-            let shift = rupture::diagonal_shift(pat, &gt, &gz, &cuts);
-            let llt = factorize_shifted(pat, &gt, &gz, &self.factored, Some(&shift))?;
-            llt.solve_in_place(rhs.as_mut());
+        let cc = self.cut_cell();
+        let mut rhs = self.perturbation_rhs(dh, cc.as_ref())?;
+        match &cc {
+            None => self.llt.solve_in_place(rhs.as_mut()),
+            Some(cc) => {
+                // The cut-cell operator: the static one on the cut-cell film, with the cut
+                // faces' diagonal terms.
+                let (gt, gz) = pat.conductances(&self.film, None);
+                let shift = rupture::diagonal_shift(pat, &gt, &gz, &cc.cuts);
+                let llt = factorize_shifted(pat, &gt, &gz, &cc.outside, Some(&shift))?;
+                llt.solve_in_place(rhs.as_mut());
+            }
         }
         if let Some(wb) = &self.woodbury {
             let c_held = wb.lumped.c_held();
@@ -59,15 +62,12 @@ impl StaticSolution {
                 }
             }
         }
+        let outside = cc.as_ref().map_or(&self.factored, |c| &c.outside);
         let field = |c: usize| {
             let mut f = vec![0.0; pat.grid.len()];
-            for u in 0..n {
-                let m = pat.node[u];
-                if !self.cavitated[m] {
-                    f[m] = rhs[(u, c)];
-                }
+            for u in (0..n).filter(|&u| !outside[u]) {
+                f[pat.node[u]] = rhs[(u, c)];
             }
-            rupture::extend(pat, &cuts, &mut f);
             f
         };
         Ok((0..k)
@@ -79,21 +79,28 @@ impl StaticSolution {
     }
 
     /// Right-hand sides of the perturbation solves, two columns (displacement, velocity) per
-    /// film derivative, zero on the factored cavitated unknowns.
-    fn perturbation_rhs(&self, dh: &[&Field]) -> Result<Mat<f64>, ReynoldsError> {
+    /// film derivative, zero on the factored cavitated unknowns. The conductance term
+    /// `(dA/dq) p0` sees the static ghost values at the cut faces, as the static stencil does.
+    fn perturbation_rhs(
+        &self,
+        dh: &[&Field],
+        cc: Option<&rupture::CutCell>,
+    ) -> Result<Mat<f64>, ReynoldsError> {
         let pat = &*self.pattern;
         let g = &pat.grid;
         let n = pat.node.len();
+        let (outside, p0) = cc.map_or((&self.factored, &self.p_linear), |c| (&c.outside, &c.p));
         let mut rhs = Mat::<f64>::zeros(n, 2 * dh.len());
         for (c, d) in dh.iter().enumerate() {
             pat.check_field(d, "film derivative")?;
             let (dgt, dgz) = pat.conductances(&self.film, Some(d));
             let dcouette = pat.couette(d);
-            let dap = pat.apply(&dgt, &dgz, &self.p_linear);
-            for u in 0..n {
-                if self.factored[u] {
-                    continue;
-                }
+            let mut dap = pat.apply(&dgt, &dgz, p0);
+            for cut in cc.map_or(&[][..], |c| &c.cuts) {
+                let (f, _) = pat.faces[cut.u][cut.side];
+                dap[cut.u] -= Pattern::g_of(f, &dgt, &dgz) * cut.ghost;
+            }
+            for u in (0..n).filter(|&u| !outside[u]) {
                 let m = pat.node[u];
                 let (i, j) = (m % g.nt(), m / g.nt());
                 rhs[(u, 2 * c)] = dcouette[u] - dap[u];

@@ -5,18 +5,27 @@
 //!
 //! Near a rupture boundary `Gamma` the static pressure vanishes with its normal gradient, so
 //! along any grid line that crosses `Gamma` it behaves like `c (s - s_Gamma)^2`: a parabola
-//! whose vertex is the crossing. For every face joining a free unknown `P` to a cavitated
-//! unknown `C` (one layer of the discrete free boundary), take the node `W` behind `P` on the
-//! same grid line and fit the parabola through `(s_W, p_W)`, `(s_P, p_P)`, `(s_C, 0)`; its
-//! vertex is the crossing. In one dimension with a constant source the discrete
-//! complementarity solution is exactly such a parabola, whose vertex is the exact rupture
-//! point (it lies within half a cell of `C`, so the fraction below is in `[1/2, 3/2]`); in two
-//! dimensions the vertex inherits the second-order accuracy of the nodal pressures.
-//!
-//! The crossing is stored as the fraction `t = |s_Gamma - s_P| / |s_C - s_P|` of the face.
-//! Faces where the fit is not defined (the node behind `P` is an edge, cavitated or the
-//! mirror image of `C`, or the three values are not convex) keep `t = 1`, the first-order
+//! with a double root at the crossing, whose square root is linear. For every face joining a
+//! free unknown `P` to a cavitated unknown `C` (one layer of the discrete free boundary), take
+//! the node `W` behind `P` on the same grid line and extrapolate `sqrt(p)` linearly from
+//! `W` and `P` to zero: that is the crossing, stored as the fraction
+//! `t = |s_Gamma - s_P| / |s_C - s_P|` of the face (the discrete complementarity solution puts
+//! `C` within about half a cell of the boundary, so `t` is near `[1/2, 3/2]`; it is clamped to
+//! `[0.4, 1.6]`). Faces where the fit is not defined (the node behind `P` is an edge,
+//! cavitated or the mirror image of `C`, or `p_W <= p_P`) keep `t = 1`, the first-order
 //! boundary at the cavitated node.
+//!
+//! # The static solve
+//!
+//! The complementarity solution is the Dirichlet solution with zero pressure on the first
+//! cavitated nodes, a boundary off by up to half a cell: its pressures err by `O(h^2)`, but by
+//! an amount that depends on where the boundary falls in its cell, so that they do not
+//! converge smoothly. Once the set has settled, the static stencil of `P` takes instead the
+//! ghost value `c (s_C - s_Gamma)^2` at `C`, the smooth extension of the double-root parabola
+//! (the ghost-fluid idea: the equation at `P` sees the pressure continued across `Gamma`).
+//! The ghost values depend on the pressures, so the solve is repeated on the same
+//! factorization (only the right-hand side changes) until they settle, a few triangular
+//! solves. The cavitated nodes keep zero pressure.
 //!
 //! # The perturbation solves
 //!
@@ -50,6 +59,9 @@ pub(crate) struct Cut {
     pub node: usize,
     /// Fraction of the face `P-C` at which the boundary lies.
     pub t: f64,
+    /// The static pressure's smooth extension across the boundary at `C` (the double-root
+    /// parabola's value there), the ghost value of the static stencil.
+    pub ghost: f64,
 }
 
 /// The face opposite to side `k` (E <-> W, N <-> S).
@@ -69,17 +81,17 @@ fn face_length(g: &Grid, f: Face) -> f64 {
     }
 }
 
-/// Vertex of the parabola through `(-d0, a)`, `(0, b)`, `(d1, 0)` as a fraction of `d1`, if
-/// the parabola opens upwards.
-fn vertex_fraction(d0: f64, d1: f64, a: f64, b: f64) -> Option<f64> {
-    let f01 = (b - a) / d0;
-    let f12 = -b / d1;
-    let f2 = (f12 - f01) / (d0 + d1);
-    if !(f2 > 0.0) || !(b > 0.0) {
+/// The double-root parabola `c (x - x_Gamma)^2` through `(-d0, a)` and `(0, b)` (its square
+/// root is linear): the fraction `t = x_Gamma / d1` (clamped) and the parabola's value at
+/// `d1`, `c (d1 - x_Gamma)^2` (the ghost value at the cavitated node), when `a > b > 0`.
+fn double_root(d0: f64, d1: f64, a: f64, b: f64) -> Option<(f64, f64)> {
+    if !(b > 0.0) || !(a > b) {
         return None;
     }
-    let x = -0.5 * d0 - f01 / (2.0 * f2);
-    Some((x / d1).clamp(T_MIN, T_MAX))
+    let (ra, rb) = (a.sqrt(), b.sqrt());
+    let slope = (ra - rb) / d0;
+    let t = (rb / (slope * d1)).clamp(T_MIN, T_MAX);
+    Some((t, (slope * d1 * (t - 1.0)).powi(2)))
 }
 
 /// The cut faces of a settled Swift-Stieber solution: full-field pressure `p` and the
@@ -100,22 +112,23 @@ pub(crate) fn cuts(pat: &Pattern, p: &[f64], cav: &[bool]) -> Vec<Cut> {
             let usable = fb != Face::Mirror
                 && pat.unknown[behind] != usize::MAX
                 && !cav[pat.unknown[behind]];
-            let t = if usable {
-                vertex_fraction(
+            let (t, ghost) = if usable {
+                double_root(
                     face_length(g, fb),
                     face_length(g, f),
                     p[behind],
                     p[pat.node[u]],
                 )
-                .unwrap_or(1.0)
+                .unwrap_or((1.0, 0.0))
             } else {
-                1.0
+                (1.0, 0.0)
             };
             out.push(Cut {
                 u,
                 side,
                 node: nb,
                 t,
+                ghost,
             });
         }
     }
@@ -151,44 +164,133 @@ pub(crate) fn points(pat: &Pattern, cuts: &[Cut]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Extend a perturbation field (zero on cavitated nodes) into the cavitated nodes that the
-/// sub-cell boundary puts in the film (`t > 1`): the linear profile's value `p_P (t-1)/t`,
-/// averaged over the cut faces that reach a node.
-pub(crate) fn extend(pat: &Pattern, cuts: &[Cut], f: &mut [f64]) {
-    let mut sum: Vec<(usize, f64, usize)> = Vec::new();
-    for c in cuts.iter().filter(|c| c.t > 1.0) {
-        let v = f[pat.node[c.u]] * (c.t - 1.0) / c.t;
-        match sum.iter_mut().find(|s| s.0 == c.node) {
-            Some(s) => {
-                s.1 += v;
-                s.2 += 1;
-            }
-            None => sum.push((c.node, v, 1)),
+/// The film of the perturbation solves: the free unknowns of the complementarity solution
+/// plus the cavitated ones that the sub-cell boundary puts inside the film, with the cut faces
+/// of its edge and the static pressure extended to it.
+#[derive(Debug, Clone)]
+pub(crate) struct CutCell {
+    /// Whether each unknown is outside the film (held at zero): the factored set.
+    pub outside: Vec<bool>,
+    /// Faces from a film unknown to an outside one, `t` in `(0, 1]`.
+    pub cuts: Vec<Cut>,
+    /// Static pressure, full field, extended to the added nodes by the double-root parabola.
+    pub p: Vec<f64>,
+}
+
+/// Smallest fraction of a cut face (the cut-cell diagonal grows like `1/t`).
+const T_FLOOR: f64 = 0.02;
+
+/// `sqrt(p)`, the level-set function of the film (linear across the boundary) on the free
+/// nodes, extrapolated linearly along the grid lines to the cavitated nodes next to them
+/// (averaged over the faces that reach a node).
+fn level_set(pat: &Pattern, p: &[f64], cav: &[bool]) -> Vec<Option<f64>> {
+    let g = &pat.grid;
+    let mut phi: Vec<Option<f64>> = vec![None; g.len()];
+    for (u, &m) in pat.node.iter().enumerate() {
+        if !cav[u] {
+            phi[m] = Some(p[m].max(0.0).sqrt());
         }
     }
-    for (m, v, k) in sum {
-        f[m] = v / k as f64;
+    let mut ext: Vec<(f64, usize)> = vec![(0.0, 0); g.len()];
+    for (u, fs) in pat.faces.iter().enumerate() {
+        if cav[u] {
+            continue;
+        }
+        let fp = p[pat.node[u]].max(0.0).sqrt();
+        for (side, &(f, nb)) in fs.iter().enumerate() {
+            let q = pat.unknown[nb];
+            if f == Face::Mirror || q == usize::MAX || !cav[q] {
+                continue;
+            }
+            let (fb, behind) = fs[opposite(side)];
+            if fb == Face::Mirror || pat.unknown[behind] == usize::MAX || cav[pat.unknown[behind]]
+            {
+                continue;
+            }
+            let slope = (p[behind].max(0.0).sqrt() - fp) / face_length(g, fb);
+            if slope > 0.0 {
+                ext[nb].0 += fp - slope * face_length(g, f);
+                ext[nb].1 += 1;
+            }
+        }
+    }
+    for (m, &(v, k)) in ext.iter().enumerate() {
+        if k > 0 {
+            phi[m] = Some(v / k as f64);
+        }
+    }
+    phi
+}
+
+/// The cut-cell film of a settled solution (see [`CutCell`]).
+pub(crate) fn cut_cell(pat: &Pattern, p: &[f64], cav: &[bool]) -> CutCell {
+    let g = &pat.grid;
+    let phi = level_set(pat, p, cav);
+    let inside = |m: usize| phi[m].is_some_and(|v| v > 0.0);
+    let outside: Vec<bool> = pat.node.iter().map(|&m| !inside(m)).collect();
+    let mut pe = p.to_vec();
+    for (u, &m) in pat.node.iter().enumerate() {
+        if cav[u] && !outside[u] {
+            pe[m] = phi[m].map_or(0.0, |v| v * v);
+        }
+    }
+    let mut out = Vec::new();
+    for (u, fs) in pat.faces.iter().enumerate() {
+        if outside[u] {
+            continue;
+        }
+        let m = pat.node[u];
+        let fp = phi[m].unwrap_or(0.0);
+        for (side, &(f, nb)) in fs.iter().enumerate() {
+            let q = pat.unknown[nb];
+            if f == Face::Mirror || q == usize::MAX || !outside[q] {
+                continue;
+            }
+            let (fb, behind) = fs[opposite(side)];
+            let along = if fb != Face::Mirror && inside(behind) {
+                let slope = (phi[behind].unwrap_or(0.0) - fp) / face_length(g, fb);
+                (slope > 0.0).then(|| fp / (slope * face_length(g, f)))
+            } else {
+                None
+            };
+            let across = phi[nb].filter(|&v| v <= 0.0).map(|v| fp / (fp - v));
+            let t = along.or(across).unwrap_or(1.0).clamp(T_FLOOR, 1.0);
+            // The static pressure continued across the boundary (for `(dA/dq) p0`).
+            let ghost = (fp * (1.0 - 1.0 / t)).powi(2);
+            out.push(Cut {
+                u,
+                side,
+                node: nb,
+                t,
+                ghost,
+            });
+        }
+    }
+    CutCell {
+        outside,
+        cuts: out,
+        p: pe,
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::vertex_fraction;
+    use super::double_root;
 
-    /// The parabola `(s - s0)^2` sampled at -1, 0 and (as the cavitated node) zero at 1 has
-    /// its vertex where the fit says only when the third value is the parabola's: check the
-    /// formula on an exact parabola `c (x - x0)^2 + k (x - x0)` through (1, 0).
+    /// The double-root parabola `c (x - x0)^2` sampled at `-d0` and 0 gives back `x0` (as a
+    /// fraction of `d1`) and its value at `d1`, on either side of the cavitated node.
     #[test]
-    fn vertex_of_sampled_parabola() {
-        for &x0 in &[0.6, 1.0, 1.3] {
-            // Through (1, 0) with vertex at x0: c (x - x0)^2 - c (1 - x0)^2.
-            let f = |x: f64| (x - x0).powi(2) - (1.0 - x0).powi(2);
-            let t = vertex_fraction(1.0, 1.0, f(-1.0), f(0.0)).unwrap();
-            assert!((t - x0).abs() < 1e-12, "{t} vs {x0}");
-            // Unequal spacings.
-            let t = vertex_fraction(0.5, 1.0, f(-0.5), f(0.0)).unwrap();
-            assert!((t - x0).abs() < 1e-12, "{t} vs {x0}");
+    fn double_root_of_sampled_parabola() {
+        for &(d0, d1) in &[(1.0, 1.0), (0.5, 1.0), (1.0, 0.7)] {
+            for &t0 in &[0.6, 1.0, 1.3] {
+                let x0 = t0 * d1;
+                let f = |x: f64| 2.5 * (x - x0).powi(2);
+                let (t, ghost) = double_root(d0, d1, f(-d0), f(0.0)).unwrap();
+                assert!((t - t0).abs() < 1e-12, "{t} vs {t0}");
+                assert!((ghost - f(d1)).abs() < 1e-12, "{ghost} vs {}", f(d1));
+            }
         }
-        assert_eq!(vertex_fraction(1.0, 1.0, 0.0, 1.0), None);
+        assert_eq!(double_root(1.0, 1.0, 1.0, 1.0), None);
+        assert_eq!(double_root(1.0, 1.0, 1.0, 0.0), None);
     }
 }
