@@ -37,6 +37,6 @@ pub use assembly::{Edges, Reynolds};
 pub use error::ReynoldsError;
 pub use inject::{Injection, Orifice, Port};
 pub use solve::{
-    factorizations_on_this_thread, Cavitation, DenseOrifice, DenseSystem, LcpOptions, Perturbation,
-    StaticSolution,
+    factorizations_on_this_thread, with_subcell_rupture_default, Cavitation, DenseOrifice,
+    DenseSystem, LcpOptions, Perturbation, StaticSolution,
 };

@@ -48,13 +48,9 @@ impl StaticSolution {
         let n = pat.node.len();
         let (gt, gz) = pat.conductances(&self.film, None);
         let mut a = vec![0.0; n * n];
-        // The cut-cell film where the perturbation solves use one (never with injection).
-        let cc = self.cut_cell();
-        let cuts = cc.as_ref().map_or(&[][..], |c| &c.cuts);
-        let (outside, p0) = cc
-            .as_ref()
-            .map_or((&self.factored, &self.p_linear), |c| (&c.outside, &c.p));
-        let shift = super::rupture::diagonal_shift(pat, &gt, &gz, cuts);
+        let cuts = self.rupture_cuts();
+        let (outside, p0) = (&self.factored, &self.p_linear);
+        let shift = super::rupture::diagonal_shift(pat, &gt, &gz, &cuts);
         for (u, fs) in pat.faces.iter().enumerate() {
             a[u * n + u] = fs
                 .iter()
@@ -100,7 +96,7 @@ impl StaticSolution {
             let (dgt, dgz) = pat.conductances(&self.film, Some(d));
             let dcouette = pat.couette(d);
             let mut dap = pat.apply(&dgt, &dgz, p0);
-            for c in cuts {
+            for c in &cuts {
                 let (f, _) = pat.faces[c.u][c.side];
                 dap[c.u] -= Pattern::g_of(f, &dgt, &dgz) * c.ghost;
             }

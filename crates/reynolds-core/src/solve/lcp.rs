@@ -256,7 +256,11 @@ impl Reynolds {
     fn ghost_correct(&self, prob: &mut Problem, active: &[bool], llt: &Llt<usize, f64>) {
         let pat = &*self.pattern;
         let n = pat.node.len();
-        let pscale = prob.p.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
+        let pscale = prob
+            .p
+            .iter()
+            .fold(0.0f64, |s, v| s.max(v.abs()))
+            .max(1e-300);
         let mut prev: Vec<rupture::Cut> = Vec::new();
         for _ in 0..GHOST_ITERATIONS {
             let mut cuts = rupture::cuts(pat, &prob.p, active);

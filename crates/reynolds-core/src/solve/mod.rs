@@ -25,6 +25,7 @@ mod rupture;
 
 pub use dense::{DenseOrifice, DenseSystem};
 pub use lcp::factorizations_on_this_thread;
+
 pub use perturb::Perturbation;
 
 use crate::assembly::Pattern;
@@ -56,9 +57,10 @@ pub struct LcpOptions {
     /// active set together, one factorization per iteration.
     pub return_unsettled: bool,
     /// Locate the rupture boundary inside its cell and hold the perturbation pressures at
-    /// zero there (a cut-cell Dirichlet condition, [`rupture`] module docs) instead of on the
-    /// first cavitated node: second-order dynamic coefficients. Applies to settled solutions
-    /// without injection; the static solution is the same either way.
+    /// zero there (a cut-cell Dirichlet condition) instead of on the first cavitated node, and
+    /// give the static stencil ghost values there (see the `rupture` module docs and
+    /// docs/rupture-boundary.md). Applies to settled solutions without injection. Off by
+    /// default (see [`with_subcell_rupture_default`]).
     pub subcell_rupture: bool,
 }
 
@@ -68,9 +70,30 @@ impl Default for LcpOptions {
             max_iterations: 60,
             tol: 1e-10,
             return_unsettled: false,
-            subcell_rupture: true,
+            subcell_rupture: SUBCELL_DEFAULT.with(|c| c.get()),
         }
     }
+}
+
+thread_local! {
+    /// [`LcpOptions::subcell_rupture`] of [`LcpOptions::default`] on this thread.
+    static SUBCELL_DEFAULT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Run `f` with [`LcpOptions::default`] asking for the sub-cell rupture boundary (`on`) or
+/// not on this thread, so that a caller whose library builds its own options (a bearing
+/// model's equilibrium iteration) can use it; the previous default is restored afterwards.
+/// The default is off: the sub-cell boundary does not yet reach second order for every
+/// coefficient on two-dimensional films (docs/rupture-boundary.md).
+pub fn with_subcell_rupture_default<R>(on: bool, f: impl FnOnce() -> R) -> R {
+    struct Restore(bool);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            SUBCELL_DEFAULT.with(|c| c.set(self.0));
+        }
+    }
+    let _restore = Restore(SUBCELL_DEFAULT.with(|c| c.replace(on)));
+    f()
 }
 
 /// A converged static solution on one domain, holding the factorization of its operator so
@@ -132,26 +155,23 @@ impl StaticSolution {
         &self.active
     }
 
-    /// The sub-cell rupture boundary: one point `(theta, zbar)` per face joining a node of the
-    /// film to one outside it (empty unless the perturbation solves use it: Swift-Stieber,
+    /// The sub-cell rupture boundary: one point `(theta, zbar)` per face joining a free node
+    /// to a cavitated one (empty unless the perturbation solves use it: Swift-Stieber,
     /// settled, no injection, [`LcpOptions::subcell_rupture`]).
     pub fn rupture_points(&self) -> Vec<(f64, f64)> {
-        self.cut_cell()
-            .map_or_else(Vec::new, |c| rupture::points(&self.pattern, &c.cuts))
+        rupture::points(&self.pattern, &self.rupture_cuts())
     }
 
-    /// The cut-cell film of the perturbation solves, when they use one (see
-    /// [`StaticSolution::rupture_points`]).
-    fn cut_cell(&self) -> Option<rupture::CutCell> {
+    /// The cut faces the perturbation solves use (see [`StaticSolution::rupture_points`]).
+    fn rupture_cuts(&self) -> Vec<rupture::Cut> {
         if self.cavitation != Cavitation::SwiftStieber
             || !self.subcell
             || !self.settled
             || self.woodbury.is_some()
-            || !self.factored.iter().any(|&c| c)
         {
-            return None;
+            return Vec::new();
         }
-        Some(rupture::cut_cell(&self.pattern, &self.p, &self.factored))
+        rupture::cuts(&self.pattern, &self.p, &self.factored)
     }
 
     /// Film force on the journal `[Fx, Fy] = -sum p (cos, sin) dA` (dimensionless,

@@ -30,7 +30,7 @@ impl StaticSolution {
     /// static gradient vanishing there); with Gumbel they are solved on the whole domain
     /// and discarded where the linear static pressure is negative.
     ///
-    /// With [`crate::LcpOptions::subcell_rupture`] (the default) a settled Swift-Stieber
+    /// With [`crate::LcpOptions::subcell_rupture`] a settled Swift-Stieber
     /// solution without injection holds them at zero on the sub-cell rupture boundary instead
     /// of the first cavitated node (the cut-cell condition of the `rupture` module; one
     /// factorization of the cut-cell operator), and the cavitated nodes that this boundary
@@ -39,18 +39,16 @@ impl StaticSolution {
         let pat = &*self.pattern;
         let n = pat.node.len();
         let k = dh.len();
-        let cc = self.cut_cell();
-        let mut rhs = self.perturbation_rhs(dh, cc.as_ref())?;
-        match &cc {
-            None => self.llt.solve_in_place(rhs.as_mut()),
-            Some(cc) => {
-                // The cut-cell operator: the static one on the cut-cell film, with the cut
-                // faces' diagonal terms.
-                let (gt, gz) = pat.conductances(&self.film, None);
-                let shift = rupture::diagonal_shift(pat, &gt, &gz, &cc.cuts);
-                let llt = factorize_shifted(pat, &gt, &gz, &cc.outside, Some(&shift))?;
-                llt.solve_in_place(rhs.as_mut());
-            }
+        let cuts = self.rupture_cuts();
+        let mut rhs = self.perturbation_rhs(dh, &cuts)?;
+        if cuts.is_empty() {
+            self.llt.solve_in_place(rhs.as_mut());
+        } else {
+            // The cut-cell operator: the static one with the cut faces' diagonal terms.
+            let (gt, gz) = pat.conductances(&self.film, None);
+            let shift = rupture::diagonal_shift(pat, &gt, &gz, &cuts);
+            let llt = factorize_shifted(pat, &gt, &gz, &self.factored, Some(&shift))?;
+            llt.solve_in_place(rhs.as_mut());
         }
         if let Some(wb) = &self.woodbury {
             let c_held = wb.lumped.c_held();
@@ -62,12 +60,12 @@ impl StaticSolution {
                 }
             }
         }
-        let outside = cc.as_ref().map_or(&self.factored, |c| &c.outside);
         let field = |c: usize| {
             let mut f = vec![0.0; pat.grid.len()];
-            for u in (0..n).filter(|&u| !outside[u]) {
+            for u in (0..n).filter(|&u| !self.factored[u]) {
                 f[pat.node[u]] = rhs[(u, c)];
             }
+            rupture::extend(pat, &cuts, &mut f);
             f
         };
         Ok((0..k)
@@ -84,23 +82,22 @@ impl StaticSolution {
     fn perturbation_rhs(
         &self,
         dh: &[&Field],
-        cc: Option<&rupture::CutCell>,
+        cuts: &[rupture::Cut],
     ) -> Result<Mat<f64>, ReynoldsError> {
         let pat = &*self.pattern;
         let g = &pat.grid;
         let n = pat.node.len();
-        let (outside, p0) = cc.map_or((&self.factored, &self.p_linear), |c| (&c.outside, &c.p));
         let mut rhs = Mat::<f64>::zeros(n, 2 * dh.len());
         for (c, d) in dh.iter().enumerate() {
             pat.check_field(d, "film derivative")?;
             let (dgt, dgz) = pat.conductances(&self.film, Some(d));
             let dcouette = pat.couette(d);
-            let mut dap = pat.apply(&dgt, &dgz, p0);
-            for cut in cc.map_or(&[][..], |c| &c.cuts) {
+            let mut dap = pat.apply(&dgt, &dgz, &self.p_linear);
+            for cut in cuts {
                 let (f, _) = pat.faces[cut.u][cut.side];
                 dap[cut.u] -= Pattern::g_of(f, &dgt, &dgz) * cut.ghost;
             }
-            for u in (0..n).filter(|&u| !outside[u]) {
+            for u in (0..n).filter(|&u| !self.factored[u]) {
                 let m = pat.node[u];
                 let (i, j) = (m % g.nt(), m / g.nt());
                 rhs[(u, 2 * c)] = dcouette[u] - dap[u];

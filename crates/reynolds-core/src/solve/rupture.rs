@@ -164,112 +164,23 @@ pub(crate) fn points(pat: &Pattern, cuts: &[Cut]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// The film of the perturbation solves: the free unknowns of the complementarity solution
-/// plus the cavitated ones that the sub-cell boundary puts inside the film, with the cut faces
-/// of its edge and the static pressure extended to it.
-#[derive(Debug, Clone)]
-pub(crate) struct CutCell {
-    /// Whether each unknown is outside the film (held at zero): the factored set.
-    pub outside: Vec<bool>,
-    /// Faces from a film unknown to an outside one, `t` in `(0, 1]`.
-    pub cuts: Vec<Cut>,
-    /// Static pressure, full field, extended to the added nodes by the double-root parabola.
-    pub p: Vec<f64>,
-}
-
-/// Smallest fraction of a cut face (the cut-cell diagonal grows like `1/t`).
-const T_FLOOR: f64 = 0.02;
-
-/// `sqrt(p)`, the level-set function of the film (linear across the boundary) on the free
-/// nodes, extrapolated linearly along the grid lines to the cavitated nodes next to them
-/// (averaged over the faces that reach a node).
-fn level_set(pat: &Pattern, p: &[f64], cav: &[bool]) -> Vec<Option<f64>> {
-    let g = &pat.grid;
-    let mut phi: Vec<Option<f64>> = vec![None; g.len()];
-    for (u, &m) in pat.node.iter().enumerate() {
-        if !cav[u] {
-            phi[m] = Some(p[m].max(0.0).sqrt());
-        }
-    }
-    let mut ext: Vec<(f64, usize)> = vec![(0.0, 0); g.len()];
-    for (u, fs) in pat.faces.iter().enumerate() {
-        if cav[u] {
-            continue;
-        }
-        let fp = p[pat.node[u]].max(0.0).sqrt();
-        for (side, &(f, nb)) in fs.iter().enumerate() {
-            let q = pat.unknown[nb];
-            if f == Face::Mirror || q == usize::MAX || !cav[q] {
-                continue;
+/// Extend a perturbation field (zero on cavitated nodes) into the cavitated nodes that the
+/// sub-cell boundary puts in the film (`t > 1`): the linear profile's value `p_P (t-1)/t`,
+/// averaged over the cut faces that reach a node.
+pub(crate) fn extend(pat: &Pattern, cuts: &[Cut], f: &mut [f64]) {
+    let mut sum: Vec<(usize, f64, usize)> = Vec::new();
+    for c in cuts.iter().filter(|c| c.t > 1.0) {
+        let v = f[pat.node[c.u]] * (c.t - 1.0) / c.t;
+        match sum.iter_mut().find(|s| s.0 == c.node) {
+            Some(s) => {
+                s.1 += v;
+                s.2 += 1;
             }
-            let (fb, behind) = fs[opposite(side)];
-            if fb == Face::Mirror || pat.unknown[behind] == usize::MAX || cav[pat.unknown[behind]]
-            {
-                continue;
-            }
-            let slope = (p[behind].max(0.0).sqrt() - fp) / face_length(g, fb);
-            if slope > 0.0 {
-                ext[nb].0 += fp - slope * face_length(g, f);
-                ext[nb].1 += 1;
-            }
+            None => sum.push((c.node, v, 1)),
         }
     }
-    for (m, &(v, k)) in ext.iter().enumerate() {
-        if k > 0 {
-            phi[m] = Some(v / k as f64);
-        }
-    }
-    phi
-}
-
-/// The cut-cell film of a settled solution (see [`CutCell`]).
-pub(crate) fn cut_cell(pat: &Pattern, p: &[f64], cav: &[bool]) -> CutCell {
-    let g = &pat.grid;
-    let phi = level_set(pat, p, cav);
-    let inside = |m: usize| phi[m].is_some_and(|v| v > 0.0);
-    let outside: Vec<bool> = pat.node.iter().map(|&m| !inside(m)).collect();
-    let mut pe = p.to_vec();
-    for (u, &m) in pat.node.iter().enumerate() {
-        if cav[u] && !outside[u] {
-            pe[m] = phi[m].map_or(0.0, |v| v * v);
-        }
-    }
-    let mut out = Vec::new();
-    for (u, fs) in pat.faces.iter().enumerate() {
-        if outside[u] {
-            continue;
-        }
-        let m = pat.node[u];
-        let fp = phi[m].unwrap_or(0.0);
-        for (side, &(f, nb)) in fs.iter().enumerate() {
-            let q = pat.unknown[nb];
-            if f == Face::Mirror || q == usize::MAX || !outside[q] {
-                continue;
-            }
-            let (fb, behind) = fs[opposite(side)];
-            let along = if fb != Face::Mirror && inside(behind) {
-                let slope = (phi[behind].unwrap_or(0.0) - fp) / face_length(g, fb);
-                (slope > 0.0).then(|| fp / (slope * face_length(g, f)))
-            } else {
-                None
-            };
-            let across = phi[nb].filter(|&v| v <= 0.0).map(|v| fp / (fp - v));
-            let t = along.or(across).unwrap_or(1.0).clamp(T_FLOOR, 1.0);
-            // The static pressure continued across the boundary (for `(dA/dq) p0`).
-            let ghost = (fp * (1.0 - 1.0 / t)).powi(2);
-            out.push(Cut {
-                u,
-                side,
-                node: nb,
-                t,
-                ghost,
-            });
-        }
-    }
-    CutCell {
-        outside,
-        cuts: out,
-        p: pe,
+    for (m, v, k) in sum {
+        f[m] = v / k as f64;
     }
 }
 
