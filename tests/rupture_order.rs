@@ -178,3 +178,83 @@ fn full_table_heavily_loaded_rows() {
     }
     checks.finish("sub-cell rupture: full table");
 }
+
+/// Cost of the sub-cell boundary per equilibrium point (printed; the machine is shared, so
+/// nothing is asserted): Lund & Thomsen's bearing, L/D 0.5, 40 x 20 nodes per land, the
+/// heavily loaded Sommerfeld numbers, each solved `REPS` times with and without, alternating.
+#[test]
+#[ignore]
+fn cost_per_point() {
+    const REPS: usize = 20;
+    let b = JournalBearing::grooved(0.5, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let m = Model::new(&b, &GridSpec::uniform(40, 20), Cavitation::SwiftStieber).expect("model");
+    let ss = [0.194, 0.151, 0.133, 0.116, 0.086, 0.042];
+    let mut t = [0.0f64; 2];
+    for _ in 0..REPS {
+        for (k, on) in [false, true].into_iter().enumerate() {
+            let start = std::time::Instant::now();
+            for &s in &ss {
+                with_subcell_rupture_default(on, || m.at_sommerfeld(s, &Default::default()))
+                    .expect("equilibrium");
+            }
+            t[k] += start.elapsed().as_secs_f64();
+        }
+    }
+    let per = |v: f64| 1e3 * v / (REPS * ss.len()) as f64;
+    eprintln!(
+        "per point: first-order boundary {:.3} ms, sub-cell {:.3} ms ({:+.1} %)",
+        per(t[0]),
+        per(t[1]),
+        100.0 * (t[1] / t[0] - 1.0)
+    );
+}
+
+/// The perturbation stiffness with the sub-cell boundary against central differences of the
+/// static force (`Model::at_position` at x +- h, y +- h, h = 1e-4 C, the static solutions
+/// with the same sub-cell ghost values): two-axial-groove bearing, L/D 1, journal at
+/// (0.55, 0.35), 40 x 20 and 80 x 40 nodes per land. The two differ at the order of the
+/// discretization (the central difference sees the boundary move by whole nodes only where
+/// a node changes side, and the ghost values' own dependence on the pressures), so the
+/// tolerance is [`FD_TOL`] (0.3 %, three times the largest difference measured) of the matrix's largest entry, and the difference must shrink
+/// with the grid.
+const FD_TOL: f64 = 0.003;
+#[test]
+fn subcell_stiffness_matches_central_differences() {
+    let b = JournalBearing::grooved(1.0, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let (x, y, h) = (0.55, 0.35, 1e-4);
+    let mut checks = Checks::new();
+    let mut errs = Vec::new();
+    for (nt, nz) in [(40, 20), (80, 40)] {
+        let m = Model::new(&b, &GridSpec::uniform(nt, nz), Cavitation::SwiftStieber).unwrap();
+        let at = |x: f64, y: f64| {
+            with_subcell_rupture_default(true, || m.at_position(x, y, None))
+                .expect("solve")
+                .0
+        };
+        let k = at(x, y).stiffness;
+        let (xp, xm, yp, ym) = (at(x + h, y), at(x - h, y), at(x, y + h), at(x, y - h));
+        let mut fd = [[0.0; 2]; 2];
+        for i in 0..2 {
+            fd[i][0] = -(xp.force[i] - xm.force[i]) / (2.0 * h);
+            fd[i][1] = -(yp.force[i] - ym.force[i]) / (2.0 * h);
+        }
+        let scale = max_abs(&fd);
+        let mut e = 0.0f64;
+        for i in 0..2 {
+            for j in 0..2 {
+                e = e.max((k[i][j] - fd[i][j]).abs() / scale);
+                checks.close(
+                    k[i][j],
+                    fd[i][j],
+                    0.0,
+                    FD_TOL * scale,
+                    &format!("{nt} x {nz}: K[{i}][{j}] perturbation vs central difference"),
+                );
+            }
+        }
+        errs.push(e);
+    }
+    eprintln!("largest difference / largest entry: {errs:?}");
+    checks.in_range(errs[1], 0.0, errs[0], "difference shrinks with the grid");
+    checks.finish("sub-cell stiffness vs central differences");
+}

@@ -7,7 +7,7 @@ use super::{rupture, Cavitation, LcpOptions, StaticSolution};
 /// Most solves of the ghost-value iteration of a settled Swift-Stieber solution, and the
 /// change of the pressures (relative to the largest) at which it stops.
 const GHOST_ITERATIONS: usize = 30;
-const GHOST_TOL: f64 = 1e-11;
+const GHOST_TOL: f64 = 1e-8;
 /// Relaxation of the ghost values between solves.
 const GHOST_RELAX: f64 = 0.5;
 use crate::assembly::{Edges, Entry, Pattern, Reynolds};

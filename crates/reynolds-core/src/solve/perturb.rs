@@ -62,8 +62,11 @@ impl StaticSolution {
         }
         let field = |c: usize| {
             let mut f = vec![0.0; pat.grid.len()];
-            for u in (0..n).filter(|&u| !self.factored[u]) {
-                f[pat.node[u]] = rhs[(u, c)];
+            for u in 0..n {
+                let m = pat.node[u];
+                if !self.cavitated[m] {
+                    f[m] = rhs[(u, c)];
+                }
             }
             rupture::extend(pat, &cuts, &mut f);
             f
