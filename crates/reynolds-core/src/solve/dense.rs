@@ -15,7 +15,8 @@ pub struct DenseSystem {
     /// Node of each unknown.
     pub node: Vec<usize>,
     /// Row-major `n x n` operator with the port pressures held: the film operator of the
-    /// factored cavitation set (identity rows and columns on cavitated unknowns) plus
+    /// factored cavitation set (identity rows and columns on cavitated unknowns; the cut faces
+    /// of the sub-cell rupture boundary where [`StaticSolution::perturb`] uses them) plus
     /// `12 sum_o G_o w_o w_o^T` on the free unknowns (grid units).
     pub matrix: Vec<f64>,
     /// Right-hand sides per film derivative: displacement and velocity (as
@@ -47,12 +48,19 @@ impl StaticSolution {
         let n = pat.node.len();
         let (gt, gz) = pat.conductances(&self.film, None);
         let mut a = vec![0.0; n * n];
+        let cuts = self.rupture_cuts();
+        let (outside, p0) = (&self.factored, &self.p_linear);
+        let shift = super::rupture::diagonal_shift(pat, &gt, &gz, &cuts);
         for (u, fs) in pat.faces.iter().enumerate() {
-            a[u * n + u] = fs.iter().map(|&(f, _)| Pattern::g_of(f, &gt, &gz)).sum();
+            a[u * n + u] = fs
+                .iter()
+                .map(|&(f, _)| Pattern::g_of(f, &gt, &gz))
+                .sum::<f64>()
+                + shift[u];
         }
         for (&(col, e), &row) in pat.entries.iter().zip(&pat.row_idx) {
             if let Entry::Off(f) = e {
-                if !(self.factored[col] || self.factored[row]) {
+                if !(outside[col] || outside[row]) {
                     a[row * n + col] = -Pattern::g_of(f, &gt, &gz);
                 }
             }
@@ -87,13 +95,14 @@ impl StaticSolution {
             pat.check_field(d, "film derivative")?;
             let (dgt, dgz) = pat.conductances(&self.film, Some(d));
             let dcouette = pat.couette(d);
-            let dap = pat.apply(&dgt, &dgz, &self.p_linear);
+            let mut dap = pat.apply(&dgt, &dgz, p0);
+            for c in &cuts {
+                let (f, _) = pat.faces[c.u][c.side];
+                dap[c.u] -= Pattern::g_of(f, &dgt, &dgz) * c.ghost;
+            }
             let mut rd = vec![0.0; n];
             let mut rv = vec![0.0; n];
-            for u in 0..n {
-                if self.factored[u] {
-                    continue;
-                }
+            for u in (0..n).filter(|&u| !outside[u]) {
                 let m = pat.node[u];
                 let (i, j) = (m % g.nt(), m / g.nt());
                 rd[u] = dcouette[u] - dap[u];

@@ -1,0 +1,260 @@
+//! Grid convergence of the Swift-Stieber coefficients with the sub-cell rupture boundary
+//! (issue 11, part 3; `reynolds_core` module `solve::rupture`, docs/rupture-boundary.md).
+//!
+//! The sub-cell boundary is off by default (`reynolds_core::LcpOptions::subcell_rupture`);
+//! these tests switch it on through `reynolds_core::with_subcell_rupture_default`.
+//!
+//! Two-axial-groove bearings (20-degree grooves centred at 90 and 270 deg, ambient groove
+//! pressure, the bearing of Lund & Thomsen 1978), heavily loaded (S <= 0.2), equilibrium for
+//! the load on grids of 40 x 20, 80 x 40 and 160 x 80 nodes per land. For every coefficient
+//! (Kxx .. Byy) and the static quantities (eccentricity, attitude, friction, inlet flow) the
+//! observed order `p = log2(|f40 - f80| / |f80 - f160|)` is printed and, for the static
+//! quantities, asserted >= [`MIN_ORDER`] (see [`check_row`]); the 40 x 20 coefficient is checked
+//! against the Richardson extrapolation of the two fine grids (second order assumed, the
+//! order observed) within [`COARSE_REL_TOL`] or [`COARSE_ABS_TOL`] of its matrix's largest
+//! entry.
+//!
+//! Run with `cargo test --release -p bearing-tables --test rupture_order -- --nocapture` to see
+//! the table. The full table over every heavily loaded row of both L/D (and a 320 x 160
+//! reference) is `#[ignore]`d for time and transcribed in docs/rupture-boundary.md.
+
+mod common;
+
+use bearing_geometry::{GridSpec, JournalBearing, Model};
+use common::{max_abs, Checks};
+use reynolds_core::{with_subcell_rupture_default, Cavitation};
+
+/// Observed order to reach: the scheme is second order; 1.8 allows for the pre-asymptotic
+/// range (the issue's figure).
+const MIN_ORDER: f64 = 1.8;
+/// 40 x 20 error against the grid-converged value: 1 % (the issue's figure) ...
+const COARSE_REL_TOL: f64 = 0.01;
+/// ... or 0.1 % of the largest coefficient of its matrix (K or B) for small entries.
+const COARSE_ABS_TOL: f64 = 0.001;
+/// A coefficient whose 40/80 difference is below this fraction of its matrix's largest
+/// entry is converged already: its order is not asserted (its differences are at the level
+/// where the equilibrium tolerance and roundoff decide them), the coarse-grid rule is.
+const NEGLIGIBLE: f64 = 1e-4;
+
+const NAMES: [&str; 12] = [
+    "eps", "att_deg", "friction", "flow_in", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy",
+];
+
+/// The quantities of one equilibrium, in the order of [`NAMES`], with the sub-cell rupture
+/// boundary or without (`subcell`).
+fn quantities(ld: f64, s: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 12] {
+    let b = JournalBearing::grooved(ld, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let m = Model::new(&b, &GridSpec::uniform(nt, nz), Cavitation::SwiftStieber).expect("model");
+    let d = with_subcell_rupture_default(subcell, || m.at_sommerfeld(s, &Default::default()))
+        .expect("equilibrium")
+        .dimensionless();
+    [
+        d.eccentricity,
+        d.attitude_deg,
+        d.friction,
+        d.flow_in,
+        d.k[0][0],
+        d.k[0][1],
+        d.k[1][0],
+        d.k[1][1],
+        d.c[0][0],
+        d.c[0][1],
+        d.c[1][0],
+        d.c[1][1],
+    ]
+}
+
+/// Scale of quantity `q` for the negligible and small-entry rules: the largest entry of its
+/// matrix for a coefficient, its own magnitude for a static quantity.
+fn scale(f: &[f64; 12], q: usize) -> f64 {
+    let m = |o: usize| max_abs(&[[f[o], f[o + 1]], [f[o + 2], f[o + 3]]]);
+    match q {
+        4..=7 => m(4),
+        8..=11 => m(8),
+        _ => f[q].abs(),
+    }
+}
+
+/// What [`check_row`] asserts: the observed order of the static quantities (eccentricity,
+/// attitude, friction; the inlet flow, first order from the edge-face flux, is printed only)
+/// and the 40 x 20 accuracy of the coefficients. The observed orders of the coefficients are
+/// printed, not asserted: they do not reach [`MIN_ORDER`] everywhere (docs/rupture-boundary.md).
+fn check_row(
+    checks: &mut Checks,
+    ld: f64,
+    s: f64,
+    base: (usize, usize),
+    subcell: bool,
+    reference: Option<[f64; 12]>,
+) {
+    let f: Vec<[f64; 12]> = (0..3)
+        .map(|k| quantities(ld, s, base.0 << k, base.1 << k, subcell))
+        .collect();
+    eprintln!(
+        "L/D {ld}, S {s}, sub-cell {subcell}: {} x {} .. {} x {}",
+        base.0,
+        base.1,
+        base.0 << 2,
+        base.1 << 2
+    );
+    for q in 0..12 {
+        let (d1, d2) = ((f[0][q] - f[1][q]).abs(), (f[1][q] - f[2][q]).abs());
+        let p = (d1 / d2).log2();
+        let sc = scale(&f[2], q);
+        // Grid-converged value: Richardson from the two fine grids with order 2, or the
+        // reference solve when given.
+        let conv = reference.map_or(f[2][q] + (f[2][q] - f[1][q]) / 3.0, |r| r[q]);
+        let err = (f[0][q] - conv) / conv.abs();
+        eprintln!(
+            "  {:>8}: {:>10.5} {:>10.5} {:>10.5}  order {:>5.2}  coarse err {:>+7.3} %  conv {:.5}",
+            NAMES[q],
+            f[0][q],
+            f[1][q],
+            f[2][q],
+            p,
+            100.0 * err,
+            conv
+        );
+        let label = format!("L/D {ld}, S {s}, {}", NAMES[q]);
+        if q < 3 && d1 > NEGLIGIBLE * sc {
+            checks.in_range(
+                p,
+                MIN_ORDER,
+                f64::INFINITY,
+                &format!("{label}: observed order"),
+            );
+        }
+        if q >= 4 {
+            checks.close(
+                f[0][q],
+                conv,
+                COARSE_REL_TOL,
+                COARSE_ABS_TOL * sc,
+                &format!("{label}: {} x {} against converged", base.0, base.1),
+            );
+        }
+    }
+}
+
+/// The heavily loaded rows the issue names, with the sub-cell rupture boundary: L/D 1 at
+/// S = 0.108 (without it Bxy is 2.7 % and Byy 2.5 % off at 40 x 20) and Lund & Thomsen's L/D
+/// 0.5 row S = 0.151; three grids, 40 x 20 to 160 x 80 nodes per land. Asserted: the static
+/// quantities converge at order >= [`MIN_ORDER`], and every coefficient at 40 x 20 is within
+/// [`COARSE_REL_TOL`] of the Richardson value of the two fine grids or within
+/// [`COARSE_ABS_TOL`] of its matrix's largest entry.
+#[test]
+fn heavily_loaded_two_groove_rows_with_subcell_rupture() {
+    let mut checks = Checks::new();
+    check_row(&mut checks, 1.0, 0.108, (40, 20), true, None);
+    check_row(&mut checks, 0.5, 0.151, (40, 20), true, None);
+    checks.finish("sub-cell rupture");
+}
+
+/// The same rows without the sub-cell boundary (the default), for comparison: printed
+/// (informational; the 40 x 20 rule fails for Bxy and Byy at L/D 1).
+#[test]
+#[ignore]
+fn heavily_loaded_two_groove_rows_first_order_boundary() {
+    let mut checks = Checks::informational();
+    check_row(&mut checks, 1.0, 0.108, (40, 20), false, None);
+    check_row(&mut checks, 0.5, 0.151, (40, 20), false, None);
+    checks.finish("first-order rupture boundary");
+}
+
+/// Every heavily loaded row of Lund & Thomsen's L/D 0.5 table (S <= 0.2) and the same S at
+/// L/D 1, three grids, against 320 x 160 solves, with and without the sub-cell boundary (slow;
+/// the table of docs/rupture-boundary.md).
+#[test]
+#[ignore]
+fn full_table_heavily_loaded_rows() {
+    let mut checks = Checks::informational();
+    for ld in [0.5, 1.0] {
+        for s in [0.194, 0.151, 0.116, 0.086, 0.042] {
+            for subcell in [false, true] {
+                let r = quantities(ld, s, 320, 160, subcell);
+                check_row(&mut checks, ld, s, (40, 20), subcell, Some(r));
+            }
+        }
+    }
+    checks.finish("sub-cell rupture: full table");
+}
+
+/// Cost of the sub-cell boundary per equilibrium point (printed; the machine is shared, so
+/// nothing is asserted): Lund & Thomsen's bearing, L/D 0.5, 40 x 20 nodes per land, the
+/// heavily loaded Sommerfeld numbers, each solved `REPS` times with and without, alternating.
+#[test]
+#[ignore]
+fn cost_per_point() {
+    const REPS: usize = 20;
+    let b = JournalBearing::grooved(0.5, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let m = Model::new(&b, &GridSpec::uniform(40, 20), Cavitation::SwiftStieber).expect("model");
+    let ss = [0.194, 0.151, 0.133, 0.116, 0.086, 0.042];
+    let mut t = [0.0f64; 2];
+    for _ in 0..REPS {
+        for (k, on) in [false, true].into_iter().enumerate() {
+            let start = std::time::Instant::now();
+            for &s in &ss {
+                with_subcell_rupture_default(on, || m.at_sommerfeld(s, &Default::default()))
+                    .expect("equilibrium");
+            }
+            t[k] += start.elapsed().as_secs_f64();
+        }
+    }
+    let per = |v: f64| 1e3 * v / (REPS * ss.len()) as f64;
+    eprintln!(
+        "per point: first-order boundary {:.3} ms, sub-cell {:.3} ms ({:+.1} %)",
+        per(t[0]),
+        per(t[1]),
+        100.0 * (t[1] / t[0] - 1.0)
+    );
+}
+
+/// The perturbation stiffness with the sub-cell boundary against central differences of the
+/// static force (`Model::at_position` at x +- h, y +- h, h = 1e-4 C, the static solutions
+/// with the same sub-cell ghost values): two-axial-groove bearing, L/D 1, journal at
+/// (0.55, 0.35), 40 x 20 and 80 x 40 nodes per land. The two differ at the order of the
+/// discretization (the central difference sees the boundary move by whole nodes only where
+/// a node changes side, and the ghost values' own dependence on the pressures), so the
+/// tolerance is [`FD_TOL`] (0.3 %, three times the largest difference measured) of the matrix's largest entry, and the difference must shrink
+/// with the grid.
+const FD_TOL: f64 = 0.003;
+#[test]
+fn subcell_stiffness_matches_central_differences() {
+    let b = JournalBearing::grooved(1.0, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let (x, y, h) = (0.55, 0.35, 1e-4);
+    let mut checks = Checks::new();
+    let mut errs = Vec::new();
+    for (nt, nz) in [(40, 20), (80, 40)] {
+        let m = Model::new(&b, &GridSpec::uniform(nt, nz), Cavitation::SwiftStieber).unwrap();
+        let at = |x: f64, y: f64| {
+            with_subcell_rupture_default(true, || m.at_position(x, y, None))
+                .expect("solve")
+                .0
+        };
+        let k = at(x, y).stiffness;
+        let (xp, xm, yp, ym) = (at(x + h, y), at(x - h, y), at(x, y + h), at(x, y - h));
+        let mut fd = [[0.0; 2]; 2];
+        for i in 0..2 {
+            fd[i][0] = -(xp.force[i] - xm.force[i]) / (2.0 * h);
+            fd[i][1] = -(yp.force[i] - ym.force[i]) / (2.0 * h);
+        }
+        let scale = max_abs(&fd);
+        let mut e = 0.0f64;
+        for i in 0..2 {
+            for j in 0..2 {
+                e = e.max((k[i][j] - fd[i][j]).abs() / scale);
+                checks.close(
+                    k[i][j],
+                    fd[i][j],
+                    0.0,
+                    FD_TOL * scale,
+                    &format!("{nt} x {nz}: K[{i}][{j}] perturbation vs central difference"),
+                );
+            }
+        }
+        errs.push(e);
+    }
+    eprintln!("largest difference / largest entry: {errs:?}");
+    checks.in_range(errs[1], 0.0, errs[0], "difference shrinks with the grid");
+    checks.finish("sub-cell stiffness vs central differences");
+}
