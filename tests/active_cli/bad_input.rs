@@ -158,7 +158,8 @@ fn zero_frequency_ratio_with_active_lubrication_is_evaluated() {
     .expect_code(0);
     let csv = fs::read_to_string(out.join("active_tpjb_4pad_lbp.csv")).unwrap();
     for line in csv.lines().skip(1) {
-        let status = line.rsplit(',').next().unwrap();
+        // The last two columns are status and table_id.
+        let status = line.rsplit(',').nth(1).unwrap();
         assert!(status == "ok" || status == "saturated", "{line}");
     }
 }

@@ -19,11 +19,14 @@ use super::cleanup::remove_stale_temporaries;
 use super::temp::TempFile;
 use super::IoError;
 
+/// A writer of one file, called with the path of the temporary to create.
+pub type FileWriter<'a> = Box<dyn FnOnce(&Path) -> Result<(), IoError> + 'a>;
+
 /// One file of [`write_files_atomically`]: its final path and the writer, called with the
 /// path of the temporary to create.
 pub struct PendingFile<'a> {
     pub path: &'a Path,
-    pub write: Box<dyn FnOnce(&Path) -> Result<(), IoError> + 'a>,
+    pub write: FileWriter<'a>,
 }
 
 impl<'a> PendingFile<'a> {
