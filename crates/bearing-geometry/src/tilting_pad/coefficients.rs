@@ -10,10 +10,12 @@
 use super::kinematics::Dof;
 use super::model::TiltingPadModel;
 use super::ports::{add_pad_port, chamber_ports, empty_linearization, pad_port, PadPort};
+use super::transition::FilmState;
 use crate::actuation::PortLinearization;
 use crate::error::GeometryError;
 use nalgebra::DMatrix;
-use reynolds_core::{integrate, Edges, LcpOptions, StaticSolution};
+use reynolds_core::grid::{Field, Grid};
+use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, Perturbation, StaticSolution};
 use std::f64::consts::PI;
 
 /// The state and linearization of a tilting-pad bearing at one configuration, in solver
@@ -52,6 +54,9 @@ pub struct TiltingPadSolution {
     /// The lumped port responses (active lubrication with injection), for
     /// [`crate::actuation::ActiveDynamics`].
     pub ports: Option<PortLinearization>,
+    /// Per pad: whether it is unloaded (its film diverges over the whole pad or is uniform,
+    /// so it carries no pressure; see [`TiltingPadSolution::unloaded_pads`]).
+    pub unloaded: Vec<bool>,
 }
 
 /// One pad's film solution and linearization (see `TiltingPadModel::pad_block`).
@@ -77,6 +82,15 @@ impl TiltingPadSolution {
     /// Film force magnitude (the load, solver units).
     pub fn load(&self) -> f64 {
         self.force[0].hypot(self.force[1])
+    }
+
+    /// Per pad (in pad order): whether the pad is unloaded at this state, i.e. its film
+    /// diverges over the whole pad (fully cavitated: no pressure, no film stiffness or
+    /// damping) or is uniform (exactly at the loaded/unloaded transition: no pressure, no
+    /// stiffness, the squeeze-film damping of the full film). Pads with orifices are never
+    /// flagged (the injection loads them).
+    pub fn unloaded_pads(&self) -> Vec<bool> {
+        self.unloaded.clone()
     }
 }
 
@@ -136,6 +150,40 @@ impl Totals {
     }
 }
 
+/// The block of a pad whose film diverges over the whole pad: no pressure, every node
+/// cavitated, so no perturbation pressure either (zero forces, stiffness and damping); the
+/// Couette shear and inflow of the film remain. No Reynolds solve.
+fn unloaded_block(grid: &Grid, h: &Field, dofs: Vec<usize>) -> PadBlock {
+    let n = dofs.len();
+    let p = vec![0.0; grid.len()];
+    PadBlock {
+        port: None,
+        dofs,
+        q: vec![0.0; n],
+        k: DMatrix::zeros(n, n),
+        b: DMatrix::zeros(n, n),
+        friction: integrate::friction(grid, h, &p),
+        peak: 0.0,
+        flow_in: integrate::leading_edge_inflow(grid, h, &p),
+        flow_side: 0.0,
+        factorizations: 0,
+        settled: true,
+        active: Vec::new(),
+    }
+}
+
+/// The linearization of a uniform film (a pad exactly at the transition): the displacement
+/// responses are dropped, the velocity (squeeze) responses of the full film kept. A
+/// displacement of either sign makes the film diverge somewhere and converge elsewhere; which
+/// part carries pressure depends on the sign, so the film has no one linear stiffness. Its
+/// stiffness is taken as zero, the value on the unloaded side; the squeeze film of an
+/// approaching journal is full on both sides, so its damping is finite and unambiguous.
+fn squeeze_only(pert: &mut [Perturbation]) {
+    for pp in pert.iter_mut() {
+        pp.displacement.iter_mut().for_each(|v| *v = 0.0);
+    }
+}
+
 /// Pivot stiffness, damping and pad inertia over all coordinates (diagonal).
 struct Support {
     k: DMatrix<f64>,
@@ -172,19 +220,29 @@ impl TiltingPadModel {
         let grid = solver.grid();
         let h = pad.film(grid, x, y, tilt, radial);
         let inj = self.pad_injection(i);
-        let sol: StaticSolution = solver.solve_injected(
-            &h,
-            self.cavitation,
-            &Edges::ambient(),
-            inj.as_ref(),
-            warm,
-            lcp,
-        )?;
         // The coordinates this pad's film depends on, with dh/dq as functions of theta.
         let der = self.dofs.pad_derivatives(i, pad, grid);
+        let state = match inj {
+            Some(_) => FilmState::Loaded,
+            None => pad.film_state(x, y, tilt, radial),
+        };
+        if state == FilmState::Diverging {
+            return Ok(unloaded_block(grid, &h, der.dofs));
+        }
+        // A uniform film: no static pressure for any cavitation model; its linearization is
+        // the full film's squeeze terms alone (see `squeeze_only`).
+        let cavitation = match state {
+            FilmState::Uniform => Cavitation::Gumbel,
+            _ => self.cavitation,
+        };
+        let sol: StaticSolution =
+            solver.solve_injected(&h, cavitation, &Edges::ambient(), inj.as_ref(), warm, lcp)?;
         let fields = &der.fields;
         let refs: Vec<&_> = fields.iter().collect();
-        let pert = sol.perturb(&refs)?;
+        let mut pert = sol.perturb(&refs)?;
+        if state == FilmState::Uniform {
+            squeeze_only(&mut pert);
+        }
         let n = der.dofs.len();
         let mut q = vec![0.0; n];
         let mut k = DMatrix::zeros(n, n);
@@ -214,7 +272,10 @@ impl TiltingPadModel {
             flow_side: lo + hi,
             factorizations: sol.factorizations,
             settled: sol.settled,
-            active: sol.active_set().to_vec(),
+            active: match state {
+                FilmState::Uniform => Vec::new(),
+                _ => sol.active_set().to_vec(),
+            },
         })
     }
 
@@ -259,6 +320,9 @@ impl TiltingPadModel {
             chamber_ports(&self.bearing, &self.dofs, &mut tot.ports);
         }
         let support = self.support();
+        let unloaded = (0..self.bearing.pads.len())
+            .map(|i| self.is_unloaded(i, u[0], u[1], tilts[i], radial[i]))
+            .collect();
         Ok((
             TiltingPadSolution {
                 x: u[0],
@@ -281,9 +345,17 @@ impl TiltingPadModel {
                 pad_blocks: self.dofs.pad_blocks(),
                 settled: tot.settled,
                 ports: any_port.then_some(tot.ports),
+                unloaded,
             },
             active,
         ))
+    }
+
+    /// Whether pad `i` carries no pressure at the state (see
+    /// [`TiltingPadSolution::unloaded_pads`]).
+    pub(super) fn is_unloaded(&self, i: usize, x: f64, y: f64, tilt: f64, radial: f64) -> bool {
+        self.injection[i].is_none()
+            && self.bearing.pads[i].film_state(x, y, tilt, radial) != FilmState::Loaded
     }
 
     /// Pivot stiffness, damping and pad inertia over all coordinates.

@@ -8,19 +8,23 @@
 //! - [`model`]: the discretized bearing (one Reynolds domain per pad);
 //! - [`ports`]: the actuation attached to the pads (orifices, port responses, chambers);
 //! - [`coefficients`]: generalized film forces and full stiffness and damping at a state;
-//! - [`equilibrium`]: journal and pads in static equilibrium;
+//! - [`equilibrium`]: journal and pads in static equilibrium (the coupled Newton iteration
+//!   in `coupled`, the pads' unloaded state in `transition`);
 //! - [`reduction`]: the pad coordinates condensed per frequency;
 //! - [`direct`]: an independent dense check of the actuation's superposition.
 
 pub mod bearing;
 pub mod coefficients;
+mod coupled;
 pub mod direct;
 pub mod equilibrium;
 pub mod kinematics;
+mod legacy;
 pub mod model;
 pub mod ports;
 pub mod reduction;
 pub mod support;
+mod transition;
 
 pub use crate::physical::Physical;
 pub use crate::reduced::Reduced;

@@ -1,0 +1,422 @@
+//! Static equilibrium of a tilting-pad bearing as one coupled problem (docs/
+//! tilting-pad-equilibrium.md).
+//!
+//! Unknowns `v`: the journal (its position for a prescribed load, its attitude for a
+//! prescribed eccentricity, none when it is held) and every pad coordinate. Residuals, each
+//! scaled by the load `w`:
+//!
+//! - journal: `(Q_x + w, Q_y) / w` (prescribed load) or the attitude of the film force,
+//!   `atan2(Q_y, -Q_x)` (prescribed eccentricity: the force along -x);
+//! - tilt of a loaded pad: its moment `Q_d / w`; of an unloaded pad: `-g`, the distance of its
+//!   tilt from the tilt at which its film is just diverging ([`super::transition`]);
+//! - radial coordinate: `(Q_s - k_pivot s - F_chamber) / w`.
+//!
+//! The Jacobian is exact apart from the cavitation boundary's motion: `-K / w` for the film
+//! rows (`K` the film stiffness over all coordinates, journal-pad cross terms included, as
+//! for the coefficients), `-dg` for an unloaded pad. Each evaluation takes one
+//! Swift-Stieber active-set step per pad (warm-started), so the cavitation sets and the
+//! coordinates converge together. The step is solved in the least-squares sense (a pad
+//! exactly at the transition makes the Jacobian singular), limited to [`MAX_STEP`] per
+//! coordinate, and halved while the residual norm does not fall or a film would close.
+//!
+//! The pads' state is an active set: a loaded pad whose step would leave its film diverging
+//! everywhere (`g <= 0`) becomes unloaded, its tilt projected to `g = 0`. An unloaded pad
+//! whose journal approaches it (`a > 0`: the film's narrowest point on its leading side) is
+//! released: a diverging film that starts to converge at its leading edge has its pressure
+//! ahead of the pivot, so its moment tilts it forward into the loaded region, where it has a
+//! root; it restarts at the tilt whose film is symmetric about the pivot (`t = 0`).
+
+use super::coefficients::TiltingPadSolution;
+use super::kinematics::Dof;
+use super::model::TiltingPadModel;
+use super::transition::DIVERGING;
+use crate::error::GeometryError;
+use crate::newton::NewtonOptions;
+use nalgebra::{DMatrix, DVector};
+use reynolds_core::LcpOptions;
+
+/// Largest change of any coordinate (units of C) in one Newton step.
+const MAX_STEP: f64 = 0.25;
+
+/// Largest change of the attitude (rad) in one Newton step.
+const MAX_TURN: f64 = 0.5;
+
+/// Smallest film (units of C) an iterate may have.
+const MIN_FILM: f64 = 1e-4;
+
+/// Most times one pad may be released from the unloaded state (against cycling).
+const MAX_RELEASES: usize = 4;
+
+/// Relative singular-value cutoff of the least-squares Newton step.
+const RCOND: f64 = 1e-13;
+
+/// What an equilibrium prescribes besides the pads' balance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Target {
+    /// The load `w` (solver units) along +x; unknowns: x, y and the pads.
+    Load(f64),
+    /// The eccentricity ratio; unknowns: the attitude and the pads.
+    Eccentricity(f64),
+    /// The journal held at its starting position; unknowns: the pads, residuals scaled
+    /// by the load `w`.
+    Journal(f64),
+}
+
+/// The coupled iteration's state: coordinates, the pads' unloaded flags, the cavitation
+/// sets.
+struct Iterate {
+    u: Vec<f64>,
+    unloaded: Vec<bool>,
+    releases: Vec<usize>,
+    warm: Vec<Vec<bool>>,
+}
+
+/// The scaled residual and Jacobian over the unknowns, and the convergence measures.
+struct System {
+    r: DVector<f64>,
+    j: DMatrix<f64>,
+    journal: f64,
+    pads: f64,
+}
+
+impl Target {
+    /// The load scale of a state's residuals.
+    fn scale(&self, s: &TiltingPadSolution) -> f64 {
+        match *self {
+            Target::Load(w) | Target::Journal(w) => w,
+            Target::Eccentricity(_) => s.load().max(1e-12),
+        }
+    }
+
+    /// Index of the first pad coordinate among the unknowns minus 2 (the unknowns are
+    /// `journal unknowns ++ u[2..]`).
+    fn journal_unknowns(&self) -> usize {
+        match self {
+            Target::Load(_) => 2,
+            Target::Eccentricity(_) => 1,
+            Target::Journal(_) => 0,
+        }
+    }
+
+    /// The state `u` moved by the unknowns' step `dv` (scaled by `alpha`).
+    fn moved(&self, u: &[f64], dv: &DVector<f64>, alpha: f64) -> Vec<f64> {
+        let nj = self.journal_unknowns();
+        let mut out = u.to_vec();
+        match *self {
+            Target::Load(_) => {
+                out[0] += alpha * dv[0];
+                out[1] += alpha * dv[1];
+            }
+            Target::Eccentricity(eps) => {
+                let phi = u[1].atan2(u[0]) + alpha * dv[0];
+                out[0] = eps * phi.cos();
+                out[1] = eps * phi.sin();
+            }
+            Target::Journal(_) => {}
+        }
+        for k in 2..u.len() {
+            out[k] += alpha * dv[nj + k - 2];
+        }
+        out
+    }
+
+    /// The largest step factor that keeps every coordinate's change within the limits.
+    fn step_limit(&self, dv: &DVector<f64>) -> f64 {
+        let nj = self.journal_unknowns();
+        let mut worst: f64 = 0.0;
+        for (k, v) in dv.iter().enumerate() {
+            let lim = if nj == 1 && k == 0 {
+                MAX_TURN
+            } else {
+                MAX_STEP
+            };
+            worst = worst.max(v.abs() / lim);
+        }
+        if worst > 1.0 {
+            1.0 / worst
+        } else {
+            1.0
+        }
+    }
+}
+
+impl TiltingPadModel {
+    /// Equilibrium for `target` from the state `u0` (see the module docs).
+    pub(super) fn coupled(
+        &self,
+        target: Target,
+        u0: Vec<f64>,
+        opts: &NewtonOptions,
+    ) -> Result<TiltingPadSolution, GeometryError> {
+        let lcp = LcpOptions {
+            max_iterations: 1,
+            return_unsettled: true,
+            ..LcpOptions::default()
+        };
+        let npads = self.bearing.pads.len();
+        let mut it = Iterate {
+            unloaded: vec![false; npads],
+            releases: vec![0; npads],
+            warm: vec![Vec::new(); npads],
+            u: u0,
+        };
+        self.switch_pads(&mut it);
+        let mut fact = 0;
+        let mut sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+        let mut sys = self.system(&target, &sol, &it.unloaded);
+        let mut worst = f64::INFINITY;
+        for _ in 0..opts.max_iterations {
+            worst = sys.journal.max(sys.pads);
+            if std::env::var_os("TP_DEBUG").is_some() {
+                eprintln!(
+                    "it: journal {:.3e} pads {:.3e} settled {} unloaded {:?} u {:?} fact {fact}",
+                    sys.journal, sys.pads, sol.settled, it.unloaded, it.u
+                );
+            }
+            if worst < opts.tolerance && sol.settled {
+                sol.factorizations = fact;
+                return Ok(sol);
+            }
+            let Some(dv) = least_squares_step(&sys) else {
+                if sol.settled {
+                    break;
+                }
+                // Every film of this set carries nothing: take the set's next step here.
+                sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+                sys = self.system(&target, &sol, &it.unloaded);
+                continue;
+            };
+            let settled = sol.settled;
+            (sol, sys) =
+                self.line_search(&target, &mut it, &sys, settled, &dv, &lcp, opts, &mut fact)?;
+        }
+        Err(GeometryError::NotConverged {
+            target: String::new(),
+            residual: worst,
+            iterations: opts.max_iterations,
+        })
+    }
+
+    /// One globalized step: the step `dv` within the limits, halved while a film would close
+    /// or the residual norm does not fall. Accepted anyway when a pad changes state (which
+    /// changes the residual's definition), when the cavitation set of either point has not
+    /// settled (the residual of an unsettled set is not comparable), or at the last
+    /// halving.
+    #[allow(clippy::too_many_arguments)]
+    fn line_search(
+        &self,
+        target: &Target,
+        it: &mut Iterate,
+        sys: &System,
+        settled: bool,
+        dv: &DVector<f64>,
+        lcp: &LcpOptions,
+        opts: &NewtonOptions,
+        fact: &mut usize,
+    ) -> Result<(TiltingPadSolution, System), GeometryError> {
+        let merit = sys.r.norm();
+        let mut alpha = target.step_limit(dv);
+        for h in 0..=opts.max_halvings {
+            let mut trial = Iterate {
+                u: target.moved(&it.u, dv, alpha),
+                unloaded: it.unloaded.clone(),
+                releases: it.releases.clone(),
+                warm: it.warm.clone(),
+            };
+            let changed = self.switch_pads(&mut trial);
+            if !(self.min_film(&trial.u) > MIN_FILM) {
+                alpha *= 0.5;
+                continue;
+            }
+            let sol = self.evaluate(&mut trial, lcp, fact)?;
+            let next = self.system(target, &sol, &trial.unloaded);
+            let falls = next.r.norm() <= (1.0 - 1e-4 * alpha) * merit;
+            it.warm = trial.warm.clone();
+            let comparable = settled && sol.settled;
+            if falls || changed || !comparable || h == opts.max_halvings {
+                *it = trial;
+                return Ok((sol, next));
+            }
+            alpha *= 0.5;
+        }
+        Err(GeometryError::OutsideClearance {
+            target: String::new(),
+            eccentricity: it.u[0].hypot(it.u[1]),
+        })
+    }
+
+    /// Update the pads' states at `it.u`: a loaded pad whose film diverges everywhere
+    /// becomes unloaded, an unloaded pad is projected to its just-diverging tilt and, when
+    /// the journal approaches it, released. Returns whether any pad changed state.
+    fn switch_pads(&self, it: &mut Iterate) -> bool {
+        let mut changed = false;
+        for (kk, d) in self.dofs.iter().enumerate() {
+            let Dof::Tilt(i) = *d else { continue };
+            if self.injection[i].is_some() {
+                continue;
+            }
+            let (x, y, r) = (it.u[0], it.u[1], self.radial_of(&it.u, i));
+            let tr = self.bearing.pads[i].transition(x, y, it.u[kk], r);
+            if !it.unloaded[i] && tr.g <= DIVERGING {
+                it.unloaded[i] = true;
+                changed = true;
+            }
+            if it.unloaded[i] {
+                if tr.a > 0.0 && it.releases[i] < MAX_RELEASES && tr.a.abs() > 1e-9 {
+                    it.unloaded[i] = false;
+                    it.releases[i] += 1;
+                    it.u[kk] -= tr.t;
+                    changed = true;
+                } else {
+                    it.u[kk] -= tr.g;
+                }
+            }
+        }
+        changed
+    }
+
+    /// Pad `i`'s radial coordinate in state `u` (zero for a rigid pivot).
+    fn radial_of(&self, u: &[f64], i: usize) -> f64 {
+        self.dofs
+            .iter()
+            .position(|d| *d == Dof::Radial(i))
+            .map_or(0.0, |k| u[k])
+    }
+
+    /// The films at `it.u`, one active-set step per pad; updates the warm starts.
+    fn evaluate(
+        &self,
+        it: &mut Iterate,
+        lcp: &LcpOptions,
+        fact: &mut usize,
+    ) -> Result<TiltingPadSolution, GeometryError> {
+        let (sol, warm) = self.at_state(&it.u, Some(&it.warm), lcp)?;
+        *fact += sol.factorizations;
+        for (w, new) in it.warm.iter_mut().zip(warm) {
+            if !new.is_empty() {
+                *w = new;
+            }
+        }
+        Ok(sol)
+    }
+
+    /// The scaled residual and Jacobian of `target` at the state of `s`, with the pads'
+    /// states `unloaded` (see the module docs).
+    fn system(&self, target: &Target, s: &TiltingPadSolution, unloaded: &[bool]) -> System {
+        let w = target.scale(s);
+        let nd = self.dofs.len();
+        let mut r = DVector::zeros(nd);
+        let mut j = DMatrix::zeros(nd, nd);
+        let mut pads: f64 = 0.0;
+        let u = self.dofs.pack(s.x, s.y, &pad_pairs(s));
+        for (k, d) in self.dofs.iter().enumerate() {
+            let film_row = |r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
+                for c in 0..nd {
+                    j[(k, c)] = -(s.film_stiffness[(k, c)] + s.support_stiffness[(k, c)]) / w;
+                }
+                r[k] = s.generalized_force[k] / w;
+            };
+            match *d {
+                Dof::X => {
+                    film_row(&mut r, &mut j);
+                    r[k] += 1.0;
+                }
+                Dof::Y => film_row(&mut r, &mut j),
+                Dof::Tilt(i) if unloaded[i] => {
+                    let tr = self.bearing.pads[i].transition(s.x, s.y, u[k], s.radial[i]);
+                    r[k] = -tr.g;
+                    j[(k, 0)] = -tr.dg[0];
+                    j[(k, 1)] = -tr.dg[1];
+                    j[(k, k)] = -tr.dg[2];
+                    if let Some(kr) = self.dofs.iter().position(|q| *q == Dof::Radial(i)) {
+                        j[(k, kr)] = -tr.dg[3];
+                    }
+                }
+                Dof::Tilt(_) => film_row(&mut r, &mut j),
+                Dof::Radial(i) => {
+                    film_row(&mut r, &mut j);
+                    let dy = &self.dynamics[i];
+                    r[k] -= (dy.pivot_stiffness * s.radial[i] + dy.chamber_force) / w;
+                }
+            }
+            if k >= 2 {
+                pads = pads.max(r[k].abs());
+            }
+        }
+        self.reduce(target, s, r, j, pads)
+    }
+
+    /// The residual and Jacobian over the state condensed to `target`'s unknowns.
+    fn reduce(
+        &self,
+        target: &Target,
+        s: &TiltingPadSolution,
+        r: DVector<f64>,
+        j: DMatrix<f64>,
+        pads: f64,
+    ) -> System {
+        let nd = r.len();
+        let [fx, fy] = s.force;
+        match *target {
+            Target::Load(_) => System {
+                journal: r[0].hypot(r[1]),
+                r,
+                j,
+                pads,
+            },
+            Target::Eccentricity(eps) => {
+                // The attitude residual psi = atan2(Q_y, -Q_x) (zero with the force along
+                // -x), d psi = (-Q_x dQ_y + Q_y dQ_x) / |Q|^2, from the rows of Q_x, Q_y.
+                let (w, f2) = (self::Target::scale(target, s), fx * fx + fy * fy);
+                let mut r = r;
+                let mut j = j;
+                r[1] = fy.atan2(-fx);
+                for c in 0..nd {
+                    j[(1, c)] = w * (-fx * j[(1, c)] + fy * j[(0, c)]) / f2;
+                }
+                let phi = s.y.atan2(s.x);
+                let (dx, dy) = (-eps * phi.sin(), eps * phi.cos());
+                let mut jr = j.view((1, 1), (nd - 1, nd - 1)).clone_owned();
+                for row in 0..nd - 1 {
+                    jr[(row, 0)] = j[(row + 1, 0)] * dx + j[(row + 1, 1)] * dy;
+                }
+                System {
+                    journal: r[1].abs(),
+                    r: r.rows(1, nd - 1).clone_owned(),
+                    j: jr,
+                    pads,
+                }
+            }
+            Target::Journal(_) => System {
+                journal: 0.0,
+                r: r.rows(2, nd - 2).clone_owned(),
+                j: j.view((2, 2), (nd - 2, nd - 2)).clone_owned(),
+                pads,
+            },
+        }
+    }
+}
+
+/// The pads' (tilt, radial) of a solution.
+fn pad_pairs(s: &TiltingPadSolution) -> Vec<(f64, f64)> {
+    s.tilts
+        .iter()
+        .copied()
+        .zip(s.radial.iter().copied())
+        .collect()
+}
+
+/// The Newton step `J dv = -r` in the least-squares sense (minimum norm where `J` is
+/// singular); `None` without a usable Jacobian.
+fn least_squares_step(sys: &System) -> Option<DVector<f64>> {
+    let n = sys.r.len();
+    if n == 0 {
+        return Some(DVector::zeros(0));
+    }
+    let svd = sys.j.clone().svd(true, true);
+    let smax = svd.singular_values.max();
+    if !(smax > 0.0) || !smax.is_finite() {
+        return None;
+    }
+    svd.solve(&(-&sys.r), RCOND * smax).ok()
+}
