@@ -47,6 +47,15 @@ const MIN_FILM: f64 = 1e-4;
 /// Most times one pad may be released from the unloaded state (against cycling).
 const MAX_RELEASES: usize = 4;
 
+/// Most Swift-Stieber active-set steps per pad and evaluation far from the solution.
+const LCP_STEPS: usize = 2;
+
+/// Residual below which every evaluation settles the cavitation sets.
+const SETTLE_BELOW: f64 = 1e-3;
+
+/// Smallest tilt stiffness (relative to the load) of a loaded pad at a solution.
+const RESTORING: f64 = 1e-9;
+
 /// Relative singular-value cutoff of the least-squares Newton step.
 const RCOND: f64 = 1e-13;
 
@@ -58,7 +67,8 @@ pub(super) enum Target {
     /// The eccentricity ratio; unknowns: the attitude and the pads.
     Eccentricity(f64),
     /// The journal held at its starting position; unknowns: the pads, residuals scaled
-    /// by the load `w`.
+    /// by the load `w` (used by the unit tests: the pads alone).
+    #[cfg_attr(not(test), allow(dead_code))]
     Journal(f64),
 }
 
@@ -148,8 +158,8 @@ impl TiltingPadModel {
         u0: Vec<f64>,
         opts: &NewtonOptions,
     ) -> Result<TiltingPadSolution, GeometryError> {
-        let lcp = LcpOptions {
-            max_iterations: 1,
+        let mut lcp = LcpOptions {
+            max_iterations: LCP_STEPS,
             return_unsettled: true,
             ..LcpOptions::default()
         };
@@ -167,6 +177,11 @@ impl TiltingPadModel {
         let mut worst = f64::INFINITY;
         for _ in 0..opts.max_iterations {
             worst = sys.journal.max(sys.pads);
+            if worst < SETTLE_BELOW {
+                // Near the solution the sets change little: settle them at every evaluation
+                // (with a good warm start that is one factorization per pad anyway).
+                lcp.max_iterations = LcpOptions::default().max_iterations;
+            }
             if std::env::var_os("TP_DEBUG").is_some() {
                 eprintln!(
                     "it: journal {:.3e} pads {:.3e} settled {} unloaded {:?} u {:?} fact {fact}",
@@ -175,7 +190,7 @@ impl TiltingPadModel {
             }
             if worst < opts.tolerance && sol.settled {
                 sol.factorizations = fact;
-                return Ok(sol);
+                return self.restoring(sol, &it.unloaded, &target);
             }
             let Some(dv) = least_squares_step(&sys) else {
                 if sol.settled {
@@ -273,6 +288,34 @@ impl TiltingPadModel {
             }
         }
         changed
+    }
+
+    /// `s` if every loaded pad that the journal approaches (`a > 0`) sits at a restoring
+    /// root of its moment (`K_dd > 0`): a root with `K_dd <= 0` is unstable, or a film whose
+    /// converging part is too thin for the grid to carry pressure (a pad just past the
+    /// transition, where the discrete moment vanishes); such a point is reported as not
+    /// converged. (A pad with `a <= 0` may approach its unloaded state from the loaded side,
+    /// its moment and stiffness vanishing together.)
+    fn restoring(
+        &self,
+        s: TiltingPadSolution,
+        unloaded: &[bool],
+        target: &Target,
+    ) -> Result<TiltingPadSolution, GeometryError> {
+        let w = target.scale(&s);
+        for (k, d) in self.dofs.iter().enumerate() {
+            let Dof::Tilt(i) = *d else { continue };
+            let r = self.radial_of(&self.dofs.pack(s.x, s.y, &pad_pairs(&s)), i);
+            let approached = self.bearing.pads[i].transition(s.x, s.y, s.tilts[i], r).a > 0.0;
+            if approached && !unloaded[i] && !(s.film_stiffness[(k, k)] > RESTORING * w) {
+                return Err(GeometryError::NotConverged {
+                    target: format!("pad {} at a non-restoring root", i + 1),
+                    residual: s.generalized_force[k].abs() / w,
+                    iterations: 0,
+                });
+            }
+        }
+        Ok(s)
     }
 
     /// Pad `i`'s radial coordinate in state `u` (zero for a rigid pivot).

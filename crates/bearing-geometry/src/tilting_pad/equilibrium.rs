@@ -50,7 +50,9 @@ impl TiltingPadModel {
 
     /// Film force on the journal at `(x, y)` with every pad brought into equilibrium there
     /// (what a finite-difference check of the reduced stiffness differentiates), and the
-    /// largest pad residual over the load `w` that scales it.
+    /// largest pad residual over the load `w` that scales it. The pads are balanced one at a
+    /// time by the nested iteration's 1-D root searches, independently of the coupled
+    /// iteration whose linearization the check judges.
     pub fn force_with_pads_in_equilibrium(
         &self,
         x: f64,
@@ -58,12 +60,7 @@ impl TiltingPadModel {
         w: f64,
         tol: f64,
     ) -> Result<([f64; 2], f64), GeometryError> {
-        let opts = NewtonOptions {
-            tolerance: tol,
-            max_iterations: 100,
-            ..NewtonOptions::default()
-        };
-        let s = self.coupled(Target::Journal(w), self.start(x, y), &opts)?;
+        let s = self.legacy_pads_at(x, y, w, tol)?;
         Ok((s.force, self.pad_residual(&s, w)))
     }
 
@@ -96,14 +93,12 @@ impl TiltingPadModel {
             )));
         }
         let w = load_of_sommerfeld(s);
-        // Start from a light-load guess below the pads' clearance, on the load line.
+        // Start from a light-load guess below the pads' clearance, near the load line.
         let (e0, a0) = (0.3, START_ATTITUDE);
-        self.coupled(
-            Target::Load(w),
-            self.start(e0 * a0.cos(), e0 * a0.sin()),
-            opts,
-        )
-        .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
+        let u0 = self.start(e0 * a0.cos(), e0 * a0.sin());
+        self.coupled(Target::Load(w), u0, opts)
+            .or_else(|_| self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts))
+            .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
     }
 
     /// Equilibrium for a prescribed eccentricity ratio (load along +x): the pads in

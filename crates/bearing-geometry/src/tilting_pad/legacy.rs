@@ -278,6 +278,25 @@ impl TiltingPadModel {
         })
     }
 
+    /// The state with the journal held at `(x, y)` and every pad brought into equilibrium by
+    /// [`TiltingPadModel::equilibrate_pads`] (pad residuals below `tol` of `w`).
+    pub(super) fn legacy_pads_at(
+        &self,
+        x: f64,
+        y: f64,
+        w: f64,
+        tol: f64,
+    ) -> Result<TiltingPadSolution, GeometryError> {
+        let u0 = self.start(x, y);
+        let (t0, r0) = self.dofs.unpack(&u0);
+        let mut pads: Vec<(f64, f64)> = t0.into_iter().zip(r0).collect();
+        let mut warm: Vec<Vec<bool>> = vec![Vec::new(); pads.len()];
+        let mut fact = 0;
+        self.equilibrate_pads(x, y, &mut pads, &mut warm, w, tol, &mut fact)?;
+        let u = self.dofs.pack(x, y, &pads);
+        Ok(self.at_state(&u, Some(&warm), &LcpOptions::default())?.0)
+    }
+
     /// The journal moved by `(dx, dy)` within the trust region ([`MAX_STEP`]), the step
     /// halved while a film would close.
     fn bounded_move(

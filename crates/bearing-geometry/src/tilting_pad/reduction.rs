@@ -52,14 +52,23 @@ impl TiltingPadSolution {
     }
 
     /// Reduced coefficients by inverting the whole pad block at once (a check of
-    /// [`TiltingPadSolution::reduced`]).
+    /// [`TiltingPadSolution::reduced`]); the coordinates of pads with no impedance at all
+    /// (unloaded massless pads on rigid pivots) are left out, as there.
     pub fn reduced_dense(&self, w: f64) -> Option<Reduced> {
         let wz = off_zero(w);
         let z = self.impedance(wz);
-        let n = z.nrows();
-        let zpp = z.view((2, 2), (n - 2, n - 2)).clone_owned();
+        let keep: Vec<usize> = self
+            .pad_blocks
+            .iter()
+            .filter(|&&(a, m)| z.view((a, a), (m, m)).iter().any(|v| v.norm() >= 1e-300))
+            .flat_map(|&(a, m)| a..a + m)
+            .collect();
+        let n = keep.len();
+        let zpp = DMatrix::from_fn(n, n, |r, c| z[(keep[r], keep[c])]);
         let inv = zpp.try_inverse()?;
-        let corr = z.view((0, 2), (2, n - 2)).clone_owned() * inv * z.view((2, 0), (n - 2, 2));
+        let zjp = DMatrix::from_fn(2, n, |r, c| z[(r, keep[c])]);
+        let zpj = DMatrix::from_fn(n, 2, |r, c| z[(keep[r], c)]);
+        let corr = zjp * inv * zpj;
         let zr = [
             [z[(0, 0)] - corr[(0, 0)], z[(0, 1)] - corr[(0, 1)]],
             [z[(1, 0)] - corr[(1, 0)], z[(1, 1)] - corr[(1, 1)]],
