@@ -54,9 +54,13 @@ pub struct TiltingPadSolution {
     /// The lumped port responses (active lubrication with injection), for
     /// [`crate::actuation::ActiveDynamics`].
     pub ports: Option<PortLinearization>,
-    /// Per pad: whether it is unloaded (its film diverges over the whole pad or is uniform,
-    /// so it carries no pressure; see [`TiltingPadSolution::unloaded_pads`]).
+    /// Per pad: whether it is unloaded (it carries no pressure: its film diverges over the
+    /// whole pad or is uniform, or its converging part is too thin for the grid; see
+    /// [`TiltingPadSolution::unloaded_pads`]).
     pub unloaded: Vec<bool>,
+    /// Whether the coupled equilibrium iteration failed at this point and the nested
+    /// iteration of earlier versions found it (false for states not from an equilibrium).
+    pub nested_fallback: bool,
 }
 
 /// One pad's film solution and linearization (see `TiltingPadModel::pad_block`).
@@ -310,10 +314,12 @@ impl TiltingPadModel {
         let chambers = self.bearing.active.as_ref().is_some_and(|a| a.chambers);
         let any_port = chambers || self.injection.iter().any(|p| p.is_some());
         let mut tot = Totals::new(nd, np);
+        let mut peaks = Vec::with_capacity(self.bearing.pads.len());
         for i in 0..self.bearing.pads.len() {
             let w = warm.and_then(|w| w.get(i)).map(|v| v.as_slice());
             let blk = self.pad_block(i, u[0], u[1], tilts[i], radial[i], w, lcp, true)?;
             tot.add(&blk);
+            peaks.push(blk.peak);
             active.push(blk.active);
         }
         if chambers {
@@ -321,7 +327,10 @@ impl TiltingPadModel {
         }
         let support = self.support();
         let unloaded = (0..self.bearing.pads.len())
-            .map(|i| self.is_unloaded(i, u[0], u[1], tilts[i], radial[i]))
+            .map(|i| {
+                self.is_unloaded(i, u[0], u[1], tilts[i], radial[i])
+                    || (self.injection[i].is_none() && !(peaks[i] > 0.0))
+            })
             .collect();
         Ok((
             TiltingPadSolution {
@@ -346,6 +355,7 @@ impl TiltingPadModel {
                 settled: tot.settled,
                 ports: any_port.then_some(tot.ports),
                 unloaded,
+                nested_fallback: false,
             },
             active,
         ))

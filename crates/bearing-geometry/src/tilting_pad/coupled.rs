@@ -53,6 +53,13 @@ const LCP_STEPS: usize = 2;
 /// Residual below which every evaluation settles the cavitation sets.
 const SETTLE_BELOW: f64 = 1e-3;
 
+/// Tilt step (units of C) of a pad whose moment grows with its tilt: the slope that the
+/// step assumes is the moment over this.
+const TILT_NUDGE: f64 = 0.05;
+
+/// Most restarts of pads found at a non-restoring root.
+const MAX_RESTARTS: usize = 2;
+
 /// Smallest tilt stiffness (relative to the load) of a loaded pad at a solution.
 const RESTORING: f64 = 1e-9;
 
@@ -175,6 +182,7 @@ impl TiltingPadModel {
         let mut sol = self.evaluate(&mut it, &lcp, &mut fact)?;
         let mut sys = self.system(&target, &sol, &it.unloaded);
         let mut worst = f64::INFINITY;
+        let mut restarts = 0;
         for _ in 0..opts.max_iterations {
             worst = sys.journal.max(sys.pads);
             if worst < SETTLE_BELOW {
@@ -189,8 +197,26 @@ impl TiltingPadModel {
                 );
             }
             if worst < opts.tolerance && sol.settled {
-                sol.factorizations = fact;
-                return self.restoring(sol, &it.unloaded, &target);
+                let bad = self.non_restoring(&sol, &it.unloaded, target.scale(&sol));
+                if bad.is_empty() {
+                    sol.factorizations = fact;
+                    return Ok(sol);
+                }
+                if restarts == MAX_RESTARTS {
+                    break;
+                }
+                // Restart those pads at the tilt whose film is symmetric about the pivot.
+                restarts += 1;
+                for k in bad {
+                    let Dof::Tilt(i) = self.dofs[k] else { continue };
+                    let r = self.radial_of(&it.u, i);
+                    it.u[k] -= self.bearing.pads[i]
+                        .transition(it.u[0], it.u[1], it.u[k], r)
+                        .t;
+                }
+                sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+                sys = self.system(&target, &sol, &it.unloaded);
+                continue;
             }
             let Some(dv) = least_squares_step(&sys) else {
                 if sol.settled {
@@ -290,32 +316,24 @@ impl TiltingPadModel {
         changed
     }
 
-    /// `s` if every loaded pad that the journal approaches (`a > 0`) sits at a restoring
-    /// root of its moment (`K_dd > 0`): a root with `K_dd <= 0` is unstable, or a film whose
-    /// converging part is too thin for the grid to carry pressure (a pad just past the
-    /// transition, where the discrete moment vanishes); such a point is reported as not
-    /// converged. (A pad with `a <= 0` may approach its unloaded state from the loaded side,
-    /// its moment and stiffness vanishing together.)
-    fn restoring(
-        &self,
-        s: TiltingPadSolution,
-        unloaded: &[bool],
-        target: &Target,
-    ) -> Result<TiltingPadSolution, GeometryError> {
-        let w = target.scale(&s);
+    /// The tilt coordinates of the loaded pads that the journal approaches (`a > 0`) but
+    /// that do not sit at a restoring root of their moment (`K_dd > 0`): a root with
+    /// `K_dd <= 0` is unstable, or a film whose converging part is too thin for the grid to
+    /// carry pressure (a pad just past the transition, where the discrete moment vanishes).
+    /// (A pad with `a <= 0` may approach its unloaded state from the loaded side, its moment
+    /// and stiffness vanishing together.)
+    fn non_restoring(&self, s: &TiltingPadSolution, unloaded: &[bool], w: f64) -> Vec<usize> {
+        let u = self.dofs.pack(s.x, s.y, &pad_pairs(s));
+        let mut out = Vec::new();
         for (k, d) in self.dofs.iter().enumerate() {
             let Dof::Tilt(i) = *d else { continue };
-            let r = self.radial_of(&self.dofs.pack(s.x, s.y, &pad_pairs(&s)), i);
+            let r = self.radial_of(&u, i);
             let approached = self.bearing.pads[i].transition(s.x, s.y, s.tilts[i], r).a > 0.0;
             if approached && !unloaded[i] && !(s.film_stiffness[(k, k)] > RESTORING * w) {
-                return Err(GeometryError::NotConverged {
-                    target: format!("pad {} at a non-restoring root", i + 1),
-                    residual: s.generalized_force[k].abs() / w,
-                    iterations: 0,
-                });
+                out.push(k);
             }
         }
-        Ok(s)
+        out
     }
 
     /// Pad `i`'s radial coordinate in state `u` (zero for a rigid pivot).
@@ -375,7 +393,16 @@ impl TiltingPadModel {
                         j[(k, kr)] = -tr.dg[3];
                     }
                 }
-                Dof::Tilt(_) => film_row(&mut r, &mut j),
+                Dof::Tilt(_) => {
+                    film_row(&mut r, &mut j);
+                    // A moment that grows with the tilt (near the transition, on the way to
+                    // the unstable root at the just-diverging tilt) would send the Newton
+                    // step away from the stable root: step along the moment instead.
+                    if !(s.film_stiffness[(k, k)] > 0.0) {
+                        j[(k, k)] =
+                            -(s.film_stiffness[(k, k)].abs() + r[k].abs() * w / TILT_NUDGE) / w;
+                    }
+                }
                 Dof::Radial(i) => {
                     film_row(&mut r, &mut j);
                     let dy = &self.dynamics[i];

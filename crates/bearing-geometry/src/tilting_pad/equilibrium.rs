@@ -97,7 +97,7 @@ impl TiltingPadModel {
         let (e0, a0) = (0.3, START_ATTITUDE);
         let u0 = self.start(e0 * a0.cos(), e0 * a0.sin());
         self.coupled(Target::Load(w), u0, opts)
-            .or_else(|_| self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts))
+            .or_else(|_| fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts)))
             .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
     }
 
@@ -118,7 +118,17 @@ impl TiltingPadModel {
         let a0 = START_ATTITUDE;
         let u0 = self.start(eps * a0.cos(), eps * a0.sin());
         self.coupled(Target::Eccentricity(eps), u0, opts)
-            .or_else(|_| self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts))
+            .or_else(|_| fallback(self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts)))
             .map_err(|e| retarget(e, format!("eccentricity {eps}")))
     }
+}
+
+/// A solution of the nested iteration, marked as such.
+fn fallback(
+    r: Result<TiltingPadSolution, GeometryError>,
+) -> Result<TiltingPadSolution, GeometryError> {
+    r.map(|mut s| {
+        s.nested_fallback = true;
+        s
+    })
 }
