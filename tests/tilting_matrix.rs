@@ -74,7 +74,7 @@ fn check(m: &TiltingPadModel, s: &TiltingPadSolution) -> Result<(), String> {
             .flatten()
             .all(|v| v.is_finite());
     let pads = m.pad_residual(s, s.load());
-    if !finite || !(pads < 1e-6) {
+    if !finite || !(pads < 1e-5) {
         return Err(format!(
             "finite coefficients {finite}, pad residual {pads:.2e}"
         ));

@@ -60,6 +60,9 @@ const TILT_NUDGE: f64 = 0.05;
 /// Most restarts of pads found at a non-restoring root.
 const MAX_RESTARTS: usize = 2;
 
+/// `a` (units of C) up to which a pad counts as at the transition for the restoring check.
+const AT_TRANSITION: f64 = 1e-6;
+
 /// Smallest tilt stiffness (relative to the load) of a loaded pad at a solution.
 const RESTORING: f64 = 1e-9;
 
@@ -316,7 +319,8 @@ impl TiltingPadModel {
         changed
     }
 
-    /// The tilt coordinates of the loaded pads that the journal approaches (`a > 0`) but
+    /// The tilt coordinates of the loaded pads that the journal approaches (`a > 0`, beyond
+    /// [`AT_TRANSITION`]: a pad closer to the uniform film carries vanishing pressure) but
     /// that do not sit at a restoring root of their moment (`K_dd > 0`): a root with
     /// `K_dd <= 0` is unstable, or a film whose converging part is too thin for the grid to
     /// carry pressure (a pad just past the transition, where the discrete moment vanishes).
@@ -328,8 +332,8 @@ impl TiltingPadModel {
         for (k, d) in self.dofs.iter().enumerate() {
             let Dof::Tilt(i) = *d else { continue };
             let r = self.radial_of(&u, i);
-            let approached = self.bearing.pads[i].transition(s.x, s.y, s.tilts[i], r).a > 0.0;
-            if approached && !unloaded[i] && !(s.film_stiffness[(k, k)] > RESTORING * w) {
+            let a = self.bearing.pads[i].transition(s.x, s.y, s.tilts[i], r).a;
+            if a > AT_TRANSITION && !unloaded[i] && !(s.film_stiffness[(k, k)] > RESTORING * w) {
                 out.push(k);
             }
         }
