@@ -193,12 +193,6 @@ impl TiltingPadModel {
                 // (with a good warm start that is one factorization per pad anyway).
                 lcp.max_iterations = LcpOptions::default().max_iterations;
             }
-            if std::env::var_os("TP_DEBUG").is_some() {
-                eprintln!(
-                    "it: journal {:.3e} pads {:.3e} settled {} unloaded {:?} u {:?} fact {fact}",
-                    sys.journal, sys.pads, sol.settled, it.unloaded, it.u
-                );
-            }
             if worst < opts.tolerance && sol.settled {
                 let bad = self.non_restoring(&sol, &it.unloaded, target.scale(&sol));
                 if bad.is_empty() {
@@ -493,4 +487,62 @@ fn least_squares_step(sys: &System) -> Option<DVector<f64>> {
         return None;
     }
     svd.solve(&(-&sys.r), RCOND * smax).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid_spec::GridSpec;
+    use crate::tilting_pad::bearing::{Pivot, TiltingPadBearing};
+    use reynolds_core::Cavitation;
+
+    /// The coupled Jacobian (journal-pad cross terms, the unloaded pads' rows) against
+    /// central differences of the residual, off the equilibrium of a 4-pad LBP bearing with
+    /// two unloaded pads, for the whole system and for the pads alone. Tolerance: 1e-3 of the
+    /// largest entry (the cavitation boundary's motion, neglected in `K`, moves by less than a
+    /// node for the step of 1e-6).
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let b =
+            TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 45.0, Pivot::Rigid, 0.0, 0.0)
+                .unwrap();
+        let m =
+            TiltingPadModel::new(&b, &GridSpec::uniform(30, 15), Cavitation::SwiftStieber).unwrap();
+        let sol = m.at_sommerfeld(0.5, &NewtonOptions::default()).unwrap();
+        let unloaded = sol.unloaded.clone();
+        assert_eq!(unloaded.iter().filter(|&&u| u).count(), 2, "{unloaded:?}");
+        let mut u0 = m.dofs.pack(sol.x, sol.y, &pad_pairs(&sol));
+        u0[0] += 0.01;
+        u0[2] += 0.01;
+        for (k, d) in m.dofs.iter().enumerate() {
+            if let Dof::Tilt(i) = *d {
+                if unloaded[i] {
+                    u0[k] -= m.bearing.pads[i].transition(u0[0], u0[1], u0[k], 0.0).g + 0.05;
+                }
+            }
+        }
+        let lcp = LcpOptions::default();
+        let at =
+            |u: &[f64], t: &Target| m.system(t, &m.at_state(u, None, &lcp).unwrap().0, &unloaded);
+        for target in [Target::Load(sol.load()), Target::Journal(sol.load())] {
+            let sys = at(&u0, &target);
+            let scale = sys.j.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let first = 2 - target.journal_unknowns();
+            for c in 0..sys.r.len() {
+                let h = 1e-6;
+                let (mut up, mut um) = (u0.clone(), u0.clone());
+                up[c + first] += h;
+                um[c + first] -= h;
+                let (rp, rm) = (at(&up, &target).r, at(&um, &target).r);
+                for row in 0..sys.r.len() {
+                    let fd = (rp[row] - rm[row]) / (2.0 * h);
+                    let got = sys.j[(row, c)];
+                    assert!(
+                        (fd - got).abs() < 1e-3 * scale,
+                        "{target:?} J[{row}][{c}] = {got} vs difference {fd}"
+                    );
+                }
+            }
+        }
+    }
 }
