@@ -64,6 +64,12 @@ impl TiltingPadModel {
         Ok((s.force, self.pad_residual(&s, w)))
     }
 
+    /// Whether any pad has orifices. Such bearings keep the nested iteration for now: the
+    /// coupled one, untuned for injected pads, took far longer on them (BENCHMARKS.md).
+    fn injected(&self) -> bool {
+        self.injection.iter().any(|p| p.is_some())
+    }
+
     /// Largest pad equilibrium residual (moment about the pivot, radial balance) over `w`.
     pub fn pad_residual(&self, s: &TiltingPadSolution, w: f64) -> f64 {
         let mut worst: f64 = 0.0;
@@ -96,6 +102,10 @@ impl TiltingPadModel {
         // Start from a light-load guess below the pads' clearance, near the load line.
         let (e0, a0) = (0.3, START_ATTITUDE);
         let u0 = self.start(e0 * a0.cos(), e0 * a0.sin());
+        if self.injected() {
+            return fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts))
+                .map_err(|e| retarget(e, format!("Sommerfeld number {s}")));
+        }
         self.coupled(Target::Load(w), u0, opts)
             .or_else(|_| fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts)))
             .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
@@ -117,6 +127,10 @@ impl TiltingPadModel {
         }
         let a0 = START_ATTITUDE;
         let u0 = self.start(eps * a0.cos(), eps * a0.sin());
+        if self.injected() {
+            return fallback(self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts))
+                .map_err(|e| retarget(e, format!("eccentricity {eps}")));
+        }
         self.coupled(Target::Eccentricity(eps), u0, opts)
             .or_else(|_| fallback(self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts)))
             .map_err(|e| retarget(e, format!("eccentricity {eps}")))
