@@ -64,10 +64,11 @@ impl TiltingPadModel {
         Ok((s.force, self.pad_residual(&s, w)))
     }
 
-    /// Whether any pad has orifices. Such bearings keep the nested iteration for now: the
+    /// Whether the bearing has active lubrication (in any mode, passive included, so that
+    /// its modes compare on one solver). Such bearings keep the nested iteration for now: the
     /// coupled one, untuned for injected pads, took far longer on them (BENCHMARKS.md).
     fn injected(&self) -> bool {
-        self.injection.iter().any(|p| p.is_some())
+        self.bearing.active.is_some()
     }
 
     /// Largest pad equilibrium residual (moment about the pivot, radial balance) over `w`.
