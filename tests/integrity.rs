@@ -61,7 +61,7 @@ fn sweep(config: &Path, out: &Path, extra: &[&str]) -> Run {
         out.as_os_str(),
         "--no-progress".as_ref(),
     ];
-    args.extend(extra.iter().map(|s| std::ffi::OsStr::new(s)));
+    args.extend(extra.iter().map(std::ffi::OsStr::new));
     run(args)
 }
 

@@ -233,11 +233,12 @@ fn subcell_stiffness_matches_central_differences() {
         };
         let k = at(x, y).stiffness;
         let (xp, xm, yp, ym) = (at(x + h, y), at(x - h, y), at(x, y + h), at(x, y - h));
-        let mut fd = [[0.0; 2]; 2];
-        for i in 0..2 {
-            fd[i][0] = -(xp.force[i] - xm.force[i]) / (2.0 * h);
-            fd[i][1] = -(yp.force[i] - ym.force[i]) / (2.0 * h);
-        }
+        let fd: [[f64; 2]; 2] = std::array::from_fn(|i| {
+            [
+                -(xp.force[i] - xm.force[i]) / (2.0 * h),
+                -(yp.force[i] - ym.force[i]) / (2.0 * h),
+            ]
+        });
         let scale = max_abs(&fd);
         let mut e = 0.0f64;
         for i in 0..2 {
