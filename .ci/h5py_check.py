@@ -18,7 +18,8 @@ Checks:
 - every dataset has a `units` attribute;
 - every column of the CSV equals the HDF5 values flattened in C order (axes broadcast to
   one value per point): exact float equality (both files print shortest round-trip
-  decimals), NaN equal to NaN; the status strings are equal.
+  decimals), NaN equal to NaN; the status strings are equal;
+- the CSV's last column `table_id` holds, on every row, the HDF5 root attribute `table_id`.
 
 Prints a short summary; exits 1 with a message naming every failure.
 """
@@ -122,9 +123,16 @@ def check(h5_path, csv_path):
                 fail(f"dataset {name!r} is missing")
 
         # Values: CSV columns against flattened datasets.
-        expected_header = columns + ["status"]
+        # Tables of this version end with `table_id` (the same on every row and in the
+        # HDF5 root attribute); older ones end with `status`.
+        table_id = as_str(attrs["table_id"]) if "table_id" in attrs else None
+        expected_header = columns + ["status"] + (["table_id"] if table_id is not None else [])
         if header != expected_header:
-            fail(f"CSV header {header} differs from csv_columns + status {expected_header}")
+            fail(f"CSV header {header} differs from csv_columns + status (+ table_id) {expected_header}")
+        elif table_id is not None:
+            ids = set(csv_columns["table_id"])
+            if ids != {table_id}:
+                fail(f"CSV table_id {sorted(ids)[:3]} differs from the HDF5 root attribute {table_id!r}")
         if n_rows != n_points:
             fail(f"CSV has {n_rows} rows, HDF5 has {n_points} points (shape {shape})")
         else:
