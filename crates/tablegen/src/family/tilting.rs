@@ -273,6 +273,21 @@ fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64])
             .odd_if(true),
         );
     }
+    // Which pads carry no pressure at this point (issue 11: an unloaded pad is a state, not
+    // a failure); 1 or 0, per pad, in the HDF5 file. A pad keeps its number in the mirror.
+    for i in 0..model.bearing().pads.len() {
+        let unloaded = sol.unloaded.get(i).copied().unwrap_or(false);
+        extras.push(Extra::new(
+            format!("unloaded_{}", i + 1),
+            "1",
+            format!(
+                "1 where pad {} carries no film pressure at this point (film diverging over \
+                 the whole pad, or uniform: at the loaded/unloaded transition), else 0",
+                i + 1
+            ),
+            if unloaded { 1.0 } else { 0.0 },
+        ));
+    }
     for (i, (p, r)) in model.bearing().pads.iter().zip(&sol.radial).enumerate() {
         if p.moves_radially() {
             extras.push(Extra::new(
