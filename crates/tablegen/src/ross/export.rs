@@ -136,17 +136,9 @@ pub fn ross_bearing(
     let ratios = table.axis(FREQ_RATIO).map(|a| a.values.clone());
     let omegas: Vec<f64> = speeds.iter().map(|&r| rad_per_s(r)).collect();
     let (frequencies, fixed_ratio) = frequency_axis(&ratios, opts, &omegas)?;
-    let at: Vec<(&str, f64)> = opts
-        .at
-        .iter()
-        .filter(|(n, _)| n != FREQ_RATIO)
-        .map(|(n, v)| (n.as_str(), *v))
-        .collect();
+    let at = fixed_at(opts);
     let n_f = frequencies.as_ref().map_or(1, Vec::len);
-    super::size::check(speeds.len(), n_f)?;
-    let empty = || vec![vec![0.0; n_f]; speeds.len()];
-    let mut stiffness = [[empty(), empty()], [empty(), empty()]];
-    let mut damping = [[empty(), empty()], [empty(), empty()]];
+    let (mut stiffness, mut damping) = zero_grids(speeds.len(), n_f)?;
     let mut sommerfeld = Vec::with_capacity(speeds.len());
     for (si, (&rpm, &omega)) in speeds.iter().zip(&omegas).enumerate() {
         let s = bearing.sommerfeld(rpm);
@@ -214,7 +206,6 @@ pub fn ross_bearing(
 
 /// The frequency axis of an export and the frequency ratio of an export over speed only
 /// (see [`ExportOptions::frequencies_rad_s`]).
-#[allow(clippy::type_complexity)]
 pub(super) fn frequency_axis(
     ratios: &Option<Vec<f64>>,
     opts: &ExportOptions,
@@ -333,4 +324,29 @@ fn locate(
         }
         Err(e) => Err(e.into()),
     }
+}
+
+/// The `--at` coordinates other than the frequency ratio (which the frequency plan uses).
+pub(super) fn fixed_at(opts: &ExportOptions) -> Vec<(&str, f64)> {
+    opts.at
+        .iter()
+        .filter(|(n, _)| n != FREQ_RATIO)
+        .map(|(n, v)| (n.as_str(), *v))
+        .collect()
+}
+
+/// One coefficient over speed x frequency, `[speed][frequency]`.
+pub(super) type Grid = Vec<Vec<f64>>;
+
+/// A 2 x 2 matrix of coefficient grids, `[row][column]`.
+pub(super) type Grids = [[Grid; 2]; 2];
+
+/// The 2 x 2 stiffness and damping grids of `speeds` x `n_f` zeros, after the size check.
+pub(super) fn zero_grids(speeds: usize, n_f: usize) -> Result<(Grids, Grids), RossError> {
+    super::size::check(speeds, n_f)?;
+    let empty = || vec![vec![0.0; n_f]; speeds];
+    Ok((
+        [[empty(), empty()], [empty(), empty()]],
+        [[empty(), empty()], [empty(), empty()]],
+    ))
 }

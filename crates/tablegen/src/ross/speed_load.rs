@@ -229,17 +229,9 @@ pub fn ross_bearing_speed_load(
     bearing.check_table(table)?;
     let omegas: Vec<f64> = speeds.iter().map(|&r| rad_per_s(r)).collect();
     let (frequencies, fixed_ratio, hz) = frequency_plan(table, opts, &omegas)?;
-    let at: Vec<(&str, f64)> = opts
-        .at
-        .iter()
-        .filter(|(n, _)| n != FREQ_RATIO)
-        .map(|(n, v)| (n.as_str(), *v))
-        .collect();
+    let at = super::export::fixed_at(opts);
     let n_f = frequencies.as_ref().map_or(1, Vec::len);
-    super::size::check(speeds.len(), n_f)?;
-    let empty = || vec![vec![0.0; n_f]; speeds.len()];
-    let mut stiffness = [[empty(), empty()], [empty(), empty()]];
-    let mut damping = [[empty(), empty()], [empty(), empty()]];
+    let (mut stiffness, mut damping) = super::export::zero_grids(speeds.len(), n_f)?;
     for (si, (&rpm, &omega)) in speeds.iter().zip(&omegas).enumerate() {
         for fi in 0..n_f {
             let mut point: Vec<(&str, f64)> = vec![(SPEED_AXIS, rpm), (LOAD_AXIS, load)];
