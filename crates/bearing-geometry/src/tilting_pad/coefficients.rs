@@ -15,7 +15,7 @@ use crate::actuation::PortLinearization;
 use crate::error::GeometryError;
 use nalgebra::DMatrix;
 use reynolds_core::grid::{Field, Grid};
-use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, Perturbation, StaticSolution};
+use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, StaticSolution};
 use std::f64::consts::PI;
 
 /// The state and linearization of a tilting-pad bearing at one configuration, in solver
@@ -176,16 +176,16 @@ fn unloaded_block(grid: &Grid, h: &Field, dofs: Vec<usize>) -> PadBlock {
     }
 }
 
-/// The linearization of a uniform film (a pad exactly at the transition): the displacement
-/// responses are dropped, the velocity (squeeze) responses of the full film kept. A
-/// displacement of either sign makes the film diverge somewhere and converge elsewhere; which
-/// part carries pressure depends on the sign, so the film has no one linear stiffness. Its
-/// stiffness is taken as zero, the value on the unloaded side; the squeeze film of an
-/// approaching journal is full on both sides, so its damping is finite and unambiguous.
-fn squeeze_only(pert: &mut [Perturbation]) {
-    for pp in pert.iter_mut() {
-        pp.displacement.iter_mut().for_each(|v| *v = 0.0);
-    }
+/// The film of a pad exactly at the transition, `h = c_p = 1 / (1 - m)` at every node (the
+/// journal concentric with the pad's surface). Solved with Gumbel's rule, its static pressure
+/// is exactly zero and its perturbation fields are those of the full film, Couette and
+/// squeeze terms alike: the limit of a loaded pad's linearization as its pressure vanishes
+/// (a pad just past the transition has a film that converges over the whole pad, so no node
+/// cavitates; docs/tilting-pad-equilibrium.md). For a pad pivoted at its centre the tilt
+/// condenses it to a pure damping: no stiffness, finite damping.
+fn uniform_film(grid: &Grid, preload: f64) -> Field {
+    let cp = 1.0 / (1.0 - preload);
+    grid.sample_theta(&|_| cp)
 }
 
 /// Pivot stiffness, damping and pad inertia over all coordinates (diagonal).
@@ -222,7 +222,6 @@ impl TiltingPadModel {
             });
         }
         let grid = solver.grid();
-        let h = pad.film(grid, x, y, tilt, radial);
         let inj = self.pad_injection(i);
         // The coordinates this pad's film depends on, with dh/dq as functions of theta.
         let der = self.dofs.pad_derivatives(i, pad, grid);
@@ -230,11 +229,18 @@ impl TiltingPadModel {
             Some(_) => FilmState::Loaded,
             None => pad.film_state(x, y, tilt, radial),
         };
+        // A pad at the transition is linearized at the exactly uniform film (see
+        // `FilmState::Uniform`): a film constant to the last bit, so that its static pressure
+        // is exactly zero and no node counts as cavitated.
+        let h = match state {
+            FilmState::Uniform => uniform_film(grid, pad.preload),
+            _ => pad.film(grid, x, y, tilt, radial),
+        };
         if state == FilmState::Diverging {
             return Ok(unloaded_block(grid, &h, der.dofs));
         }
         // A uniform film: no static pressure for any cavitation model; its linearization is
-        // the full film's squeeze terms alone (see `squeeze_only`).
+        // the full film's, Couette and squeeze terms on every node (see `uniform_film`).
         let cavitation = match state {
             FilmState::Uniform => Cavitation::Gumbel,
             _ => self.cavitation,
@@ -243,10 +249,7 @@ impl TiltingPadModel {
             solver.solve_injected(&h, cavitation, &Edges::ambient(), inj.as_ref(), warm, lcp)?;
         let fields = &der.fields;
         let refs: Vec<&_> = fields.iter().collect();
-        let mut pert = sol.perturb(&refs)?;
-        if state == FilmState::Uniform {
-            squeeze_only(&mut pert);
-        }
+        let pert = sol.perturb(&refs)?;
         let n = der.dofs.len();
         let mut q = vec![0.0; n];
         let mut k = DMatrix::zeros(n, n);

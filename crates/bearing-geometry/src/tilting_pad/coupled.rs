@@ -29,7 +29,7 @@
 use super::coefficients::TiltingPadSolution;
 use super::kinematics::Dof;
 use super::model::TiltingPadModel;
-use super::transition::DIVERGING;
+use super::transition::{AT_TRANSITION, DIVERGING};
 use crate::error::GeometryError;
 use crate::newton::NewtonOptions;
 use nalgebra::{DMatrix, DVector};
@@ -59,9 +59,6 @@ const TILT_NUDGE: f64 = 0.05;
 
 /// Most restarts of pads found at a non-restoring root.
 const MAX_RESTARTS: usize = 2;
-
-/// `a` (units of C) up to which a pad counts as at the transition for the restoring check.
-const AT_TRANSITION: f64 = 1e-6;
 
 /// Smallest tilt stiffness (relative to the load) of a loaded pad at a solution.
 const RESTORING: f64 = 1e-9;
@@ -300,7 +297,7 @@ impl TiltingPadModel {
                 changed = true;
             }
             if it.unloaded[i] {
-                if tr.a > 0.0 && it.releases[i] < MAX_RELEASES && tr.a.abs() > 1e-9 {
+                if tr.a > AT_TRANSITION && it.releases[i] < MAX_RELEASES {
                     it.unloaded[i] = false;
                     it.releases[i] += 1;
                     it.u[kk] -= tr.t;

@@ -29,8 +29,12 @@ use super::bearing::Pad;
 /// Below this `g` (units of C) a pad's film counts as diverging everywhere.
 pub(super) const DIVERGING: f64 = 1e-12;
 
-/// Below this `|a| + |t|` (units of C) a diverging film counts as uniform.
-const UNIFORM: f64 = 1e-12;
+/// Half-width (units of C) of the band of `a` and `g` in which a pad counts as exactly at the
+/// transition (its film uniform). A pad there carries pressures below what the equilibrium
+/// iteration resolves (its moment scales with `a`, below `1e-6` of the load at the
+/// tolerances used), and its linearization is within `O(sqrt(a))` of the uniform film's
+/// (docs/tilting-pad-equilibrium.md, measured there).
+pub(super) const AT_TRANSITION: f64 = 1e-6;
 
 /// A pad's film with respect to the transition (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,7 +57,9 @@ pub(super) enum FilmState {
     Loaded,
     /// Diverging over the whole pad: no pressure, cavitated.
     Diverging,
-    /// Uniform (the pad exactly at the transition): no static pressure, a full squeeze film.
+    /// Uniform (the pad at the transition, `|a|, |g| <= AT_TRANSITION`): no static pressure;
+    /// linearized as the full uniform film `h = c_p` (Couette and squeeze terms on every
+    /// node), the limit of a loaded pad's linearization as `a -> 0`.
     Uniform,
 }
 
@@ -78,10 +84,10 @@ impl Pad {
     /// The pad's film state at a state.
     pub(super) fn film_state(&self, x: f64, y: f64, tilt: f64, radial: f64) -> FilmState {
         let tr = self.transition(x, y, tilt, radial);
-        if tr.g > DIVERGING {
-            FilmState::Loaded
-        } else if tr.a.abs() + tr.t.abs() <= UNIFORM {
+        if tr.a.abs() <= AT_TRANSITION && tr.g.abs() <= AT_TRANSITION.sqrt() {
             FilmState::Uniform
+        } else if tr.g > DIVERGING {
+            FilmState::Loaded
         } else {
             FilmState::Diverging
         }
