@@ -23,8 +23,7 @@
 //!   searches).
 
 use bearing_geometry::{
-    GridSpec, NewtonOptions, Pivot, Reduced, TiltingPadBearing, TiltingPadModel,
-    TiltingPadSolution,
+    GridSpec, NewtonOptions, Pivot, Reduced, TiltingPadBearing, TiltingPadModel, TiltingPadSolution,
 };
 use reynolds_core::Cavitation;
 use std::f64::consts::PI;
@@ -136,14 +135,21 @@ fn side_pads_are_treated_alike_and_the_load_does_not_change_them() {
         assert!(!sol.nested_fallback, "S {s}: nested fallback");
         let u = sol.unloaded_pads();
         assert_eq!(u[1], u[3], "S {s}: side pads flagged {u:?}");
-        assert!(u[1], "S {s}: side pads at the transition not flagged: {u:?}");
+        assert!(
+            u[1],
+            "S {s}: side pads at the transition not flagged: {u:?}"
+        );
         assert!(!u[0], "S {s}: lower pad unloaded: {u:?}");
         assert_half_turn(&sol, s);
         // Solver units: the y-direction terms are the side pads' alone.
         let r: Vec<Reduced> = FREQUENCY.iter().map(|&f| sol.reduced(f)).collect();
         for (f, rr) in FREQUENCY.iter().zip(&r) {
             let scale = largest(&rr.k);
-            assert!(rr.k[1][1].abs() <= 1e-9 * scale, "S {s} w {f}: kyy {}", rr.k[1][1]);
+            assert!(
+                rr.k[1][1].abs() <= 1e-9 * scale,
+                "S {s} w {f}: kyy {}",
+                rr.k[1][1]
+            );
         }
         cyy.push([r[0].b[1][1], r[1].b[1][1], r[2].b[1][1]]);
     }
@@ -185,7 +191,15 @@ fn static_stiffness_matches_the_rebalanced_force() {
         let kxx = -(fp[0] - fm[0]) / (2.0 * h);
         let kyx = -(fp[1] - fm[1]) / (2.0 * h);
         let tol = 1e-3 * r.k[0][0].abs();
-        assert!((kxx - r.k[0][0]).abs() <= tol, "S {s}: kxx {kxx} vs {}", r.k[0][0]);
-        assert!((kyx - r.k[1][0]).abs() <= tol, "S {s}: kyx {kyx} vs {}", r.k[1][0]);
+        assert!(
+            (kxx - r.k[0][0]).abs() <= tol,
+            "S {s}: kxx {kxx} vs {}",
+            r.k[0][0]
+        );
+        assert!(
+            (kyx - r.k[1][0]).abs() <= tol,
+            "S {s}: kyx {kyx} vs {}",
+            r.k[1][0]
+        );
     }
 }

@@ -29,7 +29,7 @@
 use super::coefficients::TiltingPadSolution;
 use super::kinematics::Dof;
 use super::model::TiltingPadModel;
-use super::transition::{AT_TRANSITION, DIVERGING};
+use super::transition::{FilmState, AT_TRANSITION, DIVERGING};
 use crate::error::GeometryError;
 use crate::newton::NewtonOptions;
 use nalgebra::{DMatrix, DVector};
@@ -191,6 +191,11 @@ impl TiltingPadModel {
                 lcp.max_iterations = LcpOptions::default().max_iterations;
             }
             if worst < opts.tolerance && sol.settled {
+                if self.held_approached(&it) {
+                    // A pad that the journal approaches held unloaded (its releases spent):
+                    // not an equilibrium of the films.
+                    break;
+                }
                 let bad = self.non_restoring(&sol, &it.unloaded, target.scale(&sol));
                 if bad.is_empty() {
                     sol.factorizations = fact;
@@ -291,8 +296,14 @@ impl TiltingPadModel {
                 continue;
             }
             let (x, y, r) = (it.u[0], it.u[1], self.radial_of(&it.u, i));
-            let tr = self.bearing.pads[i].transition(x, y, it.u[kk], r);
-            if !it.unloaded[i] && tr.g <= DIVERGING {
+            let pad = &self.bearing.pads[i];
+            let tr = pad.transition(x, y, it.u[kk], r);
+            // A pad at the transition on its receding side (`a <= 0`) joins the unloaded
+            // set, held there. (On the approached side it stays loaded: a journal passing
+            // through the transition towards a pad's loaded root must not be stopped; its
+            // pressure-free moment row is replaced in `system`.)
+            let uniform = tr.a <= 0.0 && pad.film_state(x, y, it.u[kk], r) == FilmState::Uniform;
+            if !it.unloaded[i] && (tr.g <= DIVERGING || uniform) {
                 it.unloaded[i] = true;
                 changed = true;
             }
@@ -329,6 +340,29 @@ impl TiltingPadModel {
             }
         }
         out
+    }
+
+    /// Whether a pad of the unloaded set is approached by the journal beyond the transition
+    /// (`a > AT_TRANSITION`): its film converges at its leading edge, so it carries
+    /// pressure and may not be held pressure-free.
+    fn held_approached(&self, it: &Iterate) -> bool {
+        self.dofs.iter().enumerate().any(|(k, d)| match *d {
+            Dof::Tilt(i) if it.unloaded[i] => {
+                let r = self.radial_of(&it.u, i);
+                self.bearing.pads[i]
+                    .transition(it.u[0], it.u[1], it.u[k], r)
+                    .a
+                    > AT_TRANSITION
+            }
+            _ => false,
+        })
+    }
+
+    /// Whether pad `i`'s film is uniform (the pad at the transition) in the state of `s`.
+    fn uniform_at(&self, s: &TiltingPadSolution, i: usize) -> bool {
+        self.injection[i].is_none()
+            && self.bearing.pads[i].film_state(s.x, s.y, s.tilts[i], s.radial[i])
+                == FilmState::Uniform
     }
 
     /// Pad `i`'s radial coordinate in state `u` (zero for a rigid pivot).
@@ -378,9 +412,12 @@ impl TiltingPadModel {
                     r[k] += 1.0;
                 }
                 Dof::Y => film_row(&mut r, &mut j),
-                Dof::Tilt(i) if unloaded[i] => {
+                Dof::Tilt(i) if unloaded[i] || self.uniform_at(s, i) => {
                     let tr = self.bearing.pads[i].transition(s.x, s.y, u[k], s.radial[i]);
-                    r[k] = -tr.g;
+                    // A loaded pad whose film is uniform has no moment at all; its moment's
+                    // row (the uniform film's Couette terms, zero in the tilt) would pin the
+                    // journal: it keeps its distance from the transition instead.
+                    r[k] = if unloaded[i] { -tr.g } else { 0.0 };
                     j[(k, 0)] = -tr.dg[0];
                     j[(k, 1)] = -tr.dg[1];
                     j[(k, k)] = -tr.dg[2];
