@@ -280,6 +280,41 @@ fn chamber_pressure_stiffens_the_bearing() {
     }
 }
 
+/// The lift-off point of configs/tpjb_4pad_chamber.toml (issue 3, issue 11): S = 1 with the
+/// chambers at 0 bar, 30 x 30 nodes, the config's tolerance. Its equilibrium exists and is
+/// found: the membranes balance the film forces, the pads their moments.
+#[test]
+fn chamber_lift_off_point_converges() {
+    let ph = Physical {
+        radius_m: 0.05,
+        length_m: 0.05,
+        clearance_m: 1e-4,
+        pad_thickness_m: 0.015,
+        viscosity_pa_s: 0.03,
+        speed_rad_s: 2400.0 * PI / 30.0,
+    };
+    let chamber = Pivot::Chamber {
+        membrane_stiffness_n_per_m: 1e8,
+        area_m2: 4e-4,
+        pressure_pa: 0.0,
+    };
+    let mut b =
+        TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 45.0, chamber, 0.3, 1.5e-4).unwrap();
+    b.physical = Some(ph);
+    let m = TiltingPadModel::new(&b, &GridSpec::uniform(30, 30), Cavitation::SwiftStieber).unwrap();
+    let o = NewtonOptions {
+        tolerance: 1e-7,
+        ..opts()
+    };
+    let sol = m
+        .at_sommerfeld(1.0, &o)
+        .unwrap_or_else(|e| panic!("S 1, 0 bar: {e}"));
+    let w = sol.load();
+    assert!((w - 2.0 / PI).abs() < 1e-6 * w, "load {w}");
+    assert!(m.pad_residual(&sol, w) < 1e-6, "pad balance");
+    assert!(sol.min_film > 0.0 && sol.x.hypot(sol.y) < 1.0);
+}
+
 /// Pads may be given different properties: `bearing.pad-overrides` changes one pad's preload
 /// and pivot, the others keep the common values; a pad number outside the bearing is an
 /// error naming the key.
