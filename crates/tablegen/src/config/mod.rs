@@ -27,6 +27,7 @@ pub mod active;
 pub mod budget;
 pub mod common;
 pub mod journal;
+pub mod multirecess;
 pub mod operating;
 pub mod ranges;
 pub mod tilting;
@@ -99,10 +100,11 @@ pub const FAMILIES: &[(&str, FamilyReader)] = &[
     ("plain", journal::read_plain),
     ("lobed", journal::read_lobed),
     ("tilting-pad", tilting::read),
+    ("multirecess", multirecess::read),
 ];
 
 /// Bearing types that the design names but that are not built yet.
-pub const PLANNED: &[&str] = &["multirecess", "thrust-pad"];
+pub const PLANNED: &[&str] = &["thrust-pad"];
 
 /// The whole file, each section as written.
 #[derive(Debug, Deserialize)]
@@ -263,6 +265,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
     common::check_length_to_diameter(&raw.bearing)?;
     let operating = operating::read(raw)?;
     let (bearing_kind, family) = family_of(raw, operating.as_ref())?;
+    operating::check_family_keys(raw, family.as_ref())?;
     let points = common::points(&raw.sweep, operating.as_ref())?;
     let frequency = common::frequency(&raw.sweep, operating.as_ref(), &points)?;
     let gains = active::gains(raw, family.as_ref())?;

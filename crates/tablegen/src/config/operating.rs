@@ -17,6 +17,11 @@ pub struct RawOperating {
     pub speed_rpm: Option<f64>,
     #[serde(default)]
     pub rotation: Rotation,
+    /// Read by the families that name them ([`crate::family::Family::operating_keys`]):
+    /// supply pressure (Pa, gauge), lubricant density (kg/m^3) and bulk modulus (Pa).
+    pub supply_pressure_pa: Option<f64>,
+    pub density_kg_m3: Option<f64>,
+    pub bulk_modulus_pa: Option<f64>,
 }
 
 /// The direction in which the journal turns, seen in the tables' frame.
@@ -44,7 +49,8 @@ pub struct Operating {
     pub pad_thickness_m: f64,
     pub viscosity_pa_s: f64,
     /// The running speed where the table holds for one (rpm); None where the speed is an
-    /// axis or not given.
+    /// axis or not given, or is 0 (`speed-rpm = 0`: at rest, no speed-scaled groups; only a
+    /// family that runs at rest accepts it, [`check_family_keys`]).
     pub speed_rpm: Option<f64>,
     pub rotation: Rotation,
 }
@@ -95,7 +101,10 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
         ("operating.diameter-m", o.diameter_m),
         ("operating.clearance-m", o.clearance_m),
         ("operating.viscosity-pa-s", o.viscosity_pa_s),
-        ("operating.speed-rpm", o.speed_rpm.unwrap_or(1.0)),
+        (
+            "operating.speed-rpm",
+            o.speed_rpm.filter(|&n| n != 0.0).unwrap_or(1.0),
+        ),
     ] {
         if !(v > 0.0) || !v.is_finite() {
             return Err(rule(
@@ -104,7 +113,7 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
             ));
         }
     }
-    if let Some(n) = o.speed_rpm {
+    if let Some(n) = o.speed_rpm.filter(|&n| n != 0.0) {
         super::ranges::SPEED_RPM.check("operating.speed-rpm", n)?;
     }
     if !(o.pad_thickness_m >= 0.0) || !o.pad_thickness_m.is_finite() {
@@ -123,9 +132,48 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
         clearance_m: o.clearance_m,
         pad_thickness_m: o.pad_thickness_m,
         viscosity_pa_s: o.viscosity_pa_s,
-        speed_rpm: o.speed_rpm,
+        speed_rpm: o.speed_rpm.filter(|&n| n != 0.0),
         rotation: o.rotation,
     }))
+}
+
+/// Whether the config gives `operating.speed-rpm = 0` (a journal at rest).
+pub fn at_rest(raw: &RawConfig) -> bool {
+    raw.operating.as_ref().and_then(|o| o.speed_rpm) == Some(0.0)
+}
+
+/// The `[operating]` keys that only some families read, and a speed of 0, checked against
+/// the family: a key the family does not read is refused, not ignored.
+pub fn check_family_keys(
+    raw: &RawConfig,
+    family: &dyn crate::family::Family,
+) -> Result<(), ConfigError> {
+    let Some(o) = &raw.operating else {
+        return Ok(());
+    };
+    let known = family.operating_keys();
+    for (key, given) in [
+        (
+            "operating.supply-pressure-pa",
+            o.supply_pressure_pa.is_some(),
+        ),
+        ("operating.density-kg-m3", o.density_kg_m3.is_some()),
+        ("operating.bulk-modulus-pa", o.bulk_modulus_pa.is_some()),
+    ] {
+        if given && !known.contains(&key) {
+            return Err(rule(
+                key,
+                format!("is not read by a {} bearing", family.description()),
+            ));
+        }
+    }
+    if at_rest(raw) && !family.runs_at_rest() {
+        return Err(rule(
+            "operating.speed-rpm",
+            "must be positive: only a supplied multirecess bearing runs at rest (speed-rpm = 0)",
+        ));
+    }
+    Ok(())
 }
 
 /// Whether a config asks for the other direction of rotation (`operating.rotation = "y-to-x"`).

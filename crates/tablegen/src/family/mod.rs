@@ -15,6 +15,7 @@
 //! [`SolveContext`], its points a [`PointSpec`].
 
 pub mod journal;
+pub mod multirecess;
 pub mod tilting;
 
 pub use crate::row::{Coefficients, Extra, PointRow, PointSpec, Target};
@@ -75,6 +76,16 @@ pub trait Family: Send + Sync + std::fmt::Debug {
     /// Root attributes the family adds to its tables.
     fn attributes(&self) -> Vec<(String, String)> {
         Vec::new()
+    }
+    /// The `[operating]` keys beyond the common ones that the family reads (the others are
+    /// refused: `operating.supply-pressure-pa`, `density-kg-m3`, `bulk-modulus-pa`).
+    fn operating_keys(&self) -> Vec<&'static str> {
+        Vec::new()
+    }
+    /// Whether the family runs with the journal at rest (`operating.speed-rpm = 0`: a
+    /// hydrostatic bearing); its tables then have no speed-scaled groups.
+    fn runs_at_rest(&self) -> bool {
+        false
     }
     /// The actuation the family carries (active lubrication on its pads), if any.
     fn active(&self) -> Option<&bearing_geometry::ActiveLubrication> {

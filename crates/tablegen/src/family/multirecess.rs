@@ -1,0 +1,468 @@
+//! The multirecess hybrid journal bearing family (issue 12): the physics of
+//! [`bearing_geometry::multirecess`] as table rows.
+//!
+//! The bearing is physical (supply pressure, restrictors, speed), so its dimensionless
+//! coefficients hold for one bearing and speed only ([`Family::speed_bound`]). One model per
+//! (running speed, supply pressure), all sharing the land conductance and the restrictor
+//! sizing of the first ([`MultirecessModel::at_operating`]: no factorization).
+//!
+//! **Points.** `Target::Sommerfeld(S)` is the equilibrium for the load
+//! `W = mu N L D (R/C)^2 / S` at the point's speed with the supply pressure held fixed (a
+//! Sommerfeld axis at fixed speed is an axis over the load at fixed `P_s`);
+//! `Target::Eccentricity(e)` is the journal at `e` with the attitude at which the film force
+//! is along the load line x (Newton on the attitude).
+//!
+//! **At rest** (`operating.speed-rpm = 0`, a hydrostatic table over eccentricity): the
+//! groups scaled by the speed are written as the values their definitions give at
+//! `Omega = 0`: `sommerfeld = 0`, damping `B = b C Omega / W = 0`, `friction = 0` (no
+//! friction at rest), and `flow_in = 0`, which its definition `Q / (R C N L)` does not give
+//! (it is infinite): 0 marks it undefined, finite so that the row is not failed. The
+//! physical values are columns of their own, with the names the dimensional columns of a
+//! running table have (`load_n`, `kxx_n_per_m` .., `cxx_n_s_per_m` .., `hmin_m`, `pmax_pa`,
+//! `friction_power_w`, `flow_in_m3_per_s`, `eccentricity_m`): the coefficients at zero
+//! frequency. `K = k C / W`, `hmin`, `pmax`, eccentricity and attitude keep their
+//! definitions. Lund's stability at rest: no threshold (`wfr = 0`, `mcrit = inf`) where the
+//! physical coefficients have none; otherwise the whirl frequency ratio is infinite and the
+//! row fails.
+//!
+//! Columns of every multirecess table (CSV): per recess `recess_pressure_<k>_pa` and
+//! `recess_flow_<k>_m3_per_s` (restrictor flow into recess k, numbered from the first
+//! recess in the direction of rotation), `supply_flow_m3_per_s`, `pumping_power_w` =
+//! `P_s Q`; HDF5 only: `cavitated_fraction`. `flow_in` is the supply flow, `flow_side = 1`
+//! (the bearing ends are the only exits of the film; with Swift-Stieber cavitation the flow
+//! across the rupture boundary is not conserved, so that 1 is a definition there).
+
+use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
+use crate::assemble::dimensional::Scales;
+use crate::config::operating::rad_s;
+use crate::table::Axis;
+use crate::whirl::whirl_fixed_point;
+use bearing_geometry::multirecess::{
+    MultirecessBearing, MultirecessModel, MultirecessSolution, Operating as MrOperating,
+};
+use bearing_geometry::stability::{lund_stability, Stability};
+use bearing_geometry::{Dimensionless, GeometryError, NewtonOptions};
+use std::f64::consts::PI;
+
+/// Attitude step (rad) at which the search for the attitude of a prescribed eccentricity
+/// stops.
+const ATTITUDE_TOL: f64 = 1e-10;
+
+/// A validated multirecess bearing.
+#[derive(Debug, Clone)]
+pub struct Multirecess {
+    /// As solved (mirrored for `rotation = "y-to-x"`).
+    pub bearing: MultirecessBearing,
+    /// The physical bearing at the first speed and the design supply pressure.
+    pub operating: MrOperating,
+    /// The config's `[operating]` (the table's groups).
+    pub table_operating: crate::config::Operating,
+    /// The supply-pressure axis (Pa; empty: the one pressure of `[operating]`).
+    pub supply_pressure_pa: Vec<f64>,
+    /// The supply pressure designed restrictors are sized at (and the table's one pressure
+    /// without an axis).
+    pub design_supply_pa: f64,
+    /// Journal at rest (`operating.speed-rpm = 0`).
+    pub at_rest: bool,
+    /// Solved as the mirror image (`rotation = "y-to-x"`).
+    pub mirrored: bool,
+    pub description: String,
+}
+
+impl Multirecess {
+    /// The family as a multirecess bearing, if it is one.
+    pub fn of(family: &dyn Family) -> Option<&Multirecess> {
+        family.as_any().downcast_ref::<Multirecess>()
+    }
+
+    fn supplies(&self) -> Vec<f64> {
+        if self.supply_pressure_pa.is_empty() {
+            vec![self.design_supply_pa]
+        } else {
+            self.supply_pressure_pa.clone()
+        }
+    }
+}
+
+impl Family for Multirecess {
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+
+    fn description(&self) -> &str {
+        &self.description
+    }
+
+    fn length_to_diameter(&self) -> f64 {
+        self.operating.length_m / self.operating.diameter_m
+    }
+
+    fn speed_bound(&self) -> bool {
+        true
+    }
+
+    fn operating_keys(&self) -> Vec<&'static str> {
+        vec![
+            "operating.supply-pressure-pa",
+            "operating.density-kg-m3",
+            "operating.bulk-modulus-pa",
+        ]
+    }
+
+    fn runs_at_rest(&self) -> bool {
+        true
+    }
+
+    fn equilibrium_axes(&self) -> Vec<Axis> {
+        if self.supply_pressure_pa.is_empty() {
+            return Vec::new();
+        }
+        vec![Axis {
+            name: "supply_pressure".into(),
+            unit: "Pa".into(),
+            description: "supply pressure P_s upstream of the restrictors (gauge; 0: supply off, recesses vented)".into(),
+            values: self.supply_pressure_pa.clone(),
+        }]
+    }
+
+    fn attributes(&self) -> Vec<(String, String)> {
+        let mut a = vec![(
+            "design_supply_pressure_pa".to_string(),
+            format!("{}", self.design_supply_pa),
+        )];
+        if self.at_rest {
+            a.push((
+                "at_rest".into(),
+                "journal at rest (speed-rpm = 0): sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in is undefined (written 0); the physical columns (load_n, kxx_n_per_m .., cxx_n_s_per_m ..) hold the zero-frequency coefficients".into(),
+            ));
+        }
+        a
+    }
+
+    fn film_domains(&self, n_speeds: usize) -> FilmDomains {
+        // One periodic film per model: the base model and one per (speed, supply).
+        FilmDomains {
+            per_model: 1,
+            models: 1 + n_speeds.max(1) * self.supplies().len(),
+        }
+    }
+
+    fn solver<'a>(
+        &'a self,
+        ctx: SolveContext<'a>,
+    ) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
+        let base = MultirecessModel::new(&self.bearing, &self.operating, ctx.grid, ctx.cavitation)?;
+        let speeds: Vec<f64> = if ctx.speeds_rad_s.is_empty() {
+            vec![self.operating.speed_rad_s]
+        } else {
+            ctx.speeds_rad_s.to_vec()
+        };
+        let mut models = Vec::new();
+        for &w in &speeds {
+            let mut per_supply = Vec::new();
+            for &ps in &self.supplies() {
+                let op = MrOperating {
+                    speed_rad_s: w,
+                    feed: crate::config::multirecess::feed(ps),
+                    ..self.operating
+                };
+                per_supply.push((ps, base.at_operating(&op)?));
+            }
+            models.push(per_supply);
+        }
+        Ok(Box::new(MultirecessSolver {
+            family: self,
+            speeds,
+            models,
+            ctx,
+        }))
+    }
+}
+
+struct MultirecessSolver<'a> {
+    family: &'a Multirecess,
+    speeds: Vec<f64>,
+    /// Per speed, per supply pressure: (P_s, model).
+    models: Vec<Vec<(f64, MultirecessModel)>>,
+    ctx: SolveContext<'a>,
+}
+
+impl PointSolver for MultirecessSolver<'_> {
+    fn solve(&self, point: &PointSpec) -> Result<(PointRow, usize), GeometryError> {
+        let omega = point.speed_rad_s.unwrap_or(self.speeds[0]);
+        let k = self.speeds.iter().position(|&w| w == omega).unwrap_or(0);
+        let (ps, model) = &self.models[k][point.family_index];
+        let sol = match point.target {
+            Target::Sommerfeld(s) => {
+                let load = self.family.table_operating.load_n(rpm(omega), s);
+                model.equilibrium(load, self.ctx.newton)?
+            }
+            Target::Eccentricity(e) => along_load(model, e, self.ctx.newton)?,
+        };
+        let mut row = if omega > 0.0 {
+            running_row(self.family, model, &sol, &point.frequency_ratio)?
+        } else {
+            rest_row(self.family, model, &sol)?
+        };
+        row.extras.extend(recess_extras(self.family, &sol, *ps));
+        Ok((row, sol.factorizations + sol.coarse_factorizations))
+    }
+}
+
+/// The journal at eccentricity `e` with the film force along -x (the load along +x): Newton
+/// on the attitude with the static stiffness (recesses re-balanced).
+fn along_load(
+    model: &MultirecessModel,
+    e: f64,
+    newton: &NewtonOptions,
+) -> Result<MultirecessSolution, GeometryError> {
+    let c = model.operating().clearance_m;
+    let mut th = 0.0f64;
+    let mut s = model.at_eccentricity(e, th)?;
+    for _ in 0..newton.max_iterations {
+        let f = s.force_n;
+        if f[1].abs() <= newton.tolerance * f[0].hypot(f[1]) {
+            if f[0] < 0.0 {
+                return Ok(s);
+            }
+            break;
+        }
+        let k = model.coefficients(&s, 0.0)?.stiffness_n_per_m;
+        // dF_y/dtheta = -(k_yx dx/dtheta + k_yy dy/dtheta) C, (x, y) = e (cos, sin).
+        let dfy = -(k[1][0] * (-e * th.sin()) + k[1][1] * (e * th.cos())) * c;
+        let step = (-f[1] / dfy).clamp(-0.5, 0.5);
+        if !step.is_finite() {
+            break;
+        }
+        th += step;
+        s = model.at_position_near(e * th.cos(), e * th.sin(), &s)?;
+        // The force of a nearly centred journal is a small difference of large recess
+        // forces: its direction is known to the closure's round-off only. An attitude
+        // settled to ATTITUDE_TOL rad is the answer.
+        if step.abs() < ATTITUDE_TOL && s.force_n[0] < 0.0 {
+            return Ok(s);
+        }
+    }
+    Err(GeometryError::NotConverged {
+        target: format!("eccentricity {e} with the load along x"),
+        residual: s.force_n[1].abs() / s.force_n[0].hypot(s.force_n[1]),
+        iterations: newton.max_iterations,
+    })
+}
+
+/// The load the film carries (N, along +x), refused where it does not carry one.
+fn load_of(sol: &MultirecessSolution) -> Result<f64, GeometryError> {
+    let w = -sol.force_n[0];
+    if !(w > 0.0) || !w.is_finite() {
+        return Err(GeometryError::Invalid(format!(
+            "the film force {:.4e} N along x carries no load along +x",
+            sol.force_n[0]
+        )));
+    }
+    Ok(w)
+}
+
+fn scales(model: &MultirecessModel, load_n: f64) -> Scales {
+    let op = model.operating();
+    Scales {
+        load_n,
+        clearance_m: op.clearance_m,
+        radius_m: op.radius_m(),
+        length_m: op.length_m,
+        speed_rad_s: op.speed_rad_s,
+    }
+}
+
+/// The statics in the table's groups (the inverses of [`crate::assemble::dimensional`]'s
+/// scales), coefficients and stability left to the caller.
+fn statics(family: &Multirecess, sol: &MultirecessSolution, sc: &Scales) -> Dimensionless {
+    let omega = sc.speed_rad_s;
+    let area = sc.length_m * 2.0 * sc.radius_m;
+    let q = sol.supply_flow_m3_per_s();
+    Dimensionless {
+        sommerfeld: family.table_operating.sommerfeld(rpm(omega), sc.load_n),
+        eccentricity: sol.eccentricity(),
+        attitude_deg: sol.attitude().to_degrees(),
+        hmin: sol.hmin_m / sc.clearance_m,
+        pmax: sol.pmax_pa * area / sc.load_n,
+        friction: sol.friction_n * sc.radius_m / (sc.clearance_m * sc.load_n),
+        flow_in: if omega > 0.0 {
+            q * 2.0 * PI / (sc.radius_m * sc.clearance_m * sc.length_m * omega)
+        } else {
+            0.0
+        },
+        flow_side: 1.0,
+        k: [[0.0; 2]; 2],
+        c: [[0.0; 2]; 2],
+        stability: Stability {
+            wfr: f64::NAN,
+            mcrit: f64::INFINITY,
+        },
+    }
+}
+
+/// The dimensionless coefficients at frequency ratio `f`.
+fn dimensionless_at(
+    model: &MultirecessModel,
+    sol: &MultirecessSolution,
+    sc: &Scales,
+    f: f64,
+) -> Result<([[f64; 2]; 2], [[f64; 2]; 2]), GeometryError> {
+    let co = model.coefficients(sol, f * sc.speed_rad_s)?;
+    Ok((
+        co.stiffness_n_per_m.map(|r| r.map(|v| v / sc.stiffness())),
+        co.damping_n_s_per_m.map(|r| r.map(|v| v / sc.damping())),
+    ))
+}
+
+/// The row of a running journal: coefficients per frequency ratio, the synchronous ones
+/// and Lund's stability at the whirl frequency that reproduces itself.
+fn running_row(
+    family: &Multirecess,
+    model: &MultirecessModel,
+    sol: &MultirecessSolution,
+    freqs: &[f64],
+) -> Result<PointRow, GeometryError> {
+    let sc = scales(model, load_of(sol)?);
+    let per_frequency = freqs
+        .iter()
+        .map(|&f| dimensionless_at(model, sol, &sc, f))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (k, c) = dimensionless_at(model, sol, &sc, 1.0)?;
+    let stability = whirl_fixed_point(lund_stability(&k, &c), &mut |f| {
+        let (k, c) = dimensionless_at(model, sol, &sc, f)?;
+        Ok(lund_stability(&k, &c))
+    })?;
+    let mut d = statics(family, sol, &sc);
+    (d.k, d.c, d.stability) = (k, c, stability);
+    let mut row = PointRow::statics_only(d);
+    row.per_frequency = per_frequency;
+    Ok(row)
+}
+
+/// The row of a journal at rest (see the module doc).
+fn rest_row(
+    family: &Multirecess,
+    model: &MultirecessModel,
+    sol: &MultirecessSolution,
+) -> Result<PointRow, GeometryError> {
+    let w = load_of(sol)?;
+    let sc = scales(model, w);
+    let co = model.coefficients(sol, 0.0)?;
+    let (kp, bp) = (co.stiffness_n_per_m, co.damping_n_s_per_m);
+    let physical = lund_stability(&kp, &bp);
+    let mut d = statics(family, sol, &sc);
+    d.k = kp.map(|r| r.map(|v| v / sc.stiffness()));
+    d.stability = if physical.mcrit == f64::INFINITY {
+        physical
+    } else {
+        Stability {
+            wfr: f64::INFINITY,
+            mcrit: 0.0,
+        }
+    };
+    let mut row = PointRow::statics_only(d);
+    let c = sc.clearance_m;
+    let values = [
+        ("load_n", "N", "static load W of the point (along x)", w),
+        (
+            "eccentricity_m",
+            "m",
+            "journal eccentricity e",
+            sol.eccentricity() * c,
+        ),
+        ("hmin_m", "m", "minimum film thickness h_min", sol.hmin_m),
+        (
+            "pmax_pa",
+            "Pa",
+            "peak film pressure p_max (gauge)",
+            sol.pmax_pa,
+        ),
+        ("friction_power_w", "W", "friction power (0 at rest)", 0.0),
+        (
+            "flow_in_m3_per_s",
+            "m^3/s",
+            "flow entering the film Q (the supply flow)",
+            sol.supply_flow_m3_per_s(),
+        ),
+    ];
+    for (name, unit, desc, v) in values {
+        // CSV columns where a running table has its dimensional columns (the table builder
+        // places every quantity of these names there).
+        row.extras
+            .push(Extra::new(name.into(), unit, desc.into(), v));
+    }
+    for &(name, desc, i, j, damping) in crate::assemble::dimensional::COEFFICIENTS {
+        let (unit, v) = if damping {
+            ("N s/m", bp[i][j])
+        } else {
+            ("N/m", kp[i][j])
+        };
+        let desc = format!("{desc} at zero frequency");
+        row.extras
+            .push(Extra::new(name.into(), unit, desc, v).odd_if(i != j));
+    }
+    Ok(row)
+}
+
+/// Per recess pressure and flow (in the config's numbering), supply flow, pumping power and
+/// the cavitated fraction.
+fn recess_extras(family: &Multirecess, sol: &MultirecessSolution, ps: f64) -> Vec<Extra> {
+    let n = sol.recess_pressures_pa.len();
+    // The mirror image of recess k (config numbering) is recess (n - k) % n of the solve.
+    let solved = |k: usize| if family.mirrored { (n - k) % n } else { k };
+    let mut out = Vec::new();
+    for k in 0..n {
+        out.push(
+            Extra::new(
+                format!("recess_pressure_{}_pa", k + 1),
+                "Pa",
+                format!("pressure of recess {} (gauge)", k + 1),
+                sol.recess_pressures_pa[solved(k)],
+            )
+            .in_csv(),
+        );
+    }
+    for k in 0..n {
+        out.push(
+            Extra::new(
+                format!("recess_flow_{}_m3_per_s", k + 1),
+                "m^3/s",
+                format!("flow through the restrictor into recess {}", k + 1),
+                sol.restrictor_flows_m3_per_s[solved(k)],
+            )
+            .in_csv(),
+        );
+    }
+    let q = sol.supply_flow_m3_per_s();
+    out.push(
+        Extra::new(
+            "supply_flow_m3_per_s".into(),
+            "m^3/s",
+            "total flow from the supply (sum of the restrictor flows)".into(),
+            q,
+        )
+        .in_csv(),
+    );
+    out.push(
+        Extra::new(
+            "pumping_power_w".into(),
+            "W",
+            "pumping power P_s Q".into(),
+            ps * q,
+        )
+        .in_csv(),
+    );
+    out.push(Extra::new(
+        "cavitated_fraction".into(),
+        "1",
+        "fraction of the film area at zero pressure (cavitated)".into(),
+        sol.cavitated_fraction,
+    ));
+    out
+}
+
+/// rpm of a speed in rad/s (the inverse of [`rad_s`]).
+fn rpm(w: f64) -> f64 {
+    w / rad_s(1.0)
+}
