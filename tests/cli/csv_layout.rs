@@ -12,7 +12,7 @@ fn csv_header_is_the_documented_column_list() {
         sweep(&config, &out, &[]).expect_code(0);
         let (stem, csv) = written_table(&out);
         for path in [csv, golden.join(format!("{stem}.csv"))] {
-            let (header, rows) = read_csv(&path);
+            let (header, rows) = without_family_columns(read_csv(&path));
             // DESIGN.md: the axes a bearing type adds (chamber pressure, supply pressure,
             // gains) stand between the static columns and `freq_ratio`; the rest is the
             // documented list.
@@ -87,4 +87,26 @@ fn csv_header_is_the_documented_column_list() {
         seen_axes.len() == 3,
         "bundled configs cover only {seen_axes:?}"
     );
+}
+
+/// The CSV columns a family adds after the documented list (`Extra::in_csv`; the multirecess
+/// family's per-recess pressures and flows, supply flow and pumping power, README), removed
+/// from a table's header and rows: the rest is the documented layout.
+fn without_family_columns(
+    (header, rows): (Vec<String>, Vec<Vec<String>>),
+) -> (Vec<String>, Vec<Vec<String>>) {
+    let family = |h: &str| {
+        h.starts_with("recess_pressure_")
+            || h.starts_with("recess_flow_")
+            || h == "supply_flow_m3_per_s"
+            || h == "pumping_power_w"
+    };
+    let keep: Vec<bool> = header.iter().map(|h| !family(h)).collect();
+    let pick = |r: Vec<String>| {
+        r.into_iter()
+            .zip(&keep)
+            .filter_map(|(v, &k)| k.then_some(v))
+            .collect::<Vec<_>>()
+    };
+    (pick(header), rows.into_iter().map(pick).collect())
 }

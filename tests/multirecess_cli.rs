@@ -1,0 +1,168 @@
+//! The multirecess family end to end (issue 12): bad input exits 2 naming the key and the
+//! rule with no table written; the bundled tables at rest and at speed hold finite rows
+//! whose physical and dimensionless columns agree, with the per-recess columns.
+
+mod support;
+
+use std::collections::HashMap;
+use std::fs;
+use std::path::Path;
+use support::*;
+
+fn config(name: &str) -> String {
+    fs::read_to_string(repo_root().join("configs").join(name)).expect("bundled config")
+}
+
+/// The CSV at `path` as rows of name -> field.
+fn rows(path: &Path) -> Vec<HashMap<String, String>> {
+    let text = fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = split_csv_line(lines.next().unwrap());
+    lines
+        .map(|l| header.iter().cloned().zip(split_csv_line(l)).collect())
+        .collect()
+}
+
+fn value(r: &HashMap<String, String>, name: &str) -> f64 {
+    let f = r.get(name).unwrap_or_else(|| panic!("no column {name}"));
+    number(f, name)
+}
+
+/// Sweep `text` (written as `<name>.toml`) into a fresh directory: the run and the directory.
+fn sweep_text(text: &str, name: &str) -> (Run, tempfile::TempDir) {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = tmp.path().join(format!("{name}.toml"));
+    fs::write(&cfg, text).unwrap();
+    let out = tmp.path().join("out");
+    let r = run([
+        "sweep".as_ref(),
+        cfg.as_os_str(),
+        "-o".as_ref(),
+        out.as_os_str(),
+        "--no-progress".as_ref(),
+    ]);
+    (r, tmp)
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_key_and_the_rule() {
+    let base = config("multirecess_capillary_hybrid.toml");
+    let cases = [
+        (
+            "arc-deg = 60.0",
+            "arc-deg = 95.0",
+            "bearing.recesses.arc-deg",
+            "overlap or leave no land",
+        ),
+        (
+            "design-pressure-ratio = 0.5",
+            "design-pressure-ratio = 1.5",
+            "bearing.restrictor.design-pressure-ratio",
+            "must lie in (0, 1)",
+        ),
+        (
+            r#"restrictor = { type = "capillary", design-pressure-ratio = 0.5 }"#,
+            r#"restrictor = { type = "orifice", diameter-m = 1.0e-3, discharge-coefficient = 0.6 }"#,
+            "operating.density-kg-m3",
+            "needs the lubricant density",
+        ),
+    ];
+    for (from, to, key, rule) in cases {
+        assert!(base.contains(from), "{from}");
+        let (r, tmp) = sweep_text(&base.replacen(from, to, 1), "bad");
+        r.expect_code(2).expect_stderr(&[key, rule]);
+        assert!(!tmp.path().join("out").exists() || file_names(&tmp.path().join("out")).is_empty());
+    }
+}
+
+/// Relative agreement of two numbers that must be equal up to round-off.
+fn same(a: f64, b: f64, what: &str) {
+    close(a, b, 1e-12, what);
+}
+
+fn close(a: f64, b: f64, tol: f64, what: &str) {
+    assert!(
+        (a - b).abs() <= tol * a.abs().max(b.abs()),
+        "{what}: {a} vs {b}"
+    );
+}
+
+/// The equilibrium carries the axis load to the Newton tolerance (1e-8 relative): the
+/// dimensional columns scale by the load the film carries, the axis is the target.
+const NEWTON: f64 = 1e-8;
+
+#[test]
+fn at_rest_the_table_is_physical_and_finite() {
+    let (r, tmp) = sweep_text(&config("multirecess_capillary_hydrostatic.toml"), "rest");
+    r.expect_code(0);
+    let rows = rows(&tmp.path().join("out/multirecess_capillary_hydrostatic.csv"));
+    assert_eq!(rows.len(), 3);
+    let c = 1.0e-4;
+    for r in &rows {
+        assert_eq!(r["status"], "ok");
+        // Zero by their definitions at Omega = 0.
+        for name in ["sommerfeld", "cxx", "cyy", "friction", "friction_power_w"] {
+            assert_eq!(value(r, name), 0.0, "{name}");
+        }
+        let w = value(r, "load_n");
+        assert!(w > 0.0);
+        same(value(r, "kxx") * w / c, value(r, "kxx_n_per_m"), "kxx");
+        same(
+            value(r, "eccentricity") * c,
+            value(r, "eccentricity_m"),
+            "e",
+        );
+        assert!(value(r, "cxx_n_s_per_m") > 0.0, "squeeze damping at rest");
+        // No cross-coupling at rest on the symmetric layout: no whirl threshold.
+        assert_eq!(value(r, "wfr"), 0.0);
+        assert_eq!(r["mcrit"], "inf");
+        let q: f64 = (1..=4)
+            .map(|k| value(r, &format!("recess_flow_{k}_m3_per_s")))
+            .sum();
+        same(q, value(r, "supply_flow_m3_per_s"), "supply flow");
+        same(2.0e6 * q, value(r, "pumping_power_w"), "pumping power");
+    }
+    // The journal moves towards recess 1 (along x): its pressure rises, the opposite falls.
+    let r = &rows[1];
+    assert!(value(r, "recess_pressure_1_pa") > 1.0e6 && value(r, "recess_pressure_3_pa") < 1.0e6);
+}
+
+#[test]
+fn at_speed_physical_and_dimensionless_columns_agree() {
+    let (r, tmp) = sweep_text(&config("multirecess_capillary_hybrid.toml"), "hybrid");
+    r.expect_code(0);
+    let rows = rows(&tmp.path().join("out/multirecess_capillary_hybrid.csv"));
+    assert_eq!(rows.len(), 2 * 2 * 2 * 3);
+    let (c, d, mu) = (1.0e-4, 0.1, 0.02);
+    for r in &rows {
+        assert_eq!(r["status"], "ok");
+        let (w, rpm) = (value(r, "load_n"), value(r, "speed_rpm"));
+        let omega = rpm * std::f64::consts::PI / 30.0;
+        let s = mu * rpm / 60.0 * d * d * (0.5 * d / c).powi(2) / w;
+        assert!((value(r, "sommerfeld") / s - 1.0).abs() < 1e-8, "S");
+        close(
+            value(r, "cxy") * w / (c * omega),
+            value(r, "cxy_n_s_per_m"),
+            NEWTON,
+            "cxy",
+        );
+        close(
+            value(r, "kxx") * w / c,
+            value(r, "kxx_n_per_m"),
+            NEWTON,
+            "kxx",
+        );
+        let q = value(r, "supply_flow_m3_per_s");
+        same(
+            value(r, "supply_pressure") * q,
+            value(r, "pumping_power_w"),
+            "pumping power",
+        );
+        same(
+            q,
+            value(r, "flow_in_m3_per_s"),
+            "flow_in is the supply flow",
+        );
+        assert!(value(r, "friction_power_w") > 0.0);
+    }
+}
