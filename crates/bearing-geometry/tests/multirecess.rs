@@ -691,3 +691,106 @@ fn full_grid_equals_half_grid() {
     let k2 = full.coefficients(&s2, 0.0).unwrap().stiffness_n_per_m;
     matrix_close(&k2, &k1, 1e-8, "K full vs half grid");
 }
+
+/// The nonlinear force at running speed `w` (rad/s) with the recesses re-balanced, the
+/// journal at `(x, y)` (units of C), from the model moved to that speed.
+fn force_at_speed(m: &MultirecessModel, w: f64, x: f64, y: f64) -> [f64; 2] {
+    let o = Operating {
+        speed_rad_s: w,
+        ..*m.operating()
+    };
+    m.at_operating(&o)
+        .unwrap()
+        .at_position(x, y)
+        .unwrap()
+        .force_n
+}
+
+/// The velocity columns against finite differences of the nonlinear force. The Couette
+/// term of Reynolds' equation, `(Omega / 2) dh/dtheta` with `dh/dtheta = X sin - Y cos`
+/// (X, Y the journal position, m), is the squeeze term `dh/dt = -X' cos - Y' sin` of the
+/// velocity `(X', Y') = (Omega / 2) (Y, -X)`; over a recess too (its net Couette inflow is
+/// the land film's at its edges, its squeeze the journal's `dh/dt` over its area). A change
+/// `dOmega` of the speed at a fixed position is therefore, to the film and to the recess
+/// balances, the velocity `(dOmega / 2) (Y, -X)`, and with `F = -K q - B q'`:
+///
+///     B (Y, -X)^T = -2 dF/dOmega   (recesses re-balanced; steady: no compliance term).
+///
+/// Checked at rest (one-sided three-point difference from Omega = 0: the rest solve and two
+/// running solves at 0.5 and 1 rad/s; the capillary's force is affine in Omega there) and at
+/// 300 rad/s (central, step 0.3 rad/s), capillary and orifice, at three positions (on each
+/// axis one column of B, off the axes both), no cavitation (supply 2 MPa).
+///
+/// The two sides are different discretizations of the same term: Lund's velocity response
+/// takes `dh/dt` at the nodes, the speed difference the Couette fluxes at the faces, which
+/// inside a recess carry `6 DEEP_FILM` per unit length across the deep film and leave a
+/// pressure variation there of order `6 DEEP_FILM arc / DEEP_FILM^3` of the pressure unit
+/// (about 6e-4; the uniform recess of the Lund side has none). The difference must fall as
+/// the grid is refined (20, 40, 80 nodes per land) towards that floor, and stay below 1e-3 of
+/// `|B (Y, -X)|` on the finest grid. Observed (largest over the cases) 1.7e-3 / 8.2e-4 /
+/// 5.5e-4 (capillary) and 1.9e-3 / 8.6e-4 / 5.7e-4 (orifice); with DEEP_FILM = 300 (a trial,
+/// not kept: it costs round-off) 3.9e-4 / 1.4e-4 on the (0.3, 0) case at 40 / 80 nodes
+/// against 7.6e-4 / 5.4e-4, the floor falling with the deep film.
+#[test]
+fn velocity_columns_equal_speed_differences() {
+    for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
+        let mut worst = Vec::new();
+        for n in [20, 40, 80] {
+            worst.push(speed_difference_mismatch(kind, n));
+        }
+        println!("{kind:?}: largest mismatch at 20, 40, 80 nodes per land: {worst:?}");
+        assert!(
+            worst[0] > worst[1] && worst[1] > worst[2],
+            "{kind:?}: the mismatch does not fall with the grid: {worst:?}"
+        );
+        assert!(
+            worst[2] <= 1e-3,
+            "{kind:?}: mismatch {:.2e} on the finest grid",
+            worst[2]
+        );
+    }
+}
+
+/// The largest relative mismatch of `B (Y, -X)` and `-2 dF/dOmega` over the speeds and
+/// positions of [`velocity_columns_equal_speed_differences`] on `n` nodes per land.
+fn speed_difference_mismatch(kind: RestrictorKind, n: usize) -> f64 {
+    let m0 = model(
+        &four(design(kind, BETA)),
+        &op(0.0, supplied(), None),
+        (n, n / 2),
+    );
+    let c = m0.operating().clearance_m;
+    let mut worst = 0.0f64;
+    for speed in [0.0, 300.0] {
+        let m = m0.at_operating(&op(speed, supplied(), None)).unwrap();
+        for (x, y) in [(0.3, 0.0), (0.0, 0.3), (0.25, 0.1)] {
+            let s = m.at_position(x, y).unwrap();
+            assert!(
+                s.cavitated_fraction == 0.0,
+                "cavitated: {}",
+                s.cavitated_fraction
+            );
+            let b = m.coefficients(&s, 0.0).unwrap().damping_n_s_per_m;
+            let dfdw: Vec<f64> = if speed == 0.0 {
+                let (h, f0) = (0.5, s.force_n);
+                let f1 = force_at_speed(&m, h, x, y);
+                let f2 = force_at_speed(&m, 2.0 * h, x, y);
+                (0..2)
+                    .map(|i| (-3.0 * f0[i] + 4.0 * f1[i] - f2[i]) / (2.0 * h))
+                    .collect()
+            } else {
+                let h = 1e-3 * speed;
+                let fp = force_at_speed(&m, speed + h, x, y);
+                let fm = force_at_speed(&m, speed - h, x, y);
+                (0..2).map(|i| (fp[i] - fm[i]) / (2.0 * h)).collect()
+            };
+            let v = [y * c, -x * c];
+            let bv: Vec<f64> = (0..2).map(|i| b[i][0] * v[0] + b[i][1] * v[1]).collect();
+            let want: Vec<f64> = dfdw.iter().map(|d| -2.0 * d).collect();
+            let off = (bv[0] - want[0]).hypot(bv[1] - want[1]) / want[0].hypot(want[1]);
+            println!("{n} {kind:?}, speed {speed}, ({x}, {y}): B v = {bv:?}, -2 dF/dOmega = {want:?}, off {off:.2e}");
+            worst = worst.max(off);
+        }
+    }
+    worst
+}
