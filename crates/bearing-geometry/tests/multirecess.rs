@@ -794,3 +794,100 @@ fn speed_difference_mismatch(kind: RestrictorKind, n: usize) -> f64 {
     }
     worst
 }
+
+/// Closed form of the single recessed pad's impedance at rest, short-bearing limit, with
+/// recess compressibility (docs/multirecess.md, "Closed form: dynamics"): `(K, B)` at
+/// excitation `w` (rad/s; `w = 0`: the limit `B = Im Z / w`).
+fn single_recess_impedance(o: &Operating, l: f64, alpha: f64, c_v: f64, w: f64) -> (f64, f64) {
+    let (r, len, cl, mu) = (o.radius_m(), o.length_m, o.clearance_m, o.viscosity_pa_s);
+    let s = (0.5 * alpha).sin();
+    let kappa = r / (3.0 * mu * (1.0 - l) * len);
+    let g = kappa * cl.powi(3) * alpha / (1.0 - BETA);
+    let a_eff = r * len * (1.0 + l) * s;
+    let a = 6.0 * kappa * BETA * PS * cl * cl * s;
+    let i_rec = 0.5 * alpha + 0.5 * alpha.sin();
+    let b_land = mu * r * len.powi(3) / cl.powi(3)
+        * ((1.0 - l).powi(3) * i_rec / 4.0 + (std::f64::consts::PI - i_rec));
+    if w == 0.0 {
+        return (
+            a_eff * a / g,
+            a_eff * a_eff / g - a_eff * a * c_v / (g * g) + b_land,
+        );
+    }
+    let z = Complex::new(a_eff, 0.0) * Complex::new(a, w * a_eff) / Complex::new(g, w * c_v)
+        + Complex::new(0.0, w * b_land);
+    (z.re, z.im / w)
+}
+
+/// The model's `(K, B)` of the single recess at `L/D = ld` at the dimensionless
+/// frequencies `w c / G` (G the centred recess conductance, c = V / K_oil), with the closed
+/// form's.
+fn single_recess_dynamics(ld: f64, n: usize, ratios: &[f64]) -> Vec<((f64, f64), (f64, f64))> {
+    let (alpha, l) = (60f64.to_radians(), 0.5);
+    let b = MultirecessBearing {
+        recess_count: 1,
+        arc: alpha,
+        length_fraction: l,
+        first_center: 0.0,
+        depth_m: 5e-4,
+        restrictor: design(RestrictorKind::Capillary, BETA),
+    };
+    let mut o = op(0.0, supplied(), Some(BULK));
+    o.length_m = ld * o.diameter_m;
+    let mut grid = GridSpec::uniform(n, n / 8);
+    grid.circumferential_clustering = 6.0;
+    let m = MultirecessModel::new(&b, &o, &grid, Cavitation::SwiftStieber).unwrap();
+    let s = m.at_position(0.0, 0.0).unwrap();
+    let c_v = m.recess_volume_m3() / BULK;
+    let kappa = o.radius_m() / (3.0 * o.viscosity_pa_s * (1.0 - l) * o.length_m);
+    let g = kappa * o.clearance_m.powi(3) * alpha / (1.0 - BETA);
+    ratios
+        .iter()
+        .map(|&q| {
+            let w = q * g / c_v;
+            let co = m.coefficients(&s, w).unwrap();
+            let got = (co.stiffness_n_per_m[0][0], co.damping_n_s_per_m[0][0]);
+            (got, single_recess_impedance(&o, l, alpha, c_v, w))
+        })
+        .collect()
+}
+
+/// The displacement and velocity columns of a single recess with a capillary restrictor,
+/// at rest, with recess compressibility, reproduce the closed form of the recessed pad
+/// (short-bearing limit, derived in docs/multirecess.md) over frequency: `w c / G` = 0, 0.3
+/// and 3 (where the compliance already carries most of the recess's flow). The damping has
+/// three parts: the squeeze of the recess volume and of the half-lands that drains through
+/// the restrictor-land balance, the compliance's phase lag (negative), and the squeeze
+/// films of the lands. As for the stiffness, the model's error is first order in L/D (the
+/// circumferential flow round the recess), so the linear extrapolation from L/D = 0.05 and
+/// 0.025 must meet the closed form. Tolerance 1.5 % (the stiffness test's 1 % with the
+/// squeeze films' own grid error; 160 nodes per land); observed (printed) <= 0.63 % (K at
+/// w c/G = 0.3), B within 0.2 %.
+#[test]
+fn single_recess_dynamics_match_the_closed_form() {
+    let ratios = [0.0, 0.3, 3.0];
+    let a = single_recess_dynamics(0.05, 160, &ratios);
+    let b = single_recess_dynamics(0.025, 160, &ratios);
+    for (k, q) in ratios.iter().enumerate() {
+        let ((ka, ba), (kwa, bwa)) = a[k];
+        let ((kb, bb), (kwb, bwb)) = b[k];
+        let k_ex = 2.0 * kb / kwb - ka / kwa;
+        let b_ex = 2.0 * bb / bwb - ba / bwa;
+        println!(
+            "w c/G = {q}: K/K_closed {:.5} (L/D 0.05), {:.5} (0.025), {k_ex:.5} (L/D -> 0); B/B_closed {:.5}, {:.5}, {b_ex:.5}",
+            ka / kwa, kb / kwb, ba / bwa, bb / bwb
+        );
+        assert_close(
+            k_ex,
+            1.0,
+            1.5e-2,
+            &format!("K / closed form at w c/G = {q}"),
+        );
+        assert_close(
+            b_ex,
+            1.0,
+            1.5e-2,
+            &format!("B / closed form at w c/G = {q}"),
+        );
+    }
+}
