@@ -166,3 +166,41 @@ fn at_speed_physical_and_dimensionless_columns_agree() {
         assert!(value(r, "friction_power_w") > 0.0);
     }
 }
+
+/// `rotation = "y-to-x"`: the orifice bearing (recesses at 45 + 90 k deg, a layout that is
+/// its own mirror image) turning the other way is the mirror image of the table turning
+/// from x to y: attitude and cross terms change sign, the rest is equal, and recess k of
+/// the config takes the values of the recess at its mirror angle (1 <-> 4, 2 <-> 3).
+#[test]
+fn turning_the_other_way_mirrors_the_table_and_the_recesses() {
+    let text = config("multirecess_orifice.toml");
+    let (r, a) = sweep_text(&text, "x");
+    r.expect_code(0);
+    let mirrored = text.replacen(
+        "density-kg-m3 = 870.0",
+        "density-kg-m3 = 870.0\nrotation = \"y-to-x\"",
+        1,
+    );
+    let (r, b) = sweep_text(&mirrored, "y");
+    r.expect_code(0);
+    let xa = rows(&a.path().join("out/multirecess_orifice.csv"));
+    let xb = rows(&b.path().join("out/multirecess_orifice.csv"));
+    assert_eq!(xa.len(), xb.len());
+    for (p, q) in xa.iter().zip(&xb) {
+        for (name, sign) in [
+            ("attitude_deg", -1.0),
+            ("kxy", -1.0),
+            ("cyx", -1.0),
+            ("kxx", 1.0),
+            ("cyy", 1.0),
+            ("eccentricity", 1.0),
+            ("mcrit", 1.0),
+        ] {
+            close(sign * value(p, name), value(q, name), 1e-7, name);
+        }
+        for (k, j) in [(1, 4), (2, 3), (3, 2), (4, 1)] {
+            let name = |k: usize| format!("recess_pressure_{k}_pa");
+            close(value(p, &name(j)), value(q, &name(k)), 1e-7, &name(k));
+        }
+    }
+}
