@@ -96,7 +96,7 @@ fn at_rest_the_table_is_physical_and_finite() {
     let (r, tmp) = sweep_text(&config("multirecess_capillary_hydrostatic.toml"), "rest");
     r.expect_code(0);
     let rows = rows(&tmp.path().join("out/multirecess_capillary_hydrostatic.csv"));
-    assert_eq!(rows.len(), 3);
+    assert_eq!(rows.len(), 4);
     let c = 1.0e-4;
     for r in &rows {
         assert_eq!(r["status"], "ok");
@@ -123,7 +123,7 @@ fn at_rest_the_table_is_physical_and_finite() {
         same(2.0e6 * q, value(r, "pumping_power_w"), "pumping power");
     }
     // The journal moves towards recess 1 (along x): its pressure rises, the opposite falls.
-    let r = &rows[1];
+    let r = &rows[2];
     assert!(value(r, "recess_pressure_1_pa") > 1.0e6 && value(r, "recess_pressure_3_pa") < 1.0e6);
 }
 
