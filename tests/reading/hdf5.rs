@@ -40,8 +40,12 @@ fn the_hdf5_reader_sees_the_csv_values_for_every_dataset_of_every_golden_table()
         // And the two files interpolate alike at every cell centre (same grid, same sort).
         let g5 = open(&golden(&format!("{stem}.h5")));
         // Over S where the table has it (eccentricity sweeps are re-read over S); a table
-        // over speed and load is read over its own axes.
-        let g5 = if g5.axes().iter().any(|a| a.name == "speed_rpm") {
+        // over speed and load is read over its own axes, and so is a table at rest (a
+        // hydrostatic multirecess table: S = 0 on every row).
+        let at_rest = csv
+            .column("sommerfeld")
+            .is_some_and(|s| s.iter().all(|&x| x == 0.0));
+        let g5 = if g5.axes().iter().any(|a| a.name == "speed_rpm") || at_rest {
             g5
         } else {
             g5.over_sommerfeld().unwrap().into_owned()
