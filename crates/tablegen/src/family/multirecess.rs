@@ -307,7 +307,7 @@ fn dimensionless_at(
     sol: &MultirecessSolution,
     sc: &Scales,
     f: f64,
-) -> Result<([[f64; 2]; 2], [[f64; 2]; 2]), GeometryError> {
+) -> Result<super::Coefficients, GeometryError> {
     let co = model.coefficients(sol, f * sc.speed_rad_s)?;
     Ok((
         co.stiffness_n_per_m.map(|r| r.map(|v| v / sc.stiffness())),
