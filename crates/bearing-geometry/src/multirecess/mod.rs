@@ -12,7 +12,8 @@
 //! - [`equilibrium`]: the recess closure at a journal position, equilibrium for a load;
 //! - [`ports`]: the lands at prescribed recess pressures (the seam for servo-valve feeds);
 //! - [`coefficients`]: stiffness and damping per excitation frequency, recess compressibility
-//!   included, with no factorization per frequency.
+//!   included, with no factorization per frequency;
+//! - [`active`]: servo valves on opposed recess pairs, the gains by superposition.
 //!
 //! ```
 //! use bearing_geometry::multirecess::*;
@@ -33,6 +34,7 @@
 //! assert!(k.stiffness_n_per_m[0][0] > 0.0);
 //! ```
 
+pub mod active;
 pub mod bearing;
 pub mod coefficients;
 pub mod equilibrium;
