@@ -179,15 +179,14 @@ impl MultirecessModel {
             }
             f
         };
-        let mut passive = [[C64::from(0.0); 2]; 2];
-        for j in 0..2 {
-            let f = force(j);
-            for i in 0..2 {
-                passive[i][j] = -(C64::from(h.force_per_displacement[i][j])
+        let columns = [force(0), force(1)];
+        let passive: [[C64; 2]; 2] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                -(C64::from(h.force_per_displacement[i][j])
                     + jw * h.force_per_velocity[i][j]
-                    + f[i]);
-            }
-        }
+                    + columns[j][i])
+            })
+        });
         Ok(ValveResponse {
             frequency_rad_s,
             passive,
