@@ -384,3 +384,40 @@ fn cross_coupled_feedback_trends() {
         "no over-compensation at the largest gain"
     );
 }
+
+/// Benchmark (not a timed test): the gain and frequency axes of an active point, 30
+/// frequencies x 21 x 21 (P gain, cross-coupling) gains, at the hybrid point of the trend
+/// test: the per-frequency responses (no factorization of the film) and the coefficients
+/// at every gain.
+#[test]
+#[ignore]
+fn bench_gain_frequency_points() {
+    let omega = 1500.0 * std::f64::consts::PI / 30.0;
+    let m = model(omega);
+    let s = m.equilibrium(2000.0, &bearing_geometry::NewtonOptions::default()).unwrap();
+    let pockets = ActivePockets::four_recess_xy(valve());
+    let freqs: Vec<f64> = (1..=30).map(|k| k as f64 * 0.1 * omega).collect();
+    let gains: Vec<(f64, f64)> = (0..21)
+        .flat_map(|a| (0..21).map(move |b| (a as f64 * 1e3, b as f64 * 0.2)))
+        .collect();
+    let t = std::time::Instant::now();
+    let responses: Vec<_> = freqs
+        .iter()
+        .map(|&w| m.valve_response(&s, &pockets, w).unwrap())
+        .collect();
+    let t_resp = t.elapsed().as_secs_f64();
+    let t = std::time::Instant::now();
+    let mut acc = 0.0;
+    for (r, &w) in responses.iter().zip(&freqs) {
+        for &(g, k_g) in &gains {
+            let (k, b) = r.coefficients(&laws(g, 0.0, k_g, w));
+            acc += k[0][1] + b[1][0];
+        }
+    }
+    let t_gain = t.elapsed().as_secs_f64();
+    let n = (freqs.len() * gains.len()) as f64;
+    println!(
+        "{} frequencies: responses {:.2} ms ({:.3} ms each); {} gain-frequency points: {:.2} ms, {:.2e} points/s (checksum {acc:.3e})",
+        freqs.len(), t_resp * 1e3, t_resp * 1e3 / freqs.len() as f64, n, t_gain * 1e3, n / t_gain
+    );
+}
