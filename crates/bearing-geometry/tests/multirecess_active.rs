@@ -394,7 +394,9 @@ fn cross_coupled_feedback_trends() {
 fn bench_gain_frequency_points() {
     let omega = 1500.0 * std::f64::consts::PI / 30.0;
     let m = model(omega);
-    let s = m.equilibrium(2000.0, &bearing_geometry::NewtonOptions::default()).unwrap();
+    let s = m
+        .equilibrium(2000.0, &bearing_geometry::NewtonOptions::default())
+        .unwrap();
     let pockets = ActivePockets::four_recess_xy(valve());
     let freqs: Vec<f64> = (1..=30).map(|k| k as f64 * 0.1 * omega).collect();
     let gains: Vec<(f64, f64)> = (0..21)

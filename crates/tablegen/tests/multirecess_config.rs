@@ -49,13 +49,13 @@ fn the_base_config_is_a_multirecess_family() {
     assert!(plan.family.equilibrium_axes().is_empty());
     let swept = edited(
         "eccentricity = [0.2]",
-        "eccentricity = [0.2]\nsupply-pressure-pa = [0.0, 1.0e6]",
+        "eccentricity = [0.2]\nsupply-pressure-pa = [5.0e5, 1.0e6]",
     );
     let plan = tablegen::parse(&swept).unwrap();
     let axes = plan.family.equilibrium_axes();
     assert_eq!(axes.len(), 1);
     assert_eq!(axes[0].name, "supply_pressure");
-    assert_eq!(axes[0].values, vec![0.0, 1.0e6]);
+    assert_eq!(axes[0].values, vec![5.0e5, 1.0e6]);
     assert_eq!(plan.n_equilibrium_points(), 2);
 }
 
@@ -147,7 +147,7 @@ fn bad_input_names_the_key_and_the_rule() {
             "negative supply",
             edited("supply-pressure-pa = 2.0e6", "supply-pressure-pa = -1.0"),
             "operating.supply-pressure-pa",
-            ">= 0",
+            "must be positive",
         ),
         (
             "zero depth",
@@ -179,7 +179,7 @@ fn bad_input_names_the_key_and_the_rule() {
                 1,
             ),
             "operating.supply-pressure-pa",
-            "must be positive at rest",
+            "not available in tables yet",
         ),
         (
             "centred journal",

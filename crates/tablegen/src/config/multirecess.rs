@@ -1,7 +1,7 @@
 //! The `[bearing]` table of the multirecess hybrid journal bearing (`type = "multirecess"`,
 //! issue 12) and the `[operating]` / `[sweep]` keys it reads: the recesses, the restrictor,
 //! the supply pressure (`operating.supply-pressure-pa` or the axis
-//! `sweep.supply-pressure-pa`; 0 = supply off), the lubricant density and bulk modulus.
+//! `sweep.supply-pressure-pa`), the lubricant density and bulk modulus.
 //!
 //! The bearing is physical throughout: `[operating]` is required, with `speed-rpm = 0` for a
 //! purely hydrostatic bearing (journal at rest: a table over `sweep.eccentricity` only, see
@@ -21,8 +21,15 @@ use serde::Deserialize;
 use std::sync::Arc;
 
 /// Supply pressure (Pa, gauge), `operating.supply-pressure-pa` and `sweep.supply-pressure-pa`:
-/// [0, 1e9] (0: supply off, recesses vented).
-pub const SUPPLY_PRESSURE_PA: Bounds = ranges::within(0.0, 1e9);
+/// (0, 1e9]. The supply off (recesses vented, `Feed::Vented`) is not tabulated: with
+/// Swift-Stieber cavitation the deep film's Couette flow through a recess at ambient pressure
+/// is not conserved where the recess edge cavitates, and the vent flows are then not
+/// physical (docs/multirecess.md, Limits); its forces and coefficients are (the grooved
+/// bearing's, tested in bearing-geometry).
+pub const SUPPLY_PRESSURE_PA: Bounds = ranges::positive_up_to(1e9);
+
+/// Why a supply pressure of 0 is refused.
+const NO_SUPPLY_OFF: &str = "the supply off (0, recesses vented) is not available in tables yet: its vent flows are not conserved under Swift-Stieber cavitation";
 /// Lubricant density (kg/m^3): (0, 1e5].
 pub const DENSITY_KG_M3: Bounds = ranges::positive_up_to(1e5);
 /// Recess depth (m): (0, 0.1].
@@ -99,7 +106,7 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     };
     recesses(&raw.recesses, bearing.recess_count)?;
     bearing.validate().map_err(geometry_rule)?;
-    let (design_pa, supply_axis) = supply(s, ro.supply_pressure_pa, at_rest)?;
+    let (design_pa, supply_axis) = supply(s, ro.supply_pressure_pa)?;
     if let Some(k) = ro.bulk_modulus_pa {
         ranges::BULK_MODULUS_PA.check("operating.bulk-modulus-pa", k)?;
     }
@@ -307,49 +314,34 @@ fn restrictor(r: &RawRestrictor, density: Option<f64>) -> Result<Restrictor, Con
 /// The supply pressure a designed restrictor is sized at, and the axis (empty: none).
 /// `operating.supply-pressure-pa` alone is the table's one supply pressure; with the axis
 /// `sweep.supply-pressure-pa` it is only the design pressure (default: the axis's first
-/// positive value).
-fn supply(s: &Section, single: Option<f64>, at_rest: bool) -> Result<(f64, Vec<f64>), ConfigError> {
+/// value).
+fn supply(s: &Section, single: Option<f64>) -> Result<(f64, Vec<f64>), ConfigError> {
+    let positive = |key: &str, p: f64| {
+        if p == 0.0 {
+            return Err(rule(key, format!("must be positive: {NO_SUPPLY_OFF}")));
+        }
+        SUPPLY_PRESSURE_PA.check(key, p)
+    };
     if let Some(p) = single {
-        SUPPLY_PRESSURE_PA.check("operating.supply-pressure-pa", p)?;
+        positive("operating.supply-pressure-pa", p)?;
     }
     let axis = match &s.raw.sweep.supply_pressure_pa {
         Some(v) => {
             let key = "sweep.supply-pressure-pa";
-            let v = common::axis(key, v, Range::NonNegative)?;
-            SUPPLY_PRESSURE_PA.check_all(key, &v)?;
+            let v = common::axis(key, v, Range::Finite)?;
+            v.iter().try_for_each(|&p| positive(key, p))?;
             v
         }
         None => Vec::new(),
     };
-    let first_positive = axis.iter().copied().find(|&p| p > 0.0);
-    let design = match (single, first_positive) {
-        (Some(p), _) => p,
-        (None, Some(p)) => p,
-        (None, None) if !axis.is_empty() => 0.0,
-        (None, None) => {
-            return Err(rule(
-                "operating.supply-pressure-pa",
-                "missing: give the supply pressure (Pa, gauge; 0 = supply off) or the axis sweep.supply-pressure-pa",
-            ))
-        }
-    };
-    let off = if axis.is_empty() {
-        design == 0.0
-    } else {
-        axis.contains(&0.0)
-    };
-    if at_rest && off {
-        let key = if axis.is_empty() {
-            "operating.supply-pressure-pa"
-        } else {
-            "sweep.supply-pressure-pa"
-        };
-        return Err(rule(
-            key,
-            "must be positive at rest (speed-rpm = 0): with the supply off the journal at rest carries no load",
-        ));
+    match (single, axis.first()) {
+        (Some(p), _) => Ok((p, axis)),
+        (None, Some(&p)) => Ok((p, axis)),
+        (None, None) => Err(rule(
+            "operating.supply-pressure-pa",
+            "missing: give the supply pressure (Pa, gauge) or the axis sweep.supply-pressure-pa",
+        )),
     }
-    Ok((design, axis))
 }
 
 /// What a table at rest cannot hold: groups scaled by the speed, frequencies.

@@ -120,7 +120,7 @@ impl Family for Multirecess {
         vec![Axis {
             name: "supply_pressure".into(),
             unit: "Pa".into(),
-            description: "supply pressure P_s upstream of the restrictors (gauge; 0: supply off, recesses vented)".into(),
+            description: "supply pressure P_s upstream of the restrictors (gauge)".into(),
             values: self.supply_pressure_pa.clone(),
         }]
     }
