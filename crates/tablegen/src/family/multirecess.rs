@@ -199,6 +199,7 @@ impl PointSolver for MultirecessSolver<'_> {
             }
             Target::Eccentricity(e) => along_load(model, e, self.ctx.newton)?,
         };
+        recesses_pressurized(&sol, *ps)?;
         let mut row = if omega > 0.0 {
             running_row(self.family, model, &sol, &point.frequency_ratio)?
         } else {
@@ -248,6 +249,27 @@ fn along_load(
         residual: s.force_n[1].abs() / s.force_n[0].hypot(s.force_n[1]),
         iterations: newton.max_iterations,
     })
+}
+
+/// Smallest recess pressure, relative to the supply, of a point whose flows are reported.
+const MIN_RECESS_RATIO: f64 = 1e-6;
+
+/// Refuse a point with a recess at ambient pressure: its edge cavitates and Swift-Stieber
+/// does not conserve the deep film's Couette flow there, so the recess flows are not
+/// physical (docs/multirecess.md, Limits).
+fn recesses_pressurized(sol: &MultirecessSolution, ps: f64) -> Result<(), GeometryError> {
+    match sol
+        .recess_pressures_pa
+        .iter()
+        .position(|&p| !(p > MIN_RECESS_RATIO * ps))
+    {
+        Some(k) => Err(GeometryError::Invalid(format!(
+            "recess {} at ambient pressure ({:.3e} Pa): its flow is not conserved under Swift-Stieber cavitation",
+            k + 1,
+            sol.recess_pressures_pa[k]
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// The load the film carries (N, along +x), refused where it does not carry one.
