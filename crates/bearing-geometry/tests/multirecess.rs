@@ -691,3 +691,203 @@ fn full_grid_equals_half_grid() {
     let k2 = full.coefficients(&s2, 0.0).unwrap().stiffness_n_per_m;
     matrix_close(&k2, &k1, 1e-8, "K full vs half grid");
 }
+
+/// The nonlinear force at running speed `w` (rad/s) with the recesses re-balanced, the
+/// journal at `(x, y)` (units of C), from the model moved to that speed.
+fn force_at_speed(m: &MultirecessModel, w: f64, x: f64, y: f64) -> [f64; 2] {
+    let o = Operating {
+        speed_rad_s: w,
+        ..*m.operating()
+    };
+    m.at_operating(&o)
+        .unwrap()
+        .at_position(x, y)
+        .unwrap()
+        .force_n
+}
+
+/// The velocity columns against finite differences of the nonlinear force. The Couette
+/// term of Reynolds' equation, `(Omega / 2) dh/dtheta` with `dh/dtheta = X sin - Y cos`
+/// (X, Y the journal position, m), is the squeeze term `dh/dt = -X' cos - Y' sin` of the
+/// velocity `(X', Y') = (Omega / 2) (Y, -X)`; over a recess too (its net Couette inflow is
+/// the land film's at its edges, its squeeze the journal's `dh/dt` over its area). A change
+/// `dOmega` of the speed at a fixed position is therefore, to the film and to the recess
+/// balances, the velocity `(dOmega / 2) (Y, -X)`, and with `F = -K q - B q'`:
+///
+///     B (Y, -X)^T = -2 dF/dOmega   (recesses re-balanced; steady: no compliance term).
+///
+/// Checked at rest (one-sided three-point difference from Omega = 0: the rest solve and two
+/// running solves at 0.5 and 1 rad/s; the capillary's force is affine in Omega there) and at
+/// 300 rad/s (central, step 0.3 rad/s), capillary and orifice, at three positions (on each
+/// axis one column of B, off the axes both), no cavitation (supply 2 MPa).
+///
+/// The two sides are different discretizations of the same term: Lund's velocity response
+/// takes `dh/dt` at the nodes, the speed difference the Couette fluxes at the faces, which
+/// inside a recess carry `6 DEEP_FILM` per unit length across the deep film and leave a
+/// pressure variation there of order `6 DEEP_FILM arc / DEEP_FILM^3` of the pressure unit
+/// (about 6e-4; the uniform recess of the Lund side has none). The difference must fall as
+/// the grid is refined (20, 40, 80 nodes per land) towards that floor, and stay below 1e-3 of
+/// `|B (Y, -X)|` on the finest grid. Observed (largest over the cases) 1.7e-3 / 8.2e-4 /
+/// 5.5e-4 (capillary) and 1.9e-3 / 8.6e-4 / 5.7e-4 (orifice); with DEEP_FILM = 300 (a trial,
+/// not kept: it costs round-off) 3.9e-4 / 1.4e-4 on the (0.3, 0) case at 40 / 80 nodes
+/// against 7.6e-4 / 5.4e-4, the floor falling with the deep film.
+#[test]
+fn velocity_columns_equal_speed_differences() {
+    for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
+        let mut worst = Vec::new();
+        for n in [20, 40, 80] {
+            worst.push(speed_difference_mismatch(kind, n));
+        }
+        println!("{kind:?}: largest mismatch at 20, 40, 80 nodes per land: {worst:?}");
+        assert!(
+            worst[0] > worst[1] && worst[1] > worst[2],
+            "{kind:?}: the mismatch does not fall with the grid: {worst:?}"
+        );
+        assert!(
+            worst[2] <= 1e-3,
+            "{kind:?}: mismatch {:.2e} on the finest grid",
+            worst[2]
+        );
+    }
+}
+
+/// The largest relative mismatch of `B (Y, -X)` and `-2 dF/dOmega` over the speeds and
+/// positions of [`velocity_columns_equal_speed_differences`] on `n` nodes per land.
+fn speed_difference_mismatch(kind: RestrictorKind, n: usize) -> f64 {
+    let m0 = model(
+        &four(design(kind, BETA)),
+        &op(0.0, supplied(), None),
+        (n, n / 2),
+    );
+    let c = m0.operating().clearance_m;
+    let mut worst = 0.0f64;
+    for speed in [0.0, 300.0] {
+        let m = m0.at_operating(&op(speed, supplied(), None)).unwrap();
+        for (x, y) in [(0.3, 0.0), (0.0, 0.3), (0.25, 0.1)] {
+            let s = m.at_position(x, y).unwrap();
+            assert!(
+                s.cavitated_fraction == 0.0,
+                "cavitated: {}",
+                s.cavitated_fraction
+            );
+            let b = m.coefficients(&s, 0.0).unwrap().damping_n_s_per_m;
+            let dfdw: Vec<f64> = if speed == 0.0 {
+                let (h, f0) = (0.5, s.force_n);
+                let f1 = force_at_speed(&m, h, x, y);
+                let f2 = force_at_speed(&m, 2.0 * h, x, y);
+                (0..2)
+                    .map(|i| (-3.0 * f0[i] + 4.0 * f1[i] - f2[i]) / (2.0 * h))
+                    .collect()
+            } else {
+                let h = 1e-3 * speed;
+                let fp = force_at_speed(&m, speed + h, x, y);
+                let fm = force_at_speed(&m, speed - h, x, y);
+                (0..2).map(|i| (fp[i] - fm[i]) / (2.0 * h)).collect()
+            };
+            let v = [y * c, -x * c];
+            let bv: Vec<f64> = (0..2).map(|i| b[i][0] * v[0] + b[i][1] * v[1]).collect();
+            let want: Vec<f64> = dfdw.iter().map(|d| -2.0 * d).collect();
+            let off = (bv[0] - want[0]).hypot(bv[1] - want[1]) / want[0].hypot(want[1]);
+            println!("{n} {kind:?}, speed {speed}, ({x}, {y}): B v = {bv:?}, -2 dF/dOmega = {want:?}, off {off:.2e}");
+            worst = worst.max(off);
+        }
+    }
+    worst
+}
+
+/// Closed form of the single recessed pad's impedance at rest, short-bearing limit, with
+/// recess compressibility (docs/multirecess.md, "Closed form: dynamics"): `(K, B)` at
+/// excitation `w` (rad/s; `w = 0`: the limit `B = Im Z / w`).
+fn single_recess_impedance(o: &Operating, l: f64, alpha: f64, c_v: f64, w: f64) -> (f64, f64) {
+    let (r, len, cl, mu) = (o.radius_m(), o.length_m, o.clearance_m, o.viscosity_pa_s);
+    let s = (0.5 * alpha).sin();
+    let kappa = r / (3.0 * mu * (1.0 - l) * len);
+    let g = kappa * cl.powi(3) * alpha / (1.0 - BETA);
+    let a_eff = r * len * (1.0 + l) * s;
+    let a = 6.0 * kappa * BETA * PS * cl * cl * s;
+    let i_rec = 0.5 * alpha + 0.5 * alpha.sin();
+    let b_land = mu * r * len.powi(3) / cl.powi(3)
+        * ((1.0 - l).powi(3) * i_rec / 4.0 + (std::f64::consts::PI - i_rec));
+    if w == 0.0 {
+        return (
+            a_eff * a / g,
+            a_eff * a_eff / g - a_eff * a * c_v / (g * g) + b_land,
+        );
+    }
+    let z = Complex::new(a_eff, 0.0) * Complex::new(a, w * a_eff) / Complex::new(g, w * c_v)
+        + Complex::new(0.0, w * b_land);
+    (z.re, z.im / w)
+}
+
+/// The model's `(K, B)` of the single recess at `L/D = ld` at the dimensionless
+/// frequencies `w c / G` (G the centred recess conductance, c = V / K_oil), with the closed
+/// form's.
+fn single_recess_dynamics(ld: f64, n: usize, ratios: &[f64]) -> Vec<((f64, f64), (f64, f64))> {
+    let (alpha, l) = (60f64.to_radians(), 0.5);
+    let b = MultirecessBearing {
+        recess_count: 1,
+        arc: alpha,
+        length_fraction: l,
+        first_center: 0.0,
+        depth_m: 5e-4,
+        restrictor: design(RestrictorKind::Capillary, BETA),
+    };
+    let mut o = op(0.0, supplied(), Some(BULK));
+    o.length_m = ld * o.diameter_m;
+    let mut grid = GridSpec::uniform(n, n / 8);
+    grid.circumferential_clustering = 6.0;
+    let m = MultirecessModel::new(&b, &o, &grid, Cavitation::SwiftStieber).unwrap();
+    let s = m.at_position(0.0, 0.0).unwrap();
+    let c_v = m.recess_volume_m3() / BULK;
+    let kappa = o.radius_m() / (3.0 * o.viscosity_pa_s * (1.0 - l) * o.length_m);
+    let g = kappa * o.clearance_m.powi(3) * alpha / (1.0 - BETA);
+    ratios
+        .iter()
+        .map(|&q| {
+            let w = q * g / c_v;
+            let co = m.coefficients(&s, w).unwrap();
+            let got = (co.stiffness_n_per_m[0][0], co.damping_n_s_per_m[0][0]);
+            (got, single_recess_impedance(&o, l, alpha, c_v, w))
+        })
+        .collect()
+}
+
+/// The displacement and velocity columns of a single recess with a capillary restrictor,
+/// at rest, with recess compressibility, reproduce the closed form of the recessed pad
+/// (short-bearing limit, derived in docs/multirecess.md) over frequency: `w c / G` = 0, 0.3
+/// and 3 (where the compliance already carries most of the recess's flow). The damping has
+/// three parts: the squeeze of the recess volume and of the half-lands that drains through
+/// the restrictor-land balance, the compliance's phase lag (negative), and the squeeze
+/// films of the lands. As for the stiffness, the model's error is first order in L/D (the
+/// circumferential flow round the recess), so the linear extrapolation from L/D = 0.05 and
+/// 0.025 must meet the closed form. Tolerance 1.5 % (the stiffness test's 1 % with the
+/// squeeze films' own grid error; 160 nodes per land); observed (printed) <= 0.63 % (K at
+/// w c/G = 0.3), B within 0.2 %.
+#[test]
+fn single_recess_dynamics_match_the_closed_form() {
+    let ratios = [0.0, 0.3, 3.0];
+    let a = single_recess_dynamics(0.05, 160, &ratios);
+    let b = single_recess_dynamics(0.025, 160, &ratios);
+    for (k, q) in ratios.iter().enumerate() {
+        let ((ka, ba), (kwa, bwa)) = a[k];
+        let ((kb, bb), (kwb, bwb)) = b[k];
+        let k_ex = 2.0 * kb / kwb - ka / kwa;
+        let b_ex = 2.0 * bb / bwb - ba / bwa;
+        println!(
+            "w c/G = {q}: K/K_closed {:.5} (L/D 0.05), {:.5} (0.025), {k_ex:.5} (L/D -> 0); B/B_closed {:.5}, {:.5}, {b_ex:.5}",
+            ka / kwa, kb / kwb, ba / bwa, bb / bwb
+        );
+        assert_close(
+            k_ex,
+            1.0,
+            1.5e-2,
+            &format!("K / closed form at w c/G = {q}"),
+        );
+        assert_close(
+            b_ex,
+            1.0,
+            1.5e-2,
+            &format!("B / closed form at w c/G = {q}"),
+        );
+    }
+}
