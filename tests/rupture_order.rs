@@ -64,6 +64,14 @@ fn quantities(ld: f64, s: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 12]
     ]
 }
 
+/// [`quantities`], NaN (and a message) where the equilibrium fails.
+fn try_quantities(ld: f64, s: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 12] {
+    std::panic::catch_unwind(|| quantities(ld, s, nt, nz, subcell)).unwrap_or_else(|_| {
+        eprintln!("FAILED: L/D {ld} S {s} {nt} x {nz} sub-cell {subcell}");
+        [f64::NAN; 12]
+    })
+}
+
 /// Scale of quantity `q` for the negligible and small-entry rules: the largest entry of its
 /// matrix for a coefficient, its own magnitude for a static quantity.
 fn scale(f: &[f64; 12], q: usize) -> f64 {
@@ -182,6 +190,47 @@ fn full_table_heavily_loaded_rows() {
 /// Cost of the sub-cell boundary per equilibrium point (printed; the machine is shared, so
 /// nothing is asserted): Lund & Thomsen's bearing, L/D 0.5, 40 x 20 nodes per land, the
 /// heavily loaded Sommerfeld numbers, each solved `REPS` times with and without, alternating.
+/// The static force along a line of journal positions, with and without the sub-cell
+/// boundary (printed, informational): two-groove bearing, L/D 0.5, 20 x 10 nodes per land,
+/// from the equilibrium at S = 0.086 in steps of 2e-4 along x. The largest second difference
+/// of the force against the median one shows a jump where a node changes side: the
+/// first-order boundary's force is continuous (a kink), the sub-cell force jumps
+/// (docs/rupture-boundary.md, "Why it is not the default").
+#[test]
+#[ignore]
+fn force_along_a_line_across_set_changes() {
+    let b = JournalBearing::grooved(0.5, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let m = Model::new(&b, &GridSpec::uniform(20, 10), Cavitation::SwiftStieber).expect("model");
+    let e = m.at_sommerfeld(0.086, &Default::default()).expect("eq");
+    for on in [false, true] {
+        let f: Vec<[f64; 2]> = (-40..=40)
+            .map(|k| {
+                let x = e.x + k as f64 * 2e-4;
+                with_subcell_rupture_default(on, || m.at_position(x, e.y, None))
+                    .expect("position")
+                    .0
+                    .force
+            })
+            .collect();
+        let d2: Vec<f64> = (1..f.len() - 1)
+            .map(|i| (f[i + 1][0] - 2.0 * f[i][0] + f[i - 1][0]).abs())
+            .collect();
+        let mut sorted = d2.clone();
+        sorted.sort_by(f64::total_cmp);
+        let (k, big) = d2
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .expect("points");
+        eprintln!(
+            "sub-cell {on}: |Fx| {:.4}, largest second difference {big:.3e} at step {} (median {:.3e})",
+            f[k + 1][0].abs(),
+            k as i64 - 39,
+            sorted[sorted.len() / 2]
+        );
+    }
+}
+
 #[test]
 #[ignore]
 fn cost_per_point() {
@@ -190,6 +239,18 @@ fn cost_per_point() {
     let m = Model::new(&b, &GridSpec::uniform(40, 20), Cavitation::SwiftStieber).expect("model");
     let ss = [0.194, 0.151, 0.133, 0.116, 0.086, 0.042];
     let mut t = [0.0f64; 2];
+    for on in [false, true] {
+        let f0 = reynolds_core::factorizations_on_this_thread();
+        for &s in &ss {
+            with_subcell_rupture_default(on, || m.at_sommerfeld(s, &Default::default()))
+                .expect("equilibrium");
+        }
+        let f1 = reynolds_core::factorizations_on_this_thread();
+        eprintln!(
+            "sub-cell {on}: {:.1} factorizations per point (all grids)",
+            (f1 - f0) as f64 / ss.len() as f64
+        );
+    }
     for _ in 0..REPS {
         for (k, on) in [false, true].into_iter().enumerate() {
             let start = std::time::Instant::now();
@@ -258,4 +319,131 @@ fn subcell_stiffness_matches_central_differences() {
     eprintln!("largest difference / largest entry: {errs:?}");
     checks.in_range(errs[1], 0.0, errs[0], "difference shrinks with the grid");
     checks.finish("sub-cell stiffness vs central differences");
+}
+
+/// Grids of the least-squares order study: 20 x 10 to 226 x 113 nodes per land in steps of
+/// sqrt(2).
+const LS_GRIDS: [(usize, usize); 8] = [
+    (20, 10),
+    (28, 14),
+    (40, 20),
+    (57, 28),
+    (80, 40),
+    (113, 57),
+    (160, 80),
+    (226, 113),
+];
+/// Reference grid of the order study, and the grid that estimates the reference's own error
+/// (`|f_ref - f_mid| / 3`, second order from the mid grid to the reference).
+const LS_REF: (usize, usize) = (640, 320);
+const LS_MID: (usize, usize) = (320, 160);
+/// An error enters the fit only when it exceeds this multiple of the reference's estimated
+/// error (and of roundoff-level noise, [`NEGLIGIBLE`] x 0.01 of the matrix's largest entry).
+const LS_MARGIN: f64 = 5.0;
+
+/// Least-squares slope of `log|e|` against `log h` (`h = 1 / nt`) over the points given.
+fn ls_slope(pts: &[(f64, f64)]) -> f64 {
+    let n = pts.len() as f64;
+    let (mx, my) = pts
+        .iter()
+        .fold((0.0, 0.0), |(a, b), &(x, y)| (a + x / n, b + y / n));
+    let sxy: f64 = pts.iter().map(|&(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = pts.iter().map(|&(x, _)| (x - mx).powi(2)).sum();
+    sxy / sxx
+}
+
+/// Per quantity: the least-squares order over [`LS_GRIDS`] against the reference (NaN when
+/// fewer than 3 errors are usable) and the number of grids used, and the 40 x 20 error
+/// (relative to the reference value, and relative to the matrix's largest entry).
+fn ls_study(ld: f64, s: f64, subcell: bool, reference: &[f64; 12], mid: &[f64; 12]) {
+    let f: Vec<[f64; 12]> = LS_GRIDS
+        .iter()
+        .map(|&(nt, nz)| try_quantities(ld, s, nt, nz, subcell))
+        .collect();
+    let mut line = format!("LS L/D {ld} S {s} sub-cell {subcell:5}:");
+    let mut coarse = String::from("    40x20 err % (of value / of matrix max):");
+    for q in 0..12 {
+        let sc = scale(reference, q);
+        let ref_err = (reference[q] - mid[q]).abs() / 3.0;
+        let floor = (LS_MARGIN * ref_err).max(1e-6 * sc);
+        let pts: Vec<(f64, f64)> = LS_GRIDS
+            .iter()
+            .zip(&f)
+            .filter(|(_, fh)| (fh[q] - reference[q]).abs() > floor)
+            .map(|(&(nt, _), fh)| ((1.0 / nt as f64).ln(), (fh[q] - reference[q]).abs().ln()))
+            .collect();
+        let p = if pts.len() >= 3 {
+            ls_slope(&pts)
+        } else {
+            f64::NAN
+        };
+        if std::env::var("LS_VERBOSE").is_ok() {
+            let e: Vec<String> = f
+                .iter()
+                .map(|fh| format!("{:+.2e}", (fh[q] - reference[q]) / sc))
+                .collect();
+            eprintln!(
+                "  L/D {ld} S {s} {} sub-cell {subcell} err/scale: {} (ref err {:.1e})",
+                NAMES[q],
+                e.join(" "),
+                ref_err / sc
+            );
+        }
+        line += &format!(" {}={:.2}({})", NAMES[q], p, pts.len());
+        let e = f[2][q] - reference[q];
+        coarse += &format!(
+            " {}={:+.2}/{:+.3}",
+            NAMES[q],
+            100.0 * e / reference[q].abs(),
+            100.0 * e / sc
+        );
+    }
+    eprintln!("{line}\n{coarse}");
+}
+
+/// The least-squares order study of docs/rupture-boundary.md: for every heavily loaded row
+/// (S <= 0.2) of the two-groove bearing at L/D 0.5 and 1, the slope of `log|f_h - f_ref|`
+/// over [`LS_GRIDS`] against a 640 x 320 sub-cell reference, restricted to errors above
+/// [`LS_MARGIN`] times the reference's own estimated error; with and without the sub-cell
+/// boundary. Printed (slow: about ten minutes on a shared machine).
+#[test]
+#[ignore]
+fn least_squares_order_study() {
+    let only: Option<Vec<f64>> = std::env::var("LS_ROWS")
+        .ok()
+        .map(|v| v.split(',').map(|x| x.parse().expect("LS_ROWS")).collect());
+    let rows: Vec<(f64, f64)> = [0.5, 1.0]
+        .iter()
+        .flat_map(|&ld| [0.194, 0.151, 0.116, 0.086, 0.042].map(|s| (ld, s)))
+        .filter(|&(ld, s)| {
+            only.as_ref()
+                .is_none_or(|o| o.chunks(2).any(|c| c == [ld, s]))
+        })
+        .collect();
+    let threads: usize = std::env::var("LS_THREADS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1);
+    let chunks: Vec<Vec<(f64, f64)>> = (0..threads)
+        .map(|k| rows.iter().copied().skip(k).step_by(threads).collect())
+        .collect();
+    std::thread::scope(|sc| {
+        for chunk in &chunks {
+            sc.spawn(move || {
+                for &(ld, s) in chunk {
+                    let r = quantities(ld, s, LS_REF.0, LS_REF.1, true);
+                    let m = quantities(ld, s, LS_MID.0, LS_MID.1, true);
+                    eprintln!("REF L/D {ld} S {s}: {r:?}\nMID {m:?}");
+                    let modes: &[bool] = if std::env::var("LS_SUBCELL_ONLY").is_ok() {
+                        &[true]
+                    } else {
+                        &[false, true]
+                    };
+                    for &subcell in modes {
+                        ls_study(ld, s, subcell, &r, &m);
+                    }
+                }
+            });
+        }
+    });
 }

@@ -2,14 +2,16 @@
 //! Swift-Stieber (the complementarity problem by the primal-dual active-set iteration of the
 //! [`super`] docs), with injection eliminated by the Woodbury identity.
 
+use super::anderson::Anderson;
 use super::{rupture, Cavitation, LcpOptions, StaticSolution};
 
 /// Most solves of the ghost-value iteration of a settled Swift-Stieber solution, and the
-/// change of the pressures (relative to the largest) at which it stops.
+/// change of the pressures (relative to the largest) at which it stops: well below the
+/// equilibrium iterations' force tolerance (1e-9), so that they see a smooth force.
 const GHOST_ITERATIONS: usize = 30;
-const GHOST_TOL: f64 = 1e-8;
-/// Relaxation of the ghost values between solves.
-const GHOST_RELAX: f64 = 0.5;
+const GHOST_TOL: f64 = 1e-12;
+/// History of the Anderson acceleration of the ghost values.
+const GHOST_DEPTH: usize = 6;
 use crate::assembly::{Edges, Entry, Pattern, Reynolds};
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
@@ -251,48 +253,65 @@ impl Reynolds {
     }
 
     /// The static pressures with the ghost values of the sub-cell rupture boundary at the
-    /// first cavitated nodes (see [`super::rupture`]), by repeated solves on the factorization
-    /// of the settled set until the ghost values settle.
+    /// first cavitated nodes (see [`super::rupture`]): the fixed point `g = Phi(p(g))` of the
+    /// ghost values `g`, where `p(g)` is the solve on the factorization of the settled set
+    /// (only the right-hand side changes) and `Phi` the double-root fit, by Anderson
+    /// acceleration (the map's derivative is near -1 where the boundary lies well before the
+    /// cavitated node, so plain iteration oscillates).
     fn ghost_correct(&self, prob: &mut Problem, active: &[bool], llt: &Llt<usize, f64>) {
         let pat = &*self.pattern;
-        let n = pat.node.len();
         let pscale = prob
             .p
             .iter()
             .fold(0.0f64, |s, v| s.max(v.abs()))
             .max(1e-300);
-        let mut prev: Vec<rupture::Cut> = Vec::new();
+        let cuts = rupture::cuts(pat, &prob.p, active);
+        if cuts.is_empty() {
+            return;
+        }
+        let mut g: Vec<f64> = cuts.iter().map(|c| c.ghost).collect();
+        let mut acc = Anderson::new(GHOST_DEPTH);
         for _ in 0..GHOST_ITERATIONS {
-            let mut cuts = rupture::cuts(pat, &prob.p, active);
-            // Under-relaxed: the map from ghost values to ghost values has a derivative near
-            // -1 where the boundary lies well before the cavitated node.
-            if prev.len() == cuts.len() {
-                for (c, o) in cuts.iter_mut().zip(&prev) {
-                    if (c.u, c.side) == (o.u, o.side) {
-                        c.ghost = GHOST_RELAX * c.ghost + (1.0 - GHOST_RELAX) * o.ghost;
-                    }
-                }
-            }
-            let mut x = Mat::<f64>::zeros(n, 1);
-            for u in (0..n).filter(|&u| !active[u]) {
-                x[(u, 0)] = prob.b[u];
-            }
-            for c in &cuts {
-                let (f, _) = pat.faces[c.u][c.side];
-                x[(c.u, 0)] += Pattern::g_of(f, &prob.gt, &prob.gz) * c.ghost;
-            }
-            llt.solve_in_place(x.as_mut());
-            let mut change = 0.0f64;
-            for u in 0..n {
-                let m = pat.node[u];
-                change = change.max((x[(u, 0)] - prob.p[m]).abs());
-                prob.p[m] = x[(u, 0)];
-            }
-            prev = cuts;
+            let change = self.ghost_solve(prob, active, llt, &cuts, &g);
             if change <= GHOST_TOL * pscale {
                 break;
             }
+            let image: Vec<f64> = rupture::cuts(pat, &prob.p, active)
+                .iter()
+                .map(|c| c.ghost)
+                .collect();
+            g = acc.step(&g, &image);
         }
+    }
+
+    /// One solve of [`Reynolds::ghost_correct`]: the pressures with ghost values `g` at the
+    /// cut faces `cuts` into `prob.p`; returns the largest change of a pressure.
+    fn ghost_solve(
+        &self,
+        prob: &mut Problem,
+        active: &[bool],
+        llt: &Llt<usize, f64>,
+        cuts: &[rupture::Cut],
+        g: &[f64],
+    ) -> f64 {
+        let pat = &*self.pattern;
+        let n = pat.node.len();
+        let mut x = Mat::<f64>::zeros(n, 1);
+        for u in (0..n).filter(|&u| !active[u]) {
+            x[(u, 0)] = prob.b[u];
+        }
+        for (c, &gc) in cuts.iter().zip(g) {
+            let (f, _) = pat.faces[c.u][c.side];
+            x[(c.u, 0)] += Pattern::g_of(f, &prob.gt, &prob.gz) * gc;
+        }
+        llt.solve_in_place(x.as_mut());
+        let mut change = 0.0f64;
+        for u in 0..n {
+            let m = pat.node[u];
+            change = change.max((x[(u, 0)] - prob.p[m]).abs());
+            prob.p[m] = x[(u, 0)];
+        }
+        change
     }
 
     /// One active-set update: free nodes with negative pressure join the cavitated set,
@@ -439,8 +458,10 @@ impl Reynolds {
             _ => None,
         };
         let hc = c.restrict(&pat.grid, h);
+        // Only the coarse set is used: no sub-cell boundary there.
         let lcp = LcpOptions {
             return_unsettled: true,
+            subcell_rupture: false,
             ..*opts
         };
         let sc = c.solver.solve_injected(

@@ -16,6 +16,7 @@
 //! - [`perturb`]: Lund's perturbation solves and the port responses of an injected film;
 //! - [`dense`]: the perturbation problem as dense matrices, for independent checks.
 
+mod anderson;
 mod dense;
 #[cfg(test)]
 mod injection_tests;
