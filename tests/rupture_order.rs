@@ -447,3 +447,52 @@ fn least_squares_order_study() {
         }
     });
 }
+
+/// Damping symmetry with the sub-cell boundary. B of a Swift-Stieber film is symmetric in the
+/// continuum (PHYSICS.md: the perturbation operator is symmetric definite); the sub-cell
+/// boundary's extension of the perturbation to the `t > 1` nodes weights the velocity source
+/// and the force integral differently, so the discrete B is not exactly symmetric
+/// (docs/rupture-boundary.md). The asymmetry is a discretization error and must vanish with
+/// the grid: at 160 x 80 it is asserted below [`SUBCELL_ASYMMETRY_TOL`] of the largest |B|
+/// and at least 4 times (first order from 40 x 20) smaller than at 40 x 20, at the journal
+/// positions of `damping_is_symmetric_swift_stieber` (tests/validation.rs), two-groove L/D
+/// 0.5 and plain L/D 1 bearings. Measured: 40 x 20 0.09 % to 2.0 % (plain L/D 1 at
+/// (0.6, 0.5)), 160 x 80 below 0.02 %.
+const SUBCELL_ASYMMETRY_TOL: f64 = 0.001;
+#[test]
+fn subcell_damping_asymmetry_shrinks_with_the_grid() {
+    let plain = JournalBearing::plain(1.0).expect("bearing");
+    let grooved = JournalBearing::grooved(0.5, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
+    let mut checks = Checks::new();
+    for (name, b) in [("plain L/D 1", &plain), ("two-groove L/D 0.5", &grooved)] {
+        for (x, y) in [(0.3, 0.4), (0.6, 0.5)] {
+            let asym: Vec<f64> = [(40, 20), (160, 80)]
+                .iter()
+                .map(|&(nt, nz)| {
+                    let m = Model::new(b, &GridSpec::uniform(nt, nz), Cavitation::SwiftStieber)
+                        .expect("model");
+                    let d = with_subcell_rupture_default(true, || m.at_position(x, y, None))
+                        .expect("solve")
+                        .0
+                        .damping;
+                    (d[0][1] - d[1][0]).abs() / max_abs(&d)
+                })
+                .collect();
+            eprintln!("{name} at ({x}, {y}): |Bxy - Byx| / max|B| = {:.2e}, {:.2e} (40x20, 160x80)", asym[0], asym[1]);
+            let label = format!("{name} at ({x}, {y})");
+            checks.in_range(
+                asym[1],
+                0.0,
+                SUBCELL_ASYMMETRY_TOL,
+                &format!("{label}: 160 x 80 asymmetry"),
+            );
+            checks.in_range(
+                asym[1],
+                0.0,
+                asym[0] / 4.0,
+                &format!("{label}: asymmetry shrinks at least 4 times"),
+            );
+        }
+    }
+    checks.finish("sub-cell damping asymmetry");
+}
