@@ -16,7 +16,9 @@
 //!
 //! Run with `cargo test --release -p bearing-tables --test rupture_order -- --nocapture` to see
 //! the table. The full table over every heavily loaded row of both L/D (and a 320 x 160
-//! reference) is `#[ignore]`d for time and transcribed in docs/rupture-boundary.md.
+//! reference) and the least-squares order study over eight grids against a 640 x 320
+//! reference ([`least_squares_order_study`], the measure docs/rupture-boundary.md reports) are
+//! `#[ignore]`d for time.
 
 mod common;
 
