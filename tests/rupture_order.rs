@@ -480,7 +480,10 @@ fn subcell_damping_asymmetry_shrinks_with_the_grid() {
                     (d[0][1] - d[1][0]).abs() / max_abs(&d)
                 })
                 .collect();
-            eprintln!("{name} at ({x}, {y}): |Bxy - Byx| / max|B| = {:.2e}, {:.2e} (40x20, 160x80)", asym[0], asym[1]);
+            eprintln!(
+                "{name} at ({x}, {y}): |Bxy - Byx| / max|B| = {:.2e}, {:.2e} (40x20, 160x80)",
+                asym[0], asym[1]
+            );
             let label = format!("{name} at ({x}, {y})");
             checks.in_range(
                 asym[1],
