@@ -3,6 +3,7 @@
 //! Data flows one way: TOML config -> validated plan -> parallel evaluation of the
 //! equilibrium points -> [`table::Table`] -> writers ([`io`]).
 
+pub mod accuracy;
 pub mod actuation;
 pub mod assemble;
 pub mod compare;

@@ -5,6 +5,7 @@
 //! depend on the number of threads or on the order in which points finish: the output is
 //! bit-for-bit the same for any thread count.
 
+use crate::accuracy::{self, annotate::Estimates, solve::Solvers, Refinement};
 use crate::config::{Plan, Rotation};
 use crate::family::PointRow;
 use crate::table::Table;
@@ -27,8 +28,51 @@ pub struct SweepResult {
     pub points: usize,
     /// Failed equilibrium points by reason kind.
     pub failures: BTreeMap<String, usize>,
-    /// Total factorizations over all points.
+    /// Total factorizations over all points (on every grid of their estimates).
     pub factorizations: usize,
+    /// The estimates: the worst `err_max` of the valid rows, the points without one, the
+    /// grids the points' values come from.
+    pub accuracy: AccuracySummary,
+}
+
+/// What a sweep's summary says of its discretization errors.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct AccuracySummary {
+    /// The largest `err_max` over the valid rows (None: no estimate).
+    pub worst: Option<f64>,
+    /// Valid rows without an estimate (a coarse point failed).
+    pub unavailable: usize,
+    /// Valid rows whose estimate exceeds `solver.accuracy` (at the last grid of the ladder).
+    pub above_target: usize,
+    /// Grids the computed points' values come from, with their point counts.
+    pub grids: Vec<(bearing_geometry::GridSpec, usize)>,
+}
+
+/// The summary of a table's `err_max` column.
+fn accuracy_summary(plan: &Plan, table: &Table, grids: &[Option<bearing_geometry::GridSpec>]) -> AccuracySummary {
+    let mut s = AccuracySummary {
+        grids: accuracy::annotate::grids_used(grids),
+        ..AccuracySummary::default()
+    };
+    let Some(q) = table.quantities.iter().find(|q| q.name == accuracy::annotate::ERR_MAX) else {
+        return s;
+    };
+    let target = match plan.refinement {
+        Refinement::Target { accuracy, .. } => accuracy,
+        _ => f64::INFINITY,
+    };
+    for (r, &e) in q.values.iter().enumerate() {
+        if crate::table::is_failure(&table.status[r]) {
+            continue;
+        }
+        if e.is_nan() {
+            s.unavailable += 1;
+            continue;
+        }
+        s.worst = Some(s.worst.map_or(e, |w: f64| w.max(e)));
+        s.above_target += usize::from(e > target);
+    }
+    s
 }
 
 /// Kind of a failure, for the summary.
@@ -97,22 +141,34 @@ pub fn run_shard(
     progress: &(dyn Fn() + Sync),
 ) -> Result<SweepResult, GeometryError> {
     let speeds = plan.speeds_rad_s();
-    let solver = plan.family.solver(plan.context(&speeds))?;
+    let grids = accuracy::solve::grids(plan);
+    let solvers = Solvers::new(plan, &speeds, &grids)?;
     let n = plan.n_equilibrium_points();
     let owned: Vec<usize> = (0..n)
         .filter(|&i| shard.is_none_or(|s| s.owns(i)))
         .collect();
+    let mut estimates = Estimates {
+        errors: vec![None; n],
+        grids: vec![None; n],
+    };
     let results: Vec<(usize, Result<PointRow, GeometryError>, usize)> = owned
         .par_iter()
         .map(|&i| {
-            let r = solver.solve(&plan.point(i)).map(|(row, f)| {
-                // A machine turning from y towards x was solved as its mirror image.
-                match plan.operating.map(|o| o.rotation) {
-                    Some(Rotation::YToX) => (row.mirrored(), f),
-                    _ => (row, f),
-                }
+            let solved = solvers.solve(&plan.point(i));
+            // A machine turning from y towards x was solved as its mirror image (the
+            // estimates are magnitudes, the same in both frames).
+            let r = solved.row.map(|(row, f)| match plan.operating.map(|o| o.rotation) {
+                Some(Rotation::YToX) => (row.mirrored(), f),
+                _ => (row, f),
             });
             progress();
+            (i, r, solved.errors, solved.grid)
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .map(|(i, r, errors, grid)| {
+            estimates.errors[i] = errors;
+            estimates.grids[i] = r.is_ok().then_some(grid);
             match r {
                 Ok((row, f)) => (i, Ok(row), f),
                 Err(e) => (i, Err(e), 0),
@@ -132,6 +188,10 @@ pub fn run_shard(
     }
     let mut table = build_table(plan, &rows);
     count_non_finite(&table, plan.n_algebra_points(), &mut failures);
+    if plan.refinement.estimates() {
+        accuracy::annotate::annotate(&mut table, &plan.refinement, &estimates, plan.n_algebra_points());
+    }
+    let accuracy = accuracy_summary(plan, &table, &estimates.grids);
     if let Some(s) = shard {
         table.attributes.push((
             SHARD_ATTRIBUTE.to_string(),
@@ -143,5 +203,6 @@ pub fn run_shard(
         points: owned.len(),
         failures,
         factorizations,
+        accuracy,
     })
 }

@@ -36,24 +36,39 @@ pub fn check(plan: &Plan, raw: &RawConfig) -> Result<(), ConfigError> {
 
 fn check_films(plan: &Plan) -> Result<(), ConfigError> {
     let d = plan.family.film_domains(plan.speeds_rad_s().len());
-    let nodes = (plan.grid.circumferential as u128) * (plan.grid.axial as u128);
-    let point_nodes = nodes * d.per_model as u128;
+    // Every grid of the error estimate (or of the ladder of solver.accuracy) is held for the
+    // sweep; a point is factorized on one grid at a time, at most the largest (plan.grid).
+    let nodes = |g: &bearing_geometry::GridSpec| (g.circumferential as u128) * (g.axial as u128);
+    let held: u128 = crate::accuracy::solve::grids(plan).iter().map(nodes).sum();
+    let point_nodes = nodes(&plan.grid) * d.per_model as u128;
     let threads = limits::threads();
-    let bytes = limits::film_bytes(point_nodes * d.models as u128, point_nodes, threads);
+    let bytes = limits::film_bytes(
+        held * (d.per_model * d.models) as u128,
+        point_nodes,
+        threads,
+    );
     let models = match d.models {
         1 => String::new(),
         m => format!(" ({} per model x {m} models)", d.per_model),
     };
     let domains = d.per_model * d.models;
     let plural = |n: usize| if n == 1 { "" } else { "s" };
+    let grids = match crate::accuracy::solve::grids(plan).len() {
+        1 => String::new(),
+        n => format!(" (and {} coarser grids)", n - 1),
+    };
     let what = format!(
-        "the grids of {domains} film domain{}{models} of {} x {} nodes, factorized on {threads} thread{},",
+        "the grids of {domains} film domain{}{models} of {} x {} nodes{grids}, factorized on {threads} thread{},",
         plural(domains),
         plan.grid.circumferential,
         plan.grid.axial,
         plural(threads),
     );
-    limits::check(what, bytes).map_err(|e| rule("solver.grid", e.to_string()))
+    let key = match plan.refinement {
+        crate::accuracy::Refinement::Target { .. } => "solver.accuracy",
+        _ => "solver.grid",
+    };
+    limits::check(what, bytes).map_err(|e| rule(key, e.to_string()))
 }
 
 /// The estimated bytes of a plan's table.

@@ -2,6 +2,7 @@
 //! `[output]`, and the one rule set that every axis of a table obeys ([`axis`]).
 
 use super::{ranges, rule, ConfigError, Operating};
+use crate::accuracy::{self, Refinement};
 use crate::number::num;
 use bearing_geometry::{GridSpec, NewtonOptions};
 use reynolds_core::Cavitation;
@@ -73,10 +74,14 @@ pub enum RawCavitation {
 pub struct RawSolver {
     #[serde(default = "default_cavitation")]
     pub cavitation: RawCavitation,
-    #[serde(default, deserialize_with = "table_only")]
+    #[serde(default, deserialize_with = "grid_table")]
     pub grid: RawGrid,
     pub max_iterations: Option<i64>,
     pub tolerance: Option<f64>,
+    /// Relative accuracy each point is refined to (exclusive with `grid`).
+    pub accuracy: Option<f64>,
+    /// Whether to estimate the discretization errors (default true).
+    pub error_estimate: Option<bool>,
 }
 
 fn default_cavitation() -> RawCavitation {
@@ -90,6 +95,8 @@ impl Default for RawSolver {
             grid: RawGrid::default(),
             max_iterations: None,
             tolerance: None,
+            accuracy: None,
+            error_estimate: None,
         }
     }
 }
@@ -113,9 +120,22 @@ where
     }
 }
 
+/// `solver.grid`, marked as given.
+fn grid_table<'de, D>(d: D) -> Result<RawGrid, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    let mut g: RawGrid = table_only(d)?;
+    g.given = true;
+    Ok(g)
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 pub struct RawGrid {
+    /// Whether the config gave `solver.grid` (not a key).
+    #[serde(skip)]
+    pub given: bool,
     #[serde(default = "default_circ")]
     pub circumferential: i64,
     #[serde(default = "default_axial")]
@@ -147,6 +167,7 @@ impl Default for RawGrid {
             circumferential_clustering: 0.0,
             axial_clustering: 0.0,
             mid_plane_symmetry: true,
+            given: false,
         }
     }
 }
@@ -418,8 +439,44 @@ pub fn frequency(
     }
 }
 
-/// `[solver]`: cavitation model, grid, Newton options.
-pub fn solver(s: &RawSolver) -> Result<(Cavitation, GridSpec, NewtonOptions), ConfigError> {
+/// The validated `[solver]` section.
+#[derive(Debug, Clone)]
+pub struct Solver {
+    pub cavitation: Cavitation,
+    /// The table's grid; with `solver.accuracy`, the largest grid of the ladder.
+    pub grid: GridSpec,
+    pub newton: NewtonOptions,
+    pub refinement: Refinement,
+}
+
+/// `solver.accuracy`, `solver.error-estimate` and the grid of the table (with a target, the
+/// largest of the ladder, which the memory estimate counts).
+fn refinement(s: &RawSolver, grid: GridSpec) -> Result<(Refinement, GridSpec), ConfigError> {
+    let estimate = s.error_estimate.unwrap_or(true);
+    let Some(a) = s.accuracy else {
+        let r = if estimate { Refinement::Estimate } else { Refinement::Off };
+        return Ok((r, grid));
+    };
+    if s.grid.given {
+        return Err(rule(
+            "solver.accuracy, solver.grid",
+            "give one of them: solver.accuracy refines each point's grid itself",
+        ));
+    }
+    if !estimate {
+        return Err(rule(
+            "solver.accuracy, solver.error-estimate",
+            "solver.accuracy needs the error estimate: remove error-estimate = false",
+        ));
+    }
+    ranges::ACCURACY.check("solver.accuracy", a)?;
+    let ladder = accuracy::ladder::ladder(&grid);
+    let largest = ladder[ladder.len() - 1];
+    Ok((Refinement::Target { accuracy: a, ladder }, largest))
+}
+
+/// `[solver]`: cavitation model, grid, Newton options, error estimate.
+pub fn solver(s: &RawSolver) -> Result<Solver, ConfigError> {
     let cavitation =
         match s.cavitation {
             RawCavitation::Gumbel => Cavitation::Gumbel,
@@ -449,7 +506,13 @@ pub fn solver(s: &RawSolver) -> Result<(Cavitation, GridSpec, NewtonOptions), Co
         }
         newton.tolerance = t;
     }
-    Ok((cavitation, grid, newton))
+    let (refinement, grid) = refinement(s, grid)?;
+    Ok(Solver {
+        cavitation,
+        grid,
+        newton,
+        refinement,
+    })
 }
 
 fn grid(g: &RawGrid) -> Result<GridSpec, ConfigError> {

@@ -129,6 +129,8 @@ pub struct Plan {
     pub grid: GridSpec,
     pub cavitation: Cavitation,
     pub newton: NewtonOptions,
+    /// The discretization-error estimate and the refinement to `solver.accuracy`.
+    pub refinement: crate::accuracy::Refinement,
     /// The equilibrium points.
     pub points: PointAxis,
     /// Excitation frequencies: ratios to the running speed, or hertz.
@@ -266,7 +268,12 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
     let points = common::points(&raw.sweep, operating.as_ref())?;
     let frequency = common::frequency(&raw.sweep, operating.as_ref(), &points)?;
     let gains = active::gains(raw, family.as_ref())?;
-    let (cavitation, grid, newton) = common::solver(&raw.solver)?;
+    let common::Solver {
+        cavitation,
+        grid,
+        newton,
+        refinement,
+    } = common::solver(&raw.solver)?;
     let name = common::output_name(&raw.output)?;
     let plan = Plan {
         name,
@@ -275,6 +282,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         grid,
         cavitation,
         newton,
+        refinement,
         points,
         frequency,
         gains,

@@ -33,6 +33,10 @@ pub const fn within(min: f64, max: f64) -> Bounds {
     }
 }
 
+/// `solver.accuracy`, the relative discretization error each point is refined to:
+/// [1e-5, 0.5] (below 1e-5 no grid of the ladder gets there; above 0.5 the estimate is not
+/// an accuracy).
+pub const ACCURACY: Bounds = within(1e-5, 0.5);
 /// Flow gain of a servo valve (m^3/s per V): (0, 1].
 pub const VALVE_GAIN: Bounds = positive_up_to(1.0);
 /// Natural frequency of a servo valve (Hz): (0, 1e5].

@@ -1,0 +1,149 @@
+//! The estimates in a table: the HDF5 datasets `err_<quantity>`, the CSV column `err_max`
+//! (the last before `status`), the grid of each point of a table refined to a target
+//! accuracy, and the root attributes that say how the estimates were made.
+
+use super::estimate::{PointErrors, PER_ROW};
+use super::Refinement;
+use crate::table::{is_failure, Quantity, Table};
+use bearing_geometry::GridSpec;
+
+/// The CSV column of a row's estimate.
+pub const ERR_MAX: &str = "err_max";
+
+/// Prefix of the estimate datasets.
+pub const ERR_PREFIX: &str = "err_";
+
+/// Root attribute: the rule of the estimates.
+pub const ERROR_ESTIMATE_ATTRIBUTE: &str = "error_estimate";
+
+/// Root attribute of a table refined per point: the target (`solver.accuracy`).
+pub const ACCURACY_ATTRIBUTE: &str = "accuracy_target";
+
+/// Root attribute of a table refined per point: the grids used, with their point counts.
+pub const GRIDS_ATTRIBUTE: &str = "grids";
+
+/// The rule of the estimates, as stored in the tables.
+pub const RULE: &str = "first order from two coarser grids H ~ 2h and HH ~ 4h (circumferential spacing ratios r1 = H/h, r2 = HH/H): err = max(|q_h - q_H| / (r1 - 1), |q_H - q_HH| / (r1 (r2 - 1))); coefficients relative to the largest |coefficient| of their matrix (K or B) in the row, other values relative to their own magnitude (attitude_deg: to at least 1 deg); NaN: no estimate (a coarse point failed); see docs/error-estimates.md";
+
+/// Per-point outcome of the estimates: the errors (None where the point failed or was not
+/// computed) and the grid the point's values come from.
+pub struct Estimates {
+    pub errors: Vec<Option<PointErrors>>,
+    pub grids: Vec<Option<GridSpec>>,
+}
+
+fn quantity(name: String, description: String, unit: &str, values: Vec<f64>) -> Quantity {
+    Quantity {
+        name,
+        unit: unit.into(),
+        description,
+        values,
+    }
+}
+
+/// A value per table row from each point's errors (`get(errors, row in point)`); NaN for
+/// failed rows.
+fn per_row(table: &Table, est: &Estimates, nf: usize, get: &dyn Fn(&PointErrors, usize) -> f64) -> Vec<f64> {
+    (0..table.status.len())
+        .map(|r| {
+            let e = est.errors.get(r / nf).and_then(Option::as_ref);
+            match e {
+                Some(e) if !is_failure(&table.status[r]) => get(e, r % nf),
+                _ => f64::NAN,
+            }
+        })
+        .collect()
+}
+
+fn describe(name: &str) -> String {
+    format!("estimated relative discretization error of {name} (see the root attribute {ERROR_ESTIMATE_ATTRIBUTE}; NaN: no estimate)")
+}
+
+/// Add the estimate datasets, the `err_max` column and the attributes to `table`
+/// (`nf` rows per equilibrium point).
+pub fn annotate(table: &mut Table, refinement: &Refinement, est: &Estimates, nf: usize) {
+    let nf = nf.max(1);
+    let mut added = Vec::new();
+    let names: Vec<String> = table.quantities.iter().map(|q| q.name.clone()).collect();
+    let template = est.errors.iter().flatten().next().cloned();
+    if let Some(t) = &template {
+        for (k, (name, _)) in t.statics.iter().enumerate() {
+            if names.iter().any(|n| n == name) {
+                let v = per_row(table, est, nf, &|e, _| e.statics[k].1);
+                added.push(quantity(format!("{ERR_PREFIX}{name}"), describe(name), "1", v));
+            }
+        }
+        for (i, name) in PER_ROW.iter().enumerate() {
+            let v = per_row(table, est, nf, &|e, a| e.per_row[a][i]);
+            added.push(quantity(format!("{ERR_PREFIX}{name}"), describe(name), "1", v));
+        }
+        for (k, (name, _)) in t.extras.iter().enumerate() {
+            let v = per_row(table, est, nf, &|e, _| e.extras.get(k).map_or(f64::NAN, |x| x.1));
+            added.push(quantity(format!("{ERR_PREFIX}{name}"), describe(name), "1", v));
+        }
+    }
+    let v = per_row(table, est, nf, &|e, a| e.max_coefficient(a));
+    added.push(quantity(
+        ERR_MAX.into(),
+        "the row's largest estimated coefficient error, each relative to the largest |coefficient| of its matrix (K or B); NaN: no estimate".into(),
+        "1",
+        v,
+    ));
+    table.quantities.extend(added);
+    table.csv_columns.push(ERR_MAX.into());
+    table
+        .attributes
+        .push((ERROR_ESTIMATE_ATTRIBUTE.into(), RULE.into()));
+    if let Refinement::Target { accuracy, .. } = refinement {
+        add_grids(table, est, nf, *accuracy);
+    }
+}
+
+/// `"129 x 65"`.
+pub fn grid_text(g: &GridSpec) -> String {
+    format!("{} x {}", g.circumferential, g.axial)
+}
+
+/// The grids used by the points of `est`, in increasing size, with their point counts.
+pub fn grids_used(grids: &[Option<GridSpec>]) -> Vec<(GridSpec, usize)> {
+    let mut used: Vec<(GridSpec, usize)> = Vec::new();
+    for g in grids.iter().flatten() {
+        match used.iter_mut().find(|(u, _)| u == g) {
+            Some((_, n)) => *n += 1,
+            None => used.push((*g, 1)),
+        }
+    }
+    used.sort_by_key(|(g, _)| (g.circumferential, g.axial));
+    used
+}
+
+/// The per-point grid datasets and the attributes of a table refined to `accuracy`.
+fn add_grids(table: &mut Table, est: &Estimates, nf: usize, accuracy: f64) {
+    for (name, what, get) in [
+        ("grid_circumferential", "circumferential", (|g: &GridSpec| g.circumferential) as fn(&GridSpec) -> usize),
+        ("grid_axial", "axial", |g: &GridSpec| g.axial),
+    ] {
+        let values = (0..table.status.len())
+            .map(|r| est.grids.get(r / nf).copied().flatten().map_or(f64::NAN, |g| get(&g) as f64))
+            .collect();
+        table.quantities.push(quantity(
+            name.into(),
+            format!("{what} nodes per land of the grid the point was solved on (refined to solver.accuracy); NaN: not computed"),
+            "1",
+            values,
+        ));
+    }
+    table
+        .attributes
+        .push((ACCURACY_ATTRIBUTE.into(), format!("{accuracy}")));
+    let used: Vec<String> = grids_used(&est.grids)
+        .iter()
+        .map(|(g, n)| format!("{} ({n} points)", grid_text(g)))
+        .collect();
+    table
+        .attributes
+        .push((GRIDS_ATTRIBUTE.into(), used.join(", ")));
+    if let Some((_, v)) = table.attributes.iter_mut().find(|(k, _)| k == "grid") {
+        *v = format!("refined per point to solver.accuracy = {accuracy} (nodes per land, circumferential x axial; per point: grid_circumferential, grid_axial): {}", used.join(", "));
+    }
+}
