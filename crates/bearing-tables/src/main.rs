@@ -287,10 +287,52 @@ fn sweep(
     for (reason, count) in &result.failures {
         say!("  {count} failed: {reason}");
     }
+    for line in accuracy_lines(&plan, &result.accuracy) {
+        say!("{}: {line}", plan.name);
+    }
     for path in &written {
         say!("wrote {}", path.display());
     }
     Ok(())
+}
+
+/// The summary's lines on the error estimates: the worst estimate, the rows without one
+/// and, for a table refined to `solver.accuracy`, the grids used and the rows that did not
+/// meet the target.
+fn accuracy_lines(plan: &tablegen::Plan, a: &tablegen::sweep::AccuracySummary) -> Vec<String> {
+    use tablegen::accuracy::Refinement;
+    if !plan.refinement.estimates() {
+        return vec!["no error estimate (solver.error-estimate = false)".into()];
+    }
+    let mut lines = Vec::new();
+    match a.worst {
+        Some(w) => lines.push(format!(
+            "worst estimated coefficient error err_max = {:.3} % (relative to the largest coefficient of its matrix)",
+            100.0 * w
+        )),
+        None => lines.push("no error estimate available".into()),
+    }
+    if a.unavailable > 0 {
+        lines.push(format!(
+            "{} without an estimate (a coarse-grid point failed; err_max = NaN)",
+            count(a.unavailable, "row", "rows")
+        ));
+    }
+    if let Refinement::Target { accuracy, .. } = plan.refinement {
+        let grids: Vec<String> = a
+            .grids
+            .iter()
+            .map(|(g, n)| format!("{} x {} ({})", g.circumferential, g.axial, count(*n, "point", "points")))
+            .collect();
+        lines.push(format!("solver.accuracy = {accuracy}: grids used {}", grids.join(", ")));
+        if a.above_target > 0 {
+            lines.push(format!(
+                "{} above the target at the largest grid",
+                count(a.above_target, "row", "rows")
+            ));
+        }
+    }
+    lines
 }
 
 /// `n` and the singular or plural noun: `1 thread`, `2 threads`.

@@ -59,35 +59,81 @@ impl PointErrors {
     }
 }
 
-/// The difference of one value on two grids: 0 for two equal values (also two infinities
-/// of one sign, `mcrit = inf`), NaN where only one is finite.
+/// The signed difference `a - b` of one value on two grids: 0 for two equal values (also
+/// two infinities of one sign, `mcrit = inf`), NaN where only one is finite.
 fn difference(a: f64, b: f64) -> f64 {
     if a == b {
         0.0
     } else if a.is_finite() && b.is_finite() {
-        (a - b).abs()
+        a - b
     } else {
         f64::NAN
     }
 }
 
-/// The first-order estimate of the error of `h` from the values `[h, H, HH]` (absolute;
-/// NaN where neither pair of grids is available, the other pair alone where one is not).
-pub fn first_order(q: [Option<f64>; 3], r1: f64, r2: f64) -> f64 {
-    let from_first = match (q[0], q[1]) {
-        (Some(h), Some(c)) => difference(h, c) / (r1 - 1.0),
-        _ => f64::NAN,
-    };
-    let from_second = match (q[1], q[2]) {
-        (Some(c), Some(cc)) => difference(c, cc) / (r1 * (r2 - 1.0)),
-        _ => f64::NAN,
-    };
-    match (from_first.is_nan(), from_second.is_nan()) {
-        (false, false) => from_first.max(from_second),
-        (false, true) => from_first,
-        // The second pair alone says nothing of the table's grid when the first is missing.
-        _ => f64::NAN,
+/// Bounds of the observed order: 1 (the discrete rupture boundary) to 2 (the five-point
+/// scheme in a smooth film).
+pub const ORDER_RANGE: (f64, f64) = (1.0, 2.0);
+
+/// The order `p` of an error `e = C h^p` that makes the differences of three grids
+/// `d1 = |q_h - q_H|`, `d2 = |q_H - q_HH|` (spacing ratios `r1`, `r2`) what they are:
+/// `d2 / d1 = r1^p (r2^p - 1) / (r1^p - 1)`, clamped to [`ORDER_RANGE`]; the lower bound
+/// where the two differences have opposite signs (the error oscillates as the rupture
+/// boundary crosses the nodes: no order can be observed).
+pub fn observed_order(d1: f64, d2: f64, r1: f64, r2: f64) -> f64 {
+    let (lo, hi) = ORDER_RANGE;
+    if d1 == 0.0 || d2 == 0.0 || (d1 > 0.0) != (d2 > 0.0) || !(d1 * d2).is_finite() {
+        return lo;
     }
+    let t = d2 / d1;
+    let f = |p: f64| r1.powf(p) * (r2.powf(p) - 1.0) / (r1.powf(p) - 1.0) - t;
+    if f(lo) >= 0.0 {
+        return lo;
+    }
+    if f(hi) <= 0.0 {
+        return hi;
+    }
+    let (mut a, mut b) = (lo, hi);
+    for _ in 0..50 {
+        let m = 0.5 * (a + b);
+        if f(m) > 0.0 {
+            b = m;
+        } else {
+            a = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// The safety factor of an estimate from three grids with an observed order: Roache's
+/// Grid Convergence Index (P. J. Roache, Verification and Validation in Computational
+/// Science and Engineering, 1998) takes 1.25 for three-grid studies (3 for two grids).
+pub const SAFETY_FACTOR: f64 = 1.25;
+
+/// The estimate of the error of `h` from the values `[h, H, HH]` (absolute): with the
+/// observed order `p` ([`observed_order`]), [`SAFETY_FACTOR`] times the larger of the
+/// errors that the two pairs of grids imply, `|q_h - q_H| / (r1^p - 1)` and
+/// `|q_H - q_HH| / (r1^p (r2^p - 1))`; without `HH`, the first pair alone at order 1 (no
+/// safety factor: order 1 is the lowest the scheme has); NaN without `H`.
+pub fn three_grid(q: [Option<f64>; 3], r1: f64, r2: f64) -> f64 {
+    let d1 = match (q[0], q[1]) {
+        (Some(h), Some(c)) => difference(h, c),
+        _ => f64::NAN,
+    };
+    let d2 = match (q[1], q[2]) {
+        (Some(c), Some(cc)) => difference(c, cc),
+        _ => f64::NAN,
+    };
+    if d1.is_nan() {
+        // The second pair alone says nothing of the table's grid.
+        return f64::NAN;
+    }
+    if d2.is_nan() {
+        return d1.abs() / (r1 - 1.0);
+    }
+    let p = observed_order(d1, d2, r1, r2);
+    let (a, b) = (r1.powf(p), r2.powf(p));
+    SAFETY_FACTOR * (d1.abs() / (a - 1.0)).max(d2.abs() / (a * (b - 1.0)))
 }
 
 /// A value relative to `scale` (0 for an exact value, whatever the scale).
@@ -143,7 +189,7 @@ impl Levels<'_> {
             self.coarse.map(get),
             self.coarser.map(get),
         ];
-        first_order(q, self.r1, self.r2)
+        three_grid(q, self.r1, self.r2)
     }
 
     fn statics(&self) -> Vec<(&'static str, f64)> {
@@ -207,17 +253,25 @@ mod tests {
     use super::*;
 
     #[test]
-    fn first_order_takes_the_larger_of_the_two_pairs() {
+    fn the_estimate_recovers_first_and_second_order_errors() {
         // e = C h with C = 1: q_h = 1 + h at h = 0.1, 0.2, 0.4.
-        let e = first_order([Some(1.1), Some(1.2), Some(1.4)], 2.0, 2.0);
+        let e = three_grid([Some(1.1), Some(1.2), Some(1.4)], 2.0, 2.0);
+        assert!((e - SAFETY_FACTOR * 0.1).abs() < 1e-9, "{e}");
+        // e = h^2: q = 1 + h^2 at h = 0.1, 0.2, 0.4 (order 2 observed).
+        let e = three_grid([Some(1.01), Some(1.04), Some(1.16)], 2.0, 2.0);
+        assert!((e - SAFETY_FACTOR * 0.01).abs() < 1e-9, "{e}");
+        assert!((observed_order(0.03, 0.12, 2.0, 2.0) - 2.0).abs() < 1e-9);
+        // Beyond the range: clamped.
+        assert_eq!(observed_order(0.01, 0.5, 2.0, 2.0), 2.0);
+        // A chance agreement of the first pair: the second pair decides, at order 1.
+        let e = three_grid([Some(1.2), Some(1.2), Some(1.4)], 2.0, 2.0);
+        assert!((e - SAFETY_FACTOR * 0.1).abs() < 1e-9, "{e}");
+        // Differences of opposite signs (an oscillating error): order 1.
+        assert_eq!(observed_order(0.1, -0.05, 2.0, 2.0), 1.0);
+        assert!(three_grid([Some(1.0), None, Some(1.4)], 2.0, 2.0).is_nan());
+        let e = three_grid([Some(1.0), Some(1.1), None], 2.0, 2.0);
         assert!((e - 0.1).abs() < 1e-12, "{e}");
-        // A chance agreement of the first pair: the second pair decides.
-        let e = first_order([Some(1.2), Some(1.2), Some(1.4)], 2.0, 2.0);
-        assert!((e - 0.1).abs() < 1e-12, "{e}");
-        assert!(first_order([Some(1.0), None, Some(1.4)], 2.0, 2.0).is_nan());
-        let e = first_order([Some(1.0), Some(1.1), None], 2.0, 2.0);
-        assert!((e - 0.1).abs() < 1e-12, "{e}");
-        assert_eq!(first_order([Some(f64::INFINITY), Some(f64::INFINITY), Some(f64::INFINITY)], 2.0, 2.0), 0.0);
-        assert!(first_order([Some(f64::INFINITY), Some(5.0), Some(5.0)], 2.0, 2.0).is_nan());
+        assert_eq!(three_grid([Some(f64::INFINITY), Some(f64::INFINITY), Some(f64::INFINITY)], 2.0, 2.0), 0.0);
+        assert!(three_grid([Some(f64::INFINITY), Some(5.0), Some(5.0)], 2.0, 2.0).is_nan());
     }
 }

@@ -3,21 +3,21 @@
 //! how it was verified and the measured figures.
 //!
 //! Every equilibrium point is solved on the table's grid `h` and on two coarser grids
-//! `H` and `HH` of about half and a quarter of the nodes each way ([`ladder`]); the
+//! `H` and `HH` of about half and a quarter of the intervals each way ([`ladder`]); the
 //! sweep does this for every family alike. For a value `q`, with the circumferential
-//! spacing ratios `r1 = H / h` and `r2 = HH / H`, the estimate of the error of `q_h` is
-//! ([`estimate::first_order`])
+//! spacing ratios `r1 = H / h`, `r2 = HH / H` and the differences `d1 = q_h - q_H`,
+//! `d2 = q_H - q_HH`, the estimate of the error of `q_h` is ([`estimate::three_grid`])
 //!
 //! ```text
-//! err(q_h) = max( |q_h - q_H| / (r1 - 1),  |q_H - q_HH| / (r1 (r2 - 1)) )
+//! err(q_h) = 1.25 max( |d1| / (r1^p - 1),  |d2| / (r1^p (r2^p - 1)) )
 //! ```
 //!
-//! the error of a first-order scheme (`e = C h`) from each of the two grid pairs, the
-//! larger of the two. First order because the discrete Swift-Stieber rupture boundary is
-//! resolved to first order (with an error that oscillates as the boundary crosses the
-//! nodes, so a single pair of grids can agree by chance); the second pair guards against
-//! such a chance agreement. Where the error is second order the estimate is pessimistic by
-//! up to 3 (measured figures in the doc).
+//! with the order `p` observed from `d2 / d1` and clamped to [1, 2], and `p = 1` where `d1`
+//! and `d2` have opposite signs. Order 1 is that of the discrete Swift-Stieber rupture
+//! boundary, whose error oscillates as the boundary crosses the nodes (so one pair of grids
+//! can agree by chance: the second pair guards against it, and an oscillation shows as a
+//! change of sign); order 2 that of the five-point scheme in a smooth film; 1.25 is the
+//! safety factor of Roache's Grid Convergence Index for three grids.
 //!
 //! Relative errors ([`estimate`]): a coefficient's relative to the largest |coefficient|
 //! of its matrix (K or B) in the same row, a static value's relative to its own magnitude.
