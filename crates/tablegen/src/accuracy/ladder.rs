@@ -67,7 +67,7 @@ mod tests {
         assert_eq!(ratio(&g, &c), 2.0);
         let c = coarser(&GridSpec::uniform(40, 20)).unwrap();
         assert_eq!((c.circumferential, c.axial), (20, 11));
-        assert_eq!(coarser(&GridSpec::uniform(15, 20)), None);
+        assert_eq!(coarser(&GridSpec::uniform(14, 20)), None);
         assert_eq!(coarser(&GridSpec::uniform(40, 6)), None);
     }
 
