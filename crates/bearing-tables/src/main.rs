@@ -322,9 +322,19 @@ fn accuracy_lines(plan: &tablegen::Plan, a: &tablegen::sweep::AccuracySummary) -
         let grids: Vec<String> = a
             .grids
             .iter()
-            .map(|(g, n)| format!("{} x {} ({})", g.circumferential, g.axial, count(*n, "point", "points")))
+            .map(|(g, n)| {
+                format!(
+                    "{} x {} ({})",
+                    g.circumferential,
+                    g.axial,
+                    count(*n, "point", "points")
+                )
+            })
             .collect();
-        lines.push(format!("solver.accuracy = {accuracy}: grids used {}", grids.join(", ")));
+        lines.push(format!(
+            "solver.accuracy = {accuracy}: grids used {}",
+            grids.join(", ")
+        ));
         if a.above_target > 0 {
             lines.push(format!(
                 "{} above the target at the largest grid",

@@ -34,7 +34,7 @@
 //! [sweep]
 //! eccentricity = [0.3, 0.6]
 //! [solver]
-//! grid = { circumferential = 24, axial = 7 }
+//! grid = { circumferential = 24, axial = 9 }
 //! [output]
 //! name = "doc"
 //! "#).unwrap();

@@ -49,12 +49,20 @@ pub struct AccuracySummary {
 }
 
 /// The summary of a table's `err_max` column.
-fn accuracy_summary(plan: &Plan, table: &Table, grids: &[Option<bearing_geometry::GridSpec>]) -> AccuracySummary {
+fn accuracy_summary(
+    plan: &Plan,
+    table: &Table,
+    grids: &[Option<bearing_geometry::GridSpec>],
+) -> AccuracySummary {
     let mut s = AccuracySummary {
         grids: accuracy::annotate::grids_used(grids),
         ..AccuracySummary::default()
     };
-    let Some(q) = table.quantities.iter().find(|q| q.name == accuracy::annotate::ERR_MAX) else {
+    let Some(q) = table
+        .quantities
+        .iter()
+        .find(|q| q.name == accuracy::annotate::ERR_MAX)
+    else {
         return s;
     };
     let target = match plan.refinement {
@@ -157,10 +165,12 @@ pub fn run_shard(
             let solved = solvers.solve(&plan.point(i));
             // A machine turning from y towards x was solved as its mirror image (the
             // estimates are magnitudes, the same in both frames).
-            let r = solved.row.map(|(row, f)| match plan.operating.map(|o| o.rotation) {
-                Some(Rotation::YToX) => (row.mirrored(), f),
-                _ => (row, f),
-            });
+            let r = solved
+                .row
+                .map(|(row, f)| match plan.operating.map(|o| o.rotation) {
+                    Some(Rotation::YToX) => (row.mirrored(), f),
+                    _ => (row, f),
+                });
             progress();
             (i, r, solved.errors, solved.grid)
         })
@@ -189,7 +199,12 @@ pub fn run_shard(
     let mut table = build_table(plan, &rows);
     count_non_finite(&table, plan.n_algebra_points(), &mut failures);
     if plan.refinement.estimates() {
-        accuracy::annotate::annotate(&mut table, &plan.refinement, &estimates, plan.n_algebra_points());
+        accuracy::annotate::annotate(
+            &mut table,
+            &plan.refinement,
+            &estimates,
+            plan.n_algebra_points(),
+        );
     }
     let accuracy = accuracy_summary(plan, &table, &estimates.grids);
     if let Some(s) = shard {

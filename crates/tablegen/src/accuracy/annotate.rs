@@ -43,7 +43,12 @@ fn quantity(name: String, description: String, unit: &str, values: Vec<f64>) -> 
 
 /// A value per table row from each point's errors (`get(errors, row in point)`); NaN for
 /// failed rows.
-fn per_row(table: &Table, est: &Estimates, nf: usize, get: &dyn Fn(&PointErrors, usize) -> f64) -> Vec<f64> {
+fn per_row(
+    table: &Table,
+    est: &Estimates,
+    nf: usize,
+    get: &dyn Fn(&PointErrors, usize) -> f64,
+) -> Vec<f64> {
     (0..table.status.len())
         .map(|r| {
             let e = est.errors.get(r / nf).and_then(Option::as_ref);
@@ -70,16 +75,33 @@ pub fn annotate(table: &mut Table, refinement: &Refinement, est: &Estimates, nf:
         for (k, (name, _)) in t.statics.iter().enumerate() {
             if names.iter().any(|n| n == name) {
                 let v = per_row(table, est, nf, &|e, _| e.statics[k].1);
-                added.push(quantity(format!("{ERR_PREFIX}{name}"), describe(name), "1", v));
+                added.push(quantity(
+                    format!("{ERR_PREFIX}{name}"),
+                    describe(name),
+                    "1",
+                    v,
+                ));
             }
         }
         for (i, name) in PER_ROW.iter().enumerate() {
             let v = per_row(table, est, nf, &|e, a| e.per_row[a][i]);
-            added.push(quantity(format!("{ERR_PREFIX}{name}"), describe(name), "1", v));
+            added.push(quantity(
+                format!("{ERR_PREFIX}{name}"),
+                describe(name),
+                "1",
+                v,
+            ));
         }
         for (k, (name, _)) in t.extras.iter().enumerate() {
-            let v = per_row(table, est, nf, &|e, _| e.extras.get(k).map_or(f64::NAN, |x| x.1));
-            added.push(quantity(format!("{ERR_PREFIX}{name}"), describe(name), "1", v));
+            let v = per_row(table, est, nf, &|e, _| {
+                e.extras.get(k).map_or(f64::NAN, |x| x.1)
+            });
+            added.push(quantity(
+                format!("{ERR_PREFIX}{name}"),
+                describe(name),
+                "1",
+                v,
+            ));
         }
     }
     let v = per_row(table, est, nf, &|e, a| e.max_coefficient(a));
@@ -120,11 +142,21 @@ pub fn grids_used(grids: &[Option<GridSpec>]) -> Vec<(GridSpec, usize)> {
 /// The per-point grid datasets and the attributes of a table refined to `accuracy`.
 fn add_grids(table: &mut Table, est: &Estimates, nf: usize, accuracy: f64) {
     for (name, what, get) in [
-        ("grid_circumferential", "circumferential", (|g: &GridSpec| g.circumferential) as fn(&GridSpec) -> usize),
+        (
+            "grid_circumferential",
+            "circumferential",
+            (|g: &GridSpec| g.circumferential) as fn(&GridSpec) -> usize,
+        ),
         ("grid_axial", "axial", |g: &GridSpec| g.axial),
     ] {
         let values = (0..table.status.len())
-            .map(|r| est.grids.get(r / nf).copied().flatten().map_or(f64::NAN, |g| get(&g) as f64))
+            .map(|r| {
+                est.grids
+                    .get(r / nf)
+                    .copied()
+                    .flatten()
+                    .map_or(f64::NAN, |g| get(&g) as f64)
+            })
             .collect();
         table.quantities.push(quantity(
             name.into(),

@@ -177,7 +177,10 @@ fn per_row_values(row: &PointRow, a: usize, nf: usize) -> [f64; 10] {
 }
 
 fn static_values(d: &Dimensionless) -> Vec<(&'static str, f64)> {
-    let mut v = vec![("sommerfeld", d.sommerfeld), ("eccentricity", d.eccentricity)];
+    let mut v = vec![
+        ("sommerfeld", d.sommerfeld),
+        ("eccentricity", d.eccentricity),
+    ];
     v.extend(STATIC_COLUMNS.iter().map(|c| (c.name, (c.get)(d))));
     v
 }
@@ -198,7 +201,11 @@ impl Levels<'_> {
             .enumerate()
             .map(|(i, (name, x))| {
                 let err = self.each(&|r| static_values(&r.statics)[i].1);
-                let floor = if name == "attitude_deg" { ATTITUDE_FLOOR_DEG } else { 0.0 };
+                let floor = if name == "attitude_deg" {
+                    ATTITUDE_FLOOR_DEG
+                } else {
+                    0.0
+                };
                 (name, relative(err, x.abs().max(floor)))
             })
             .collect()
@@ -271,7 +278,18 @@ mod tests {
         assert!(three_grid([Some(1.0), None, Some(1.4)], 2.0, 2.0).is_nan());
         let e = three_grid([Some(1.0), Some(1.1), None], 2.0, 2.0);
         assert!((e - 0.1).abs() < 1e-12, "{e}");
-        assert_eq!(three_grid([Some(f64::INFINITY), Some(f64::INFINITY), Some(f64::INFINITY)], 2.0, 2.0), 0.0);
+        assert_eq!(
+            three_grid(
+                [
+                    Some(f64::INFINITY),
+                    Some(f64::INFINITY),
+                    Some(f64::INFINITY)
+                ],
+                2.0,
+                2.0
+            ),
+            0.0
+        );
         assert!(three_grid([Some(f64::INFINITY), Some(5.0), Some(5.0)], 2.0, 2.0).is_nan());
     }
 }

@@ -41,7 +41,10 @@ pub enum Refinement {
     /// Each point refined along `ladder` until its estimate meets `accuracy`
     /// (`solver.accuracy`): the first grid whose row's `err_max` is at most the target, or
     /// the last grid.
-    Target { accuracy: f64, ladder: Vec<GridSpec> },
+    Target {
+        accuracy: f64,
+        ladder: Vec<GridSpec>,
+    },
 }
 
 impl Refinement {

@@ -116,7 +116,9 @@ impl<'a> Solvers<'a> {
     fn fine_only(&self, point: &PointSpec) -> Solved {
         let row = match self.solvers.first().and_then(Option::as_ref) {
             Some(s) => s.solve(point),
-            None => Err(GeometryError::Invalid("no solver for the table's grid".into())),
+            None => Err(GeometryError::Invalid(
+                "no solver for the table's grid".into(),
+            )),
         };
         Solved {
             row,

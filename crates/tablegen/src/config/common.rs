@@ -454,7 +454,11 @@ pub struct Solver {
 fn refinement(s: &RawSolver, grid: GridSpec) -> Result<(Refinement, GridSpec), ConfigError> {
     let estimate = s.error_estimate.unwrap_or(true);
     let Some(a) = s.accuracy else {
-        let r = if estimate { Refinement::Estimate } else { Refinement::Off };
+        let r = if estimate {
+            Refinement::Estimate
+        } else {
+            Refinement::Off
+        };
         return Ok((r, grid));
     };
     if s.grid.given {
@@ -472,7 +476,13 @@ fn refinement(s: &RawSolver, grid: GridSpec) -> Result<(Refinement, GridSpec), C
     ranges::ACCURACY.check("solver.accuracy", a)?;
     let ladder = accuracy::ladder::ladder(&grid);
     let largest = ladder[ladder.len() - 1];
-    Ok((Refinement::Target { accuracy: a, ladder }, largest))
+    Ok((
+        Refinement::Target {
+            accuracy: a,
+            ladder,
+        },
+        largest,
+    ))
 }
 
 /// `[solver]`: cavitation model, grid, Newton options, error estimate.
