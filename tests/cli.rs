@@ -58,7 +58,7 @@ const DIMENSIONAL_COLUMNS: [&str; 14] = [
     "cyy_n_s_per_m",
 ];
 
-const CSV_HEADER: [&str; 21] = [
+const CSV_HEADER: [&str; 22] = [
     "sommerfeld",
     "eccentricity",
     "attitude_deg",
@@ -78,6 +78,7 @@ const CSV_HEADER: [&str; 21] = [
     "cyy",
     "wfr",
     "mcrit",
+    "err_max",
     "status",
     "table_id",
 ];

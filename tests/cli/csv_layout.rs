@@ -34,11 +34,11 @@ fn csv_header_is_the_documented_column_list() {
                 .collect();
             assert_eq!(core, CSV_HEADER, "{}", path.display());
             if physical {
-                // The dimensional block stands just before `status` and `table_id`, in
+                // The dimensional block stands just before `err_max`, `status` and `table_id`, in
                 // the documented order ("load_n" first where the load is not an axis).
                 let n = header.len();
                 let m = dimensional.len();
-                assert_eq!(header[n - 2 - m..n - 2], dimensional, "{}", path.display());
+                assert_eq!(header[n - 3 - m..n - 3], dimensional, "{}", path.display());
             }
             let fr = header.iter().position(|h| h == "freq_ratio").unwrap();
             for (k, h) in header.iter().enumerate() {

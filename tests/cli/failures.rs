@@ -54,7 +54,12 @@ fn sweep_rows(config_text: &str, threads: &str) -> (Vec<Row>, String, Vec<u8>) {
             values: r
                 .iter()
                 .enumerate()
-                .filter(|&(i, _)| i != s && i != st && i != id && header[i] != "freq_ratio")
+                .filter(|&(i, _)| {
+                    i != s
+                        && i != st
+                        && i != id
+                        && !["freq_ratio", "err_max"].contains(&header[i].as_str())
+                })
                 .map(|(i, f)| number(f, &header[i]))
                 .collect(),
         })

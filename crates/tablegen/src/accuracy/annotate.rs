@@ -2,7 +2,7 @@
 //! (the last before `status`), the grid of each point of a table refined to a target
 //! accuracy, and the root attributes that say how the estimates were made.
 
-use super::estimate::{PointErrors, PER_ROW};
+use super::estimate::{PointErrors, PER_ROW, STATIC_NAMES};
 use super::Refinement;
 use crate::table::{is_failure, Quantity, Table};
 use bearing_geometry::GridSpec;
@@ -66,37 +66,25 @@ fn describe(name: &str) -> String {
 
 /// Add the estimate datasets, the `err_max` column and the attributes to `table`
 /// (`nf` rows per equilibrium point).
+///
+/// Order: the estimates of the values every table has, `err_max` (and the grids of a table
+/// refined to a target) stand before the family's HDF5-only values, the estimates of those
+/// after them; so the quantities of a shard that computed no point (which has no family
+/// values) are a prefix of those of a shard that did ([`crate::merge`] fills in the rest).
 pub fn annotate(table: &mut Table, refinement: &Refinement, est: &Estimates, nf: usize) {
     let nf = nf.max(1);
-    let mut added = Vec::new();
+    let n_extras = est
+        .errors
+        .iter()
+        .flatten()
+        .next()
+        .map_or(0, |e| e.extras.len());
+    let mut known = Vec::new();
     let names: Vec<String> = table.quantities.iter().map(|q| q.name.clone()).collect();
-    let template = est.errors.iter().flatten().next().cloned();
-    if let Some(t) = &template {
-        for (k, (name, _)) in t.statics.iter().enumerate() {
-            if names.iter().any(|n| n == name) {
-                let v = per_row(table, est, nf, &|e, _| e.statics[k].1);
-                added.push(quantity(
-                    format!("{ERR_PREFIX}{name}"),
-                    describe(name),
-                    "1",
-                    v,
-                ));
-            }
-        }
-        for (i, name) in PER_ROW.iter().enumerate() {
-            let v = per_row(table, est, nf, &|e, a| e.per_row[a][i]);
-            added.push(quantity(
-                format!("{ERR_PREFIX}{name}"),
-                describe(name),
-                "1",
-                v,
-            ));
-        }
-        for (k, (name, _)) in t.extras.iter().enumerate() {
-            let v = per_row(table, est, nf, &|e, _| {
-                e.extras.get(k).map_or(f64::NAN, |x| x.1)
-            });
-            added.push(quantity(
+    for (k, name) in STATIC_NAMES.iter().enumerate() {
+        if names.iter().any(|n| n == name) {
+            let v = per_row(table, est, nf, &|e, _| e.statics[k].1);
+            known.push(quantity(
                 format!("{ERR_PREFIX}{name}"),
                 describe(name),
                 "1",
@@ -104,21 +92,49 @@ pub fn annotate(table: &mut Table, refinement: &Refinement, est: &Estimates, nf:
             ));
         }
     }
+    for (i, name) in PER_ROW.iter().enumerate() {
+        let v = per_row(table, est, nf, &|e, a| e.per_row[a][i]);
+        known.push(quantity(
+            format!("{ERR_PREFIX}{name}"),
+            describe(name),
+            "1",
+            v,
+        ));
+    }
     let v = per_row(table, est, nf, &|e, a| e.max_coefficient(a));
-    added.push(quantity(
+    known.push(quantity(
         ERR_MAX.into(),
         "the row's largest estimated coefficient error, each relative to the largest |coefficient| of its matrix (K or B); NaN: no estimate".into(),
         "1",
         v,
     ));
-    table.quantities.extend(added);
+    if let Refinement::Target { accuracy, .. } = refinement {
+        known.extend(grid_quantities(table, est, nf));
+        grid_attributes(table, est, *accuracy);
+    }
+    let mut extras: Vec<Quantity> = Vec::new();
+    let extra_names: Vec<String> = table.quantities[table.quantities.len() - n_extras..]
+        .iter()
+        .map(|q| q.name.clone())
+        .collect();
+    for (k, name) in extra_names.iter().enumerate() {
+        let v = per_row(table, est, nf, &|e, _| {
+            e.extras.get(k).map_or(f64::NAN, |x| x.1)
+        });
+        extras.push(quantity(
+            format!("{ERR_PREFIX}{name}"),
+            describe(name),
+            "1",
+            v,
+        ));
+    }
+    let at = table.quantities.len() - n_extras;
+    table.quantities.splice(at..at, known);
+    table.quantities.extend(extras);
     table.csv_columns.push(ERR_MAX.into());
     table
         .attributes
         .push((ERROR_ESTIMATE_ATTRIBUTE.into(), RULE.into()));
-    if let Refinement::Target { accuracy, .. } = refinement {
-        add_grids(table, est, nf, *accuracy);
-    }
 }
 
 /// `"129 x 65"`.
@@ -139,32 +155,32 @@ pub fn grids_used(grids: &[Option<GridSpec>]) -> Vec<(GridSpec, usize)> {
     used
 }
 
-/// The per-point grid datasets and the attributes of a table refined to `accuracy`.
-fn add_grids(table: &mut Table, est: &Estimates, nf: usize, accuracy: f64) {
-    for (name, what, get) in [
-        (
-            "grid_circumferential",
-            "circumferential",
-            (|g: &GridSpec| g.circumferential) as fn(&GridSpec) -> usize,
-        ),
-        ("grid_axial", "axial", |g: &GridSpec| g.axial),
-    ] {
-        let values = (0..table.status.len())
-            .map(|r| {
-                est.grids
-                    .get(r / nf)
-                    .copied()
-                    .flatten()
-                    .map_or(f64::NAN, |g| get(&g) as f64)
-            })
-            .collect();
-        table.quantities.push(quantity(
-            name.into(),
-            format!("{what} nodes per land of the grid the point was solved on (refined to solver.accuracy); NaN: not computed"),
-            "1",
-            values,
-        ));
-    }
+/// The per-point grid datasets of a table refined to a target.
+fn grid_quantities(table: &Table, est: &Estimates, nf: usize) -> Vec<Quantity> {
+    let per: [(&str, fn(&GridSpec) -> usize); 2] = [
+        ("circumferential", |g| g.circumferential),
+        ("axial", |g| g.axial),
+    ];
+    per.iter()
+        .map(|(what, get)| {
+            let values = (0..table.status.len())
+                .map(|r| {
+                    let g = est.grids.get(r / nf).copied().flatten();
+                    g.map_or(f64::NAN, |g| get(&g) as f64)
+                })
+                .collect();
+            quantity(
+                format!("grid_{what}"),
+                format!("{what} nodes per land of the grid the point was solved on (refined to solver.accuracy); NaN: not computed"),
+                "1",
+                values,
+            )
+        })
+        .collect()
+}
+
+/// The root attributes of a table refined to `accuracy`.
+fn grid_attributes(table: &mut Table, est: &Estimates, accuracy: f64) {
     table
         .attributes
         .push((ACCURACY_ATTRIBUTE.into(), format!("{accuracy}")));

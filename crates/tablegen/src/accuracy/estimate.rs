@@ -176,12 +176,26 @@ fn per_row_values(row: &PointRow, a: usize, nf: usize) -> [f64; 10] {
     ]
 }
 
+/// The static values with an estimate, in the order of [`PointErrors::statics`]: the
+/// point quantities, then the static columns.
+pub const STATIC_NAMES: [&str; 8] = [
+    "sommerfeld",
+    "eccentricity",
+    "attitude_deg",
+    "hmin",
+    "pmax",
+    "friction",
+    "flow_in",
+    "flow_side",
+];
+
 fn static_values(d: &Dimensionless) -> Vec<(&'static str, f64)> {
     let mut v = vec![
         ("sommerfeld", d.sommerfeld),
         ("eccentricity", d.eccentricity),
     ];
     v.extend(STATIC_COLUMNS.iter().map(|c| (c.name, (c.get)(d))));
+    debug_assert!(v.iter().map(|x| x.0).eq(STATIC_NAMES));
     v
 }
 

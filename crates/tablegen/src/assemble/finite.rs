@@ -3,6 +3,11 @@
 //! overflowed inside a solve, such a row becomes a failed row: status
 //! `non-finite result: <quantity> = <value>` naming its first non-finite quantity, and NaN
 //! in every quantity, as any failed row.
+//!
+//! Not checked: the error estimates (`err_*`, [`crate::accuracy`]) and the grid of a point
+//! refined to `solver.accuracy` (`grid_*`). A NaN estimate means that no estimate could be
+//! made (a coarse-grid point failed) and never fails a row whose values are valid; the
+//! sweep adds them after this guard has run, and the guard skips them when run again.
 
 use crate::table::{is_failure, Table};
 
@@ -16,13 +21,21 @@ pub const MAY_BE_INFINITE: &[&str] = &["mcrit"];
 /// Start of the status of a row failed by this guard.
 pub const NON_FINITE: &str = "non-finite result";
 
+/// Prefixes of the quantities this guard does not check (see the module doc).
+pub const NOT_CHECKED: &[&str] = &["err_", "grid_"];
+
 /// The first quantity of row `r` whose value is not a valid result, with the value.
 fn first_non_finite(table: &Table, r: usize) -> Option<(&str, f64)> {
-    table.quantities.iter().find_map(|q| {
-        let x = q.values[r];
-        let allowed = x == f64::INFINITY && MAY_BE_INFINITE.contains(&q.name.as_str());
-        (!x.is_finite() && !allowed).then_some((q.name.as_str(), x))
-    })
+    let checked = |name: &str| !NOT_CHECKED.iter().any(|p| name.starts_with(p));
+    table
+        .quantities
+        .iter()
+        .filter(|q| checked(&q.name))
+        .find_map(|q| {
+            let x = q.values[r];
+            let allowed = x == f64::INFINITY && MAY_BE_INFINITE.contains(&q.name.as_str());
+            (!x.is_finite() && !allowed).then_some((q.name.as_str(), x))
+        })
 }
 
 /// Fail every valid-status row of `table` that holds a non-finite value; returns the rows
