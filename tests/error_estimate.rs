@@ -82,23 +82,21 @@ fn check(name: &str) {
     let fine = sweep(&on_grid(&text, 320, 160, "error-estimate = false\n"));
     let est = column(&t, ERR_MAX);
     let (mut worst_true, mut worst_est, mut rows, mut bad) = (0.0f64, 0.0f64, 0, Vec::new());
-    for r in 0..t.status.len() {
-        if is_failure(&t.status[r]) || is_failure(&fine.status[r]) || est[r].is_nan() {
+    for (r, &e) in est.iter().enumerate() {
+        if is_failure(&t.status[r]) || is_failure(&fine.status[r]) || e.is_nan() {
             continue;
         }
         let truth = true_error(&t, &fine, r);
         println!(
-            "{name} row {r}: estimate {:.2e} true {truth:.2e} ratio {:.2}",
-            est[r],
-            truth / est[r]
+            "{name} row {r}: estimate {e:.2e} true {truth:.2e} ratio {:.2}",
+            truth / e
         );
         rows += 1;
         worst_true = worst_true.max(truth);
-        worst_est = worst_est.max(est[r]);
-        if truth > MAX_ABOVE * est[r] {
+        worst_est = worst_est.max(e);
+        if truth > MAX_ABOVE * e {
             bad.push(format!(
-                "row {r}: true {truth:.3e} > {MAX_ABOVE} x estimate {:.3e}",
-                est[r]
+                "row {r}: true {truth:.3e} > {MAX_ABOVE} x estimate {e:.3e}"
             ));
         }
     }
@@ -180,14 +178,9 @@ fn accuracy_refines_each_point_deterministically() {
     let t = &one.table;
     let est = column(t, ERR_MAX);
     let nt = column(t, "grid_circumferential");
-    for r in 0..t.status.len() {
+    for (r, (&e, &n)) in est.iter().zip(nt).enumerate() {
         assert_eq!(t.status[r], "ok");
-        assert!(
-            est[r] <= 0.02 || nt[r] == 513.0,
-            "row {r}: {} on {}",
-            est[r],
-            nt[r]
-        );
+        assert!(e <= 0.02 || n == 513.0, "row {r}: {e} on {n}");
     }
     assert!(t.attribute("accuracy_target") == Some("0.02"));
     assert!(!one.accuracy.grids.is_empty());

@@ -155,9 +155,12 @@ pub fn grids_used(grids: &[Option<GridSpec>]) -> Vec<(GridSpec, usize)> {
     used
 }
 
+/// The nodes of a grid in one direction.
+type NodesOf = fn(&GridSpec) -> usize;
+
 /// The per-point grid datasets of a table refined to a target.
 fn grid_quantities(table: &Table, est: &Estimates, nf: usize) -> Vec<Quantity> {
-    let per: [(&str, fn(&GridSpec) -> usize); 2] = [
+    let per: [(&str, NodesOf); 2] = [
         ("circumferential", |g| g.circumferential),
         ("axial", |g| g.axial),
     ];
