@@ -17,7 +17,9 @@ fn cli_interp_prints_the_node_values_at_a_node() {
     assert!(text.stdout.contains("(a table point)"), "{}", text.stdout);
     let json = run(&["interp", p, "--at", "sommerfeld=0.917", "--format", "json"]);
     json.expect_code(0);
-    for q in &raw.quantities {
+    // The HDF5-only estimates (err_* but err_max) are not among interp's headline values.
+    let headline = |n: &str| !n.starts_with("err_") || n == "err_max";
+    for q in raw.quantities.iter().filter(|q| headline(&q.name)) {
         let want = q.values[row];
         // Text: 7 significant digits.
         let t = text_value(&text.stdout, &q.name);
@@ -163,8 +165,8 @@ fn cli_info_lists_axes_quantities_config_and_failed_points() {
     for want in [
         "sommerfeld     16 values from 0.042 to 6.43, unit 1 (stored unsorted; sorted here)",
         "freq_ratio     1 value: 1, unit 1",
-        "kxy           1     stiffness kxy C / W",
-        "attitude_deg  deg",
+        "kxy               1     stiffness kxy C / W",
+        "attitude_deg      deg",
         "failed points: 0 of 16",
         "tool_version bearing-tables",
         "frame        x along the static load",

@@ -254,7 +254,9 @@ fn an_eccentricity_table_reads_over_its_sommerfeld_numbers() {
     // is the same grid as the HDF5 table read over S.
     let csv = open(&golden("plain_ld1.csv"));
     assert_eq!(csv.axis("sommerfeld").unwrap().values, s_nodes);
-    for q in over_s.quantities() {
+    // The HDF5-only estimates (err_* but err_max) are not CSV columns.
+    let in_csv = |n: &str| !n.starts_with("err_") || n == "err_max";
+    for q in over_s.quantities().iter().filter(|q| in_csv(&q.name)) {
         let a = &csv.quantity(&q.name).unwrap().values;
         assert!(
             a.iter().zip(&q.values).all(|(x, y)| same(*x, *y)),

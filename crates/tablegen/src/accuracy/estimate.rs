@@ -140,9 +140,30 @@ pub fn three_grid(q: [Option<f64>; 3], r1: f64, r2: f64) -> f64 {
 fn relative(err: f64, scale: f64) -> f64 {
     if err == 0.0 {
         0.0
+    } else if scale == 0.0 {
+        // No relative error of a value that is zero (a pad flag, a vanishing entry).
+        f64::NAN
     } else {
         err / scale.abs()
     }
+}
+
+/// Marks the entries of a family's full matrix: `<m>_full_<row>_<column>`.
+pub const FULL_MATRIX: &str = "_full_";
+
+/// The scale of a family value: the largest |entry| of its full matrix for an entry
+/// `<m>_full_<i>_<j>` (like K and B, so that a vanishing cross term does not dominate),
+/// its own magnitude otherwise.
+fn extra_scale(extras: &[crate::family::Extra], k: usize) -> f64 {
+    let name = &extras[k].name;
+    let Some(at) = name.find(FULL_MATRIX) else {
+        return extras[k].value.abs();
+    };
+    let prefix = &name[..at + FULL_MATRIX.len()];
+    extras
+        .iter()
+        .filter(|e| e.name.starts_with(prefix))
+        .fold(0.0, |m, e| m.max(e.value.abs()))
 }
 
 /// Smallest magnitude the attitude angle's error is relative to (deg): the attitude of a
@@ -249,12 +270,13 @@ impl Levels<'_> {
                 .find(|e| e.name == name)
                 .map_or(f64::NAN, |e| e.value)
         };
-        self.fine
-            .extras
+        let extras = &self.fine.extras;
+        extras
             .iter()
-            .map(|x| {
+            .enumerate()
+            .map(|(k, x)| {
                 let err = self.each(&|r| find(r, &x.name));
-                (x.name.clone(), relative(err, x.value))
+                (x.name.clone(), relative(err, extra_scale(extras, k)))
             })
             .collect()
     }
