@@ -151,18 +151,31 @@ fn relative(err: f64, scale: f64) -> f64 {
 /// Marks the entries of a family's full matrix: `<m>_full_<row>_<column>`.
 pub const FULL_MATRIX: &str = "_full_";
 
-/// The scale of a family value: the largest |entry| of its full matrix for an entry
-/// `<m>_full_<i>_<j>` (like K and B, so that a vanishing cross term does not dominate),
-/// its own magnitude otherwise.
+/// The group of a family value whose largest |value| is its scale: the entries of a full
+/// matrix `<m>_full_<i>_<j>` (prefix `<m>_full_`), the pads of a per-pad value `<name>_<pad>`
+/// (prefix `<name>_`), else the value alone.
+fn extra_group(name: &str) -> &str {
+    if let Some(at) = name.find(FULL_MATRIX) {
+        return &name[..at + FULL_MATRIX.len()];
+    }
+    let stem = name.trim_end_matches(|c: char| c.is_ascii_digit());
+    if stem.len() < name.len() && stem.ends_with('_') {
+        stem
+    } else {
+        name
+    }
+}
+
+/// The scale of a family value: the largest |value| of its group ([`extra_group`]), so
+/// that a vanishing cross term or an unloaded pad does not dominate, as for K and B.
 fn extra_scale(extras: &[crate::family::Extra], k: usize) -> f64 {
-    let name = &extras[k].name;
-    let Some(at) = name.find(FULL_MATRIX) else {
+    let group = extra_group(&extras[k].name);
+    if group == extras[k].name {
         return extras[k].value.abs();
-    };
-    let prefix = &name[..at + FULL_MATRIX.len()];
+    }
     extras
         .iter()
-        .filter(|e| e.name.starts_with(prefix))
+        .filter(|e| extra_group(&e.name) == group)
         .fold(0.0, |m, e| m.max(e.value.abs()))
 }
 
@@ -311,6 +324,9 @@ mod tests {
         assert!((e - SAFETY_FACTOR * 0.1).abs() < 1e-9, "{e}");
         // Differences of opposite signs (an oscillating error): order 1.
         assert_eq!(observed_order(0.1, -0.05, 2.0, 2.0), 1.0);
+        assert_eq!(extra_group("k_full_x_tilt1"), "k_full_");
+        assert_eq!(extra_group("radial_12"), "radial_");
+        assert_eq!(extra_group("port_pressure"), "port_pressure");
         assert!(three_grid([Some(1.0), None, Some(1.4)], 2.0, 2.0).is_nan());
         let e = three_grid([Some(1.0), Some(1.1), None], 2.0, 2.0);
         assert!((e - 0.1).abs() < 1e-12, "{e}");

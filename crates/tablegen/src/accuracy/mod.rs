@@ -20,7 +20,8 @@
 //! safety factor of Roache's Grid Convergence Index for three grids.
 //!
 //! Relative errors ([`estimate`]): a coefficient's relative to the largest |coefficient|
-//! of its matrix (K or B) in the same row, a static value's relative to its own magnitude.
+//! of its matrix (K or B) in the same row, a static value's relative to its own magnitude,
+//! a family value's relative to the largest of its full matrix or of its pads.
 //! An estimate that cannot be formed (a coarse point failed, a coarse grid below the
 //! smallest grid, an infinite value on one grid only) is NaN; it never fails its row.
 
