@@ -23,7 +23,7 @@ pub const ACCURACY_ATTRIBUTE: &str = "accuracy_target";
 pub const GRIDS_ATTRIBUTE: &str = "grids";
 
 /// The rule of the estimates, as stored in the tables.
-pub const RULE: &str = "from two coarser grids H ~ 2h and HH ~ 4h (circumferential spacing ratios r1 = H/h, r2 = HH/H; d1 = q_h - q_H, d2 = q_H - q_HH): err = 1.25 max(|d1| / (r1^p - 1), |d2| / (r1^p (r2^p - 1))), p observed from d2/d1 and clamped to [1, 2], p = 1 where d1 and d2 differ in sign; coefficients relative to the largest |coefficient| of their matrix (K or B) in the row, other values relative to their own magnitude (attitude_deg: to at least 1 deg); NaN: no estimate (a coarse point failed); see docs/error-estimates.md";
+pub const RULE: &str = "from two coarser grids H ~ 2h and HH ~ 4h (circumferential spacing ratios r1 = H/h, r2 = HH/H; d1 = q_h - q_H, d2 = q_H - q_HH): err = 1.25 max(|d1| / (r1^p - 1), |d2| / (r1^p (r2^p - 1))), p observed from d2/d1 and clamped to [1, 2], p = 1 where d1 and d2 differ in sign; coefficients relative to the largest |coefficient| of their matrix (K or B) in the row, entries of a full matrix (<m>_full_<i>_<j>) to its largest |entry|, per-pad values (<name>_<pad>) to their largest over the pads, other values to their own magnitude (attitude_deg: to at least 1 deg; a zero value: NaN); NaN: no estimate (a coarse point failed); see docs/error-estimates.md";
 
 /// Per-point outcome of the estimates: the errors (None where the point failed or was not
 /// computed) and the grid the point's values come from.
