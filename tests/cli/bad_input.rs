@@ -63,6 +63,16 @@ const BAD_CASES: &[BadCase] = &[
         expect: &["solver.grid.circumferential", "at least 8", "got 7"],
     },
     BadCase {
+        what: "solver.accuracy beside solver.grid",
+        edit: ("grid = {", "accuracy = 0.01\ngrid = {"),
+        expect: &["solver.accuracy, solver.grid", "give one of them"],
+    },
+    BadCase {
+        what: "solver.accuracy out of range",
+        edit: ("grid = { circumferential = 36, axial = 11 }", "accuracy = 0.9"),
+        expect: &["solver.accuracy", "got 0.9"],
+    },
+    BadCase {
         what: "axial grid below the minimum",
         edit: ("axial = 11", "axial = 4"),
         expect: &["solver.grid.axial", "at least 5", "got 4"],
