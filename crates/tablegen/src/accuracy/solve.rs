@@ -47,21 +47,24 @@ pub struct Solved {
 }
 
 impl<'a> Solvers<'a> {
-    /// Build the solvers of `grids` ([`grids`]); an error only where a grid the table's
-    /// values come from cannot be set up (the first grid of an estimate, any of a ladder).
+    /// Build the solvers of `grids` ([`grids`]); an error only where the grid the table's
+    /// values come from cannot be set up (the first grid of an estimate, the last of a
+    /// ladder). A coarse grid that the family cannot set up (too few nodes for its features)
+    /// has no solver: its estimates are unavailable, or a ladder skips it.
     pub fn new(
         plan: &'a Plan,
         speeds: &'a [f64],
         grids: &'a [GridSpec],
     ) -> Result<Solvers<'a>, GeometryError> {
         let ladder = matches!(plan.refinement, Refinement::Target { .. });
+        let values_from = if ladder { grids.len() - 1 } else { 0 };
         let mut solvers = Vec::new();
         for (i, grid) in grids.iter().enumerate() {
             let mut ctx = plan.context(speeds);
             ctx.grid = grid;
             match plan.family.solver(ctx) {
                 Ok(s) => solvers.push(Some(s)),
-                Err(e) if i == 0 || ladder => return Err(e),
+                Err(e) if i == values_from => return Err(e),
                 Err(_) => solvers.push(None),
             }
         }
@@ -163,7 +166,7 @@ impl<'a> Solvers<'a> {
             }
             rows.push(Some(fine));
         }
-        // The last grid failed: its failure is the point's.
+        // The last grid failed: its failure is the point's (solved again for its reason).
         let row = match self.solvers[last].as_ref() {
             Some(s) => s.solve(point).map(|(r, n)| (r, n + f)),
             None => Err(GeometryError::Invalid("no solver for the last grid".into())),
