@@ -175,33 +175,12 @@ fn every_point_of_the_matrix_converges() {
     for f in &t.fallback {
         eprintln!("FALLBACK {f}");
     }
-    // Not converged on this branch yet (issue 11, part 1 is not finished): zero-preload and
-    // light-preload load-on-pad bearings with 3 pads at a few loads (the side pads near the
-    // transition, or on a weak root at a receding pad), eccentricity 0.95 of a 3-pad bearing
-    // where the pads let the journal reach the clearance (whether an equilibrium exists there
-    // is not shown), and the heaviest load of the 4-pad flexible and chamber bearings: there
-    // the iteration used to stop with a pad that the journal approaches (a = 0.67 C) held
-    // pressure-free, which is no equilibrium and is now refused. Any other failure fails the
-    // test.
-    const KNOWN: [&str; 8] = [
-        "3 pads m 0 off 0.5 LOP rigid S 3",
-        "3 pads m 0 off 0.65 LOP rigid S 0.3",
-        "3 pads m 0 off 0.65 LOP rigid S 0.1",
-        "3 pads m 0.25 off 0.5 LOP rigid S 0.02",
-        "3 pads m 0.25 off 0.65 LOP rigid eps 0.95",
-        "4 pads m 0.25 off 0.5 LOP flexible S 0.02",
-        "4 pads m 0.25 off 0.5 LOP chamber 0 bar S 0.02",
-        "4 pads m 0.25 off 0.5 LOP chamber 8 bar S 0.02",
-    ];
-    let unexpected: Vec<&String> = t
-        .failed
-        .iter()
-        .filter(|f| !KNOWN.iter().any(|k| f.starts_with(&format!("{k}:"))))
-        .collect();
+    // Every point converges (issue 11, part 1): no point of the matrix is known to fail.
     assert!(
-        unexpected.is_empty(),
-        "{} of {} points failed beyond the known ones: {unexpected:?}",
+        t.failed.is_empty(),
+        "{} of {} points failed: {:?}",
         t.failed.len(),
-        t.points
+        t.points,
+        t.failed
     );
 }

@@ -158,12 +158,15 @@ impl Target {
 }
 
 impl TiltingPadModel {
-    /// Equilibrium for `target` from the state `u0` (see the module docs).
+    /// Equilibrium for `target` from the state `u0` (see the module docs). Its
+    /// factorizations are added to `fact` (whether it converges or not); a solution's count
+    /// is `fact`'s total.
     pub(super) fn coupled(
         &self,
         target: Target,
         u0: Vec<f64>,
         opts: &NewtonOptions,
+        fact: &mut usize,
     ) -> Result<TiltingPadSolution, GeometryError> {
         let mut lcp = LcpOptions {
             max_iterations: LCP_STEPS,
@@ -178,13 +181,17 @@ impl TiltingPadModel {
             u: u0,
         };
         self.switch_pads(&mut it);
-        let mut fact = 0;
-        let mut sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+        let mut sol = self.evaluate(&mut it, &lcp, fact)?;
         let mut sys = self.system(&target, &sol, &it.unloaded);
         let mut worst = f64::INFINITY;
         let mut restarts = 0;
         for _ in 0..opts.max_iterations {
             worst = sys.journal.max(sys.pads);
+            if self.drop_receding(&sol, &mut it) {
+                sol = self.evaluate(&mut it, &lcp, fact)?;
+                sys = self.system(&target, &sol, &it.unloaded);
+                continue;
+            }
             if worst < SETTLE_BELOW {
                 // Near the solution the sets change little: settle them at every evaluation
                 // (with a good warm start that is one factorization per pad anyway).
@@ -198,7 +205,7 @@ impl TiltingPadModel {
                 }
                 let bad = self.non_restoring(&sol, &it.unloaded, target.scale(&sol));
                 if bad.is_empty() {
-                    sol.factorizations = fact;
+                    sol.factorizations = *fact;
                     return Ok(sol);
                 }
                 if restarts == MAX_RESTARTS {
@@ -213,7 +220,7 @@ impl TiltingPadModel {
                         .transition(it.u[0], it.u[1], it.u[k], r)
                         .t;
                 }
-                sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+                sol = self.evaluate(&mut it, &lcp, fact)?;
                 sys = self.system(&target, &sol, &it.unloaded);
                 continue;
             }
@@ -222,13 +229,13 @@ impl TiltingPadModel {
                     break;
                 }
                 // Every film of this set carries nothing: take the set's next step here.
-                sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+                sol = self.evaluate(&mut it, &lcp, fact)?;
                 sys = self.system(&target, &sol, &it.unloaded);
                 continue;
             };
             let settled = sol.settled;
             (sol, sys) =
-                self.line_search(&target, &mut it, &sys, settled, &dv, &lcp, opts, &mut fact)?;
+                self.line_search(&target, &mut it, &sys, settled, &dv, &lcp, opts, fact)?;
         }
         Err(GeometryError::NotConverged {
             target: String::new(),
@@ -319,6 +326,32 @@ impl TiltingPadModel {
             }
         }
         changed
+    }
+
+    /// Move to the unloaded set every loaded pad that the journal recedes from (`a < 0`)
+    /// whose moment drives it towards its diverging film (`Q_d < 0`, `g` falls with the
+    /// tilt) without restoring (`K_dd <= 0`): between its tilt and the just-diverging one
+    /// its moment has no stable root on the way (a root on a branch with `K_dd <= 0` is
+    /// unstable), and the moment, whose magnitude grows on the way before it vanishes at
+    /// `g = 0`, would stall the line search. The pad is projected to `g = 0`. Returns
+    /// whether any pad moved.
+    fn drop_receding(&self, s: &TiltingPadSolution, it: &mut Iterate) -> bool {
+        let mut moved = false;
+        for (k, d) in self.dofs.iter().enumerate() {
+            let Dof::Tilt(i) = *d else { continue };
+            if it.unloaded[i] || self.injection[i].is_some() {
+                continue;
+            }
+            let r = self.radial_of(&it.u, i);
+            let tr = self.bearing.pads[i].transition(it.u[0], it.u[1], it.u[k], r);
+            let pushed = s.generalized_force[k] < 0.0 && !(s.film_stiffness[(k, k)] > 0.0);
+            if tr.a < -AT_TRANSITION && pushed {
+                it.unloaded[i] = true;
+                it.u[k] -= tr.g;
+                moved = true;
+            }
+        }
+        moved
     }
 
     /// The tilt coordinates of the loaded pads that the journal approaches (`a > 0`, beyond

@@ -48,6 +48,13 @@ impl TiltingPadModel {
         u
     }
 
+    /// [`TiltingPadModel::start`] with the journal at eccentricity `e`, [`START_ATTITUDE`]
+    /// off the load line.
+    pub(super) fn start_near(&self, e: f64) -> Vec<f64> {
+        let a0 = START_ATTITUDE;
+        self.start(e * a0.cos(), e * a0.sin())
+    }
+
     /// Film force on the journal at `(x, y)` with every pad brought into equilibrium there
     /// (what a finite-difference check of the reduced stiffness differentiates), and the
     /// largest pad residual over the load `w` that scales it. The pads are balanced one at a
@@ -104,11 +111,12 @@ impl TiltingPadModel {
         let (e0, a0) = (0.3, START_ATTITUDE);
         let u0 = self.start(e0 * a0.cos(), e0 * a0.sin());
         if self.injected() {
-            return fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts))
+            return fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts, &mut 0))
                 .map_err(|e| retarget(e, format!("Sommerfeld number {s}")));
         }
-        self.coupled(Target::Load(w), u0, opts)
-            .or_else(|_| fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts)))
+        let nested =
+            |f: &mut usize| self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts, f);
+        self.solve(Target::Load(w), u0, nested, opts)
             .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
     }
 
@@ -129,12 +137,40 @@ impl TiltingPadModel {
         let a0 = START_ATTITUDE;
         let u0 = self.start(eps * a0.cos(), eps * a0.sin());
         if self.injected() {
-            return fallback(self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts))
-                .map_err(|e| retarget(e, format!("eccentricity {eps}")));
+            return fallback(self.legacy_newton(
+                None,
+                Some(eps),
+                self.start(eps, 0.0),
+                opts,
+                &mut 0,
+            ))
+            .map_err(|e| retarget(e, format!("eccentricity {eps}")));
         }
-        self.coupled(Target::Eccentricity(eps), u0, opts)
-            .or_else(|_| fallback(self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts)))
+        let nested =
+            |f: &mut usize| self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts, f);
+        self.solve(Target::Eccentricity(eps), u0, nested, opts)
             .map_err(|e| retarget(e, format!("eccentricity {eps}")))
+    }
+}
+
+impl TiltingPadModel {
+    /// The coupled iteration from `u0`; where it fails, the nested iteration `nested`; where
+    /// that fails too, the continuation ([`super::continuation`]). A solution's
+    /// factorizations count every attempt's.
+    fn solve(
+        &self,
+        target: Target,
+        u0: Vec<f64>,
+        nested: impl Fn(&mut usize) -> Result<TiltingPadSolution, GeometryError>,
+        opts: &NewtonOptions,
+    ) -> Result<TiltingPadSolution, GeometryError> {
+        let mut fact = 0;
+        let first = self.coupled(target, u0, opts, &mut fact);
+        let Err(_) = first else { return first };
+        if let Ok(s) = fallback(nested(&mut fact)) {
+            return Ok(s);
+        }
+        self.by_continuation(target, &|e| self.start_near(e), opts, &mut fact)
     }
 }
 

@@ -197,12 +197,15 @@ impl TiltingPadModel {
     /// `w`, solver units) or on its attitude (prescribed eccentricity), with the pads brought
     /// into equilibrium at every journal position ([`TiltingPadModel::equilibrate_pads`]) and
     /// the statically condensed stiffness (`Z_red` at zero frequency) as Jacobian.
+    /// Its factorizations are added to `fact` (whether it converges or not); a solution's
+    /// count is `fact`'s total.
     pub(super) fn legacy_newton(
         &self,
         w_or_none: Option<f64>,
         fixed_eccentricity: Option<f64>,
         u0: Vec<f64>,
         opts: &NewtonOptions,
+        fact: &mut usize,
     ) -> Result<TiltingPadSolution, GeometryError> {
         let settled = LcpOptions::default();
         let npads = self.bearing.pads.len();
@@ -210,14 +213,13 @@ impl TiltingPadModel {
         let mut pads: Vec<(f64, f64)> = t0.into_iter().zip(r0).collect();
         let mut warm: Vec<Vec<bool>> = vec![Vec::new(); npads];
         let (mut x, mut y) = (u0[0], u0[1]);
-        let mut fact = 0;
         // Load scale for the pad residuals: the prescribed load, or the film force of the
         // starting state.
         let mut w = match w_or_none {
             Some(w) => w,
             None => {
                 let (s0, _) = self.at_state(&u0, None, &settled)?;
-                fact += s0.factorizations;
+                *fact += s0.factorizations;
                 s0.load().max(1e-12)
             }
         };
@@ -226,10 +228,10 @@ impl TiltingPadModel {
         let mut previous: Option<(f64, f64, f64)> = None;
         let mut backtracks = 0;
         for _ in 0..opts.max_iterations {
-            self.equilibrate_pads(x, y, &mut pads, &mut warm, w, pad_tol, &mut fact)?;
+            self.equilibrate_pads(x, y, &mut pads, &mut warm, w, pad_tol, fact)?;
             let u = self.dofs.pack(x, y, &pads);
             let (mut sol, w2) = self.at_state(&u, Some(&warm), &settled)?;
-            fact += sol.factorizations;
+            *fact += sol.factorizations;
             warm = w2;
             let [fx, fy] = sol.force;
             // Backtrack when the residual grew: a pad that starts or stops carrying load
@@ -263,7 +265,7 @@ impl TiltingPadModel {
             };
             let (dx, dy) = match step {
                 Step::Converged => {
-                    sol.factorizations = fact;
+                    sol.factorizations = *fact;
                     return Ok(sol);
                 }
                 Step::Stuck => break,

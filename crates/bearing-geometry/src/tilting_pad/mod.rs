@@ -15,6 +15,7 @@
 
 pub mod bearing;
 pub mod coefficients;
+mod continuation;
 mod coupled;
 pub mod direct;
 pub mod equilibrium;
