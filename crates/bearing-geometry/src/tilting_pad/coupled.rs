@@ -55,7 +55,7 @@ const SETTLE_BELOW: f64 = 1e-3;
 
 /// Tilt step (units of C) of a pad whose moment grows with its tilt: the slope that the
 /// step assumes is the moment over this.
-const TILT_NUDGE: f64 = 0.05;
+const TILT_NUDGE: f64 = 0.25;
 
 /// Most restarts of pads found at a non-restoring root.
 const MAX_RESTARTS: usize = 2;
@@ -94,6 +94,16 @@ struct System {
     j: DMatrix<f64>,
     journal: f64,
     pads: f64,
+    /// Per row of `r`: 1, or 0 for a pad whose moment grows with its tilt (its step follows
+    /// the moment, not Newton's, so its residual need not fall on the way).
+    merit_rows: DVector<f64>,
+}
+
+impl System {
+    /// The line search's merit: the norm of the residual over `rows` (see `merit_rows`).
+    fn merit(&self, rows: &DVector<f64>) -> f64 {
+        self.r.component_mul(rows).norm()
+    }
 }
 
 impl Target {
@@ -261,7 +271,7 @@ impl TiltingPadModel {
         opts: &NewtonOptions,
         fact: &mut usize,
     ) -> Result<(TiltingPadSolution, System), GeometryError> {
-        let merit = sys.r.norm();
+        let merit = sys.merit(&sys.merit_rows);
         let mut alpha = target.step_limit(dv);
         for h in 0..=opts.max_halvings {
             let mut trial = Iterate {
@@ -277,7 +287,7 @@ impl TiltingPadModel {
             }
             let sol = self.evaluate(&mut trial, lcp, fact)?;
             let next = self.system(target, &sol, &trial.unloaded);
-            let falls = next.r.norm() <= (1.0 - 1e-4 * alpha) * merit;
+            let falls = next.merit(&sys.merit_rows) <= (1.0 - 1e-4 * alpha) * merit;
             it.warm = trial.warm.clone();
             let comparable = settled && sol.settled;
             if falls || changed || !comparable || h == opts.max_halvings {
@@ -431,6 +441,7 @@ impl TiltingPadModel {
         let mut r = DVector::zeros(nd);
         let mut j = DMatrix::zeros(nd, nd);
         let mut pads: f64 = 0.0;
+        let mut rows = DVector::from_element(nd, 1.0);
         let u = self.dofs.pack(s.x, s.y, &pad_pairs(s));
         for (k, d) in self.dofs.iter().enumerate() {
             let film_row = |r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
@@ -464,6 +475,7 @@ impl TiltingPadModel {
                     // the unstable root at the just-diverging tilt) would send the Newton
                     // step away from the stable root: step along the moment instead.
                     if !(s.film_stiffness[(k, k)] > 0.0) {
+                        rows[k] = 0.0;
                         j[(k, k)] =
                             -(s.film_stiffness[(k, k)].abs() + r[k].abs() * w / TILT_NUDGE) / w;
                     }
@@ -478,7 +490,7 @@ impl TiltingPadModel {
                 pads = pads.max(r[k].abs());
             }
         }
-        self.reduce(target, s, r, j, pads)
+        self.reduce(target, s, r, j, pads, rows)
     }
 
     /// The residual and Jacobian over the state condensed to `target`'s unknowns.
@@ -489,6 +501,7 @@ impl TiltingPadModel {
         r: DVector<f64>,
         j: DMatrix<f64>,
         pads: f64,
+        rows: DVector<f64>,
     ) -> System {
         let nd = r.len();
         let [fx, fy] = s.force;
@@ -498,6 +511,7 @@ impl TiltingPadModel {
                 r,
                 j,
                 pads,
+                merit_rows: rows,
             },
             Target::Eccentricity(eps) => {
                 // The attitude residual psi = atan2(Q_y, -Q_x) (zero with the force along
@@ -520,6 +534,7 @@ impl TiltingPadModel {
                     r: r.rows(1, nd - 1).clone_owned(),
                     j: jr,
                     pads,
+                    merit_rows: rows.rows(1, nd - 1).clone_owned(),
                 }
             }
             Target::Journal(_) => System {
@@ -527,6 +542,7 @@ impl TiltingPadModel {
                 r: r.rows(2, nd - 2).clone_owned(),
                 j: j.view((2, 2), (nd - 2, nd - 2)).clone_owned(),
                 pads,
+                merit_rows: rows.rows(2, nd - 2).clone_owned(),
             },
         }
     }
