@@ -49,10 +49,28 @@ impl TiltingPadModel {
     }
 
     /// [`TiltingPadModel::start`] with the journal at eccentricity `e`, [`START_ATTITUDE`]
-    /// off the load line.
-    pub(super) fn start_near(&self, e: f64) -> Vec<f64> {
+    /// off the load line; with `tilted`, every pad that the journal approaches (`a > 0`)
+    /// tilted further by `a tan(phi_e)`, to the tilt at which its film converges over the
+    /// whole pad with its minimum at the trailing edge (nearer a centrally pivoted pad's
+    /// loaded root than the film symmetric about the pivot, where its moment grows with the
+    /// tilt).
+    pub(super) fn start_near(&self, e: f64, tilted: bool) -> Vec<f64> {
         let a0 = START_ATTITUDE;
-        self.start(e * a0.cos(), e * a0.sin())
+        let mut u = self.start(e * a0.cos(), e * a0.sin());
+        for (kk, d) in self.dofs.iter().enumerate() {
+            let Dof::Tilt(i) = *d else { continue };
+            let pad = &self.bearing.pads[i];
+            let r = self
+                .dofs
+                .iter()
+                .position(|q| *q == Dof::Radial(i))
+                .map_or(0.0, |k| u[k]);
+            let a = pad.transition(u[0], u[1], u[kk], r).a;
+            if tilted && a > 0.0 {
+                u[kk] += a * (pad.end - pad.pivot_angle).tan();
+            }
+        }
+        u
     }
 
     /// Film force on the journal at `(x, y)` with every pad brought into equilibrium there
@@ -108,15 +126,14 @@ impl TiltingPadModel {
         }
         let w = load_of_sommerfeld(s);
         // Start from a light-load guess below the pads' clearance, near the load line.
-        let (e0, a0) = (0.3, START_ATTITUDE);
-        let u0 = self.start(e0 * a0.cos(), e0 * a0.sin());
+        let e0 = 0.3;
         if self.injected() {
             return fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts, &mut 0))
                 .map_err(|e| retarget(e, format!("Sommerfeld number {s}")));
         }
         let nested =
             |f: &mut usize| self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts, f);
-        self.solve(Target::Load(w), u0, nested, opts)
+        self.solve(Target::Load(w), e0, nested, opts)
             .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
     }
 
@@ -134,8 +151,7 @@ impl TiltingPadModel {
                 "eccentricity must be positive and finite, got {eps}"
             )));
         }
-        let a0 = START_ATTITUDE;
-        let u0 = self.start(eps * a0.cos(), eps * a0.sin());
+
         if self.injected() {
             return fallback(self.legacy_newton(
                 None,
@@ -148,29 +164,34 @@ impl TiltingPadModel {
         }
         let nested =
             |f: &mut usize| self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts, f);
-        self.solve(Target::Eccentricity(eps), u0, nested, opts)
+        self.solve(Target::Eccentricity(eps), eps, nested, opts)
             .map_err(|e| retarget(e, format!("eccentricity {eps}")))
     }
 }
 
 impl TiltingPadModel {
-    /// The coupled iteration from `u0`; where it fails, the nested iteration `nested`; where
-    /// that fails too, the continuation ([`super::continuation`]). A solution's
-    /// factorizations count every attempt's.
+    /// The coupled iteration from the journal at eccentricity `e0`, the pads tilted and then
+    /// untilted ([`TiltingPadModel::start_near`]); where both fail, the nested iteration
+    /// `nested`; where that fails too, the continuation ([`super::continuation`]). A
+    /// solution's factorizations count every attempt's.
     fn solve(
         &self,
         target: Target,
-        u0: Vec<f64>,
+        e0: f64,
         nested: impl Fn(&mut usize) -> Result<TiltingPadSolution, GeometryError>,
         opts: &NewtonOptions,
     ) -> Result<TiltingPadSolution, GeometryError> {
         let mut fact = 0;
-        let first = self.coupled(target, u0, opts, &mut fact);
-        let Err(_) = first else { return first };
+        for tilted in [true, false] {
+            let r = self.coupled(target, self.start_near(e0, tilted), opts, &mut fact);
+            if r.is_ok() {
+                return r;
+            }
+        }
         if let Ok(s) = fallback(nested(&mut fact)) {
             return Ok(s);
         }
-        self.by_continuation(target, &|e| self.start_near(e), opts, &mut fact)
+        self.by_continuation(target, &|e| self.start_near(e, false), opts, &mut fact)
     }
 }
 
