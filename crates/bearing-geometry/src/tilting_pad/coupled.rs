@@ -63,6 +63,10 @@ const MAX_RESTARTS: usize = 2;
 /// Smallest tilt stiffness (relative to the load) of a loaded pad at a solution.
 const RESTORING: f64 = 1e-9;
 
+/// Iterations without the residual halving after which the iteration gives up (the next
+/// start, or the nested iteration, is tried).
+const STALL: usize = 30;
+
 /// Relative singular-value cutoff of the least-squares Newton step.
 const RCOND: f64 = 1e-13;
 
@@ -97,12 +101,35 @@ struct System {
     /// Per row of `r`: 1, or 0 for a pad whose moment grows with its tilt (its step follows
     /// the moment, not Newton's, so its residual need not fall on the way).
     merit_rows: DVector<f64>,
+    /// The load that scales the residuals.
+    scale: f64,
 }
 
 impl System {
     /// The line search's merit: the norm of the residual over `rows` (see `merit_rows`).
     fn merit(&self, rows: &DVector<f64>) -> f64 {
         self.r.component_mul(rows).norm()
+    }
+}
+
+/// The best residual so far and the iterations since it last halved.
+#[derive(Default)]
+struct Progress {
+    best: Option<f64>,
+    since: usize,
+}
+
+impl Progress {
+    /// Record the residual `worst`; whether the iteration has stalled ([`STALL`]).
+    fn stalled(&mut self, worst: f64) -> bool {
+        match self.best {
+            Some(b) if !(worst < 0.5 * b) => self.since += 1,
+            _ => {
+                self.best = Some(worst);
+                self.since = 0;
+            }
+        }
+        self.since >= STALL
     }
 }
 
@@ -195,8 +222,12 @@ impl TiltingPadModel {
         let mut sys = self.system(&target, &sol, &it.unloaded);
         let mut worst = f64::INFINITY;
         let mut restarts = 0;
+        let mut progress = Progress::default();
         for _ in 0..opts.max_iterations {
             worst = sys.journal.max(sys.pads);
+            if progress.stalled(worst) {
+                break;
+            }
             if self.drop_receding(&sol, &mut it) {
                 sol = self.evaluate(&mut it, &lcp, fact)?;
                 sys = self.system(&target, &sol, &it.unloaded);
@@ -287,7 +318,8 @@ impl TiltingPadModel {
             }
             let sol = self.evaluate(&mut trial, lcp, fact)?;
             let next = self.system(target, &sol, &trial.unloaded);
-            let falls = next.merit(&sys.merit_rows) <= (1.0 - 1e-4 * alpha) * merit;
+            let same_scale = self.system_scaled(target, &sol, &trial.unloaded, sys.scale);
+            let falls = same_scale.merit(&sys.merit_rows) <= (1.0 - 1e-4 * alpha) * merit;
             it.warm = trial.warm.clone();
             let comparable = settled && sol.settled;
             if falls || changed || !comparable || h == opts.max_halvings {
@@ -436,7 +468,20 @@ impl TiltingPadModel {
     /// The scaled residual and Jacobian of `target` at the state of `s`, with the pads'
     /// states `unloaded` (see the module docs).
     fn system(&self, target: &Target, s: &TiltingPadSolution, unloaded: &[bool]) -> System {
-        let w = target.scale(s);
+        self.system_scaled(target, s, unloaded, target.scale(s))
+    }
+
+    /// [`TiltingPadModel::system`] with the residuals scaled by the load `w` (the line
+    /// search compares a trial with the scale of the point it starts from: at a prescribed
+    /// eccentricity the scale is the film force, which the step changes and the Jacobian
+    /// does not follow).
+    fn system_scaled(
+        &self,
+        target: &Target,
+        s: &TiltingPadSolution,
+        unloaded: &[bool],
+        w: f64,
+    ) -> System {
         let nd = self.dofs.len();
         let mut r = DVector::zeros(nd);
         let mut j = DMatrix::zeros(nd, nd);
@@ -490,7 +535,9 @@ impl TiltingPadModel {
                 pads = pads.max(r[k].abs());
             }
         }
-        self.reduce(target, s, r, j, pads, rows)
+        let mut sys = self.reduce(target, s, r, j, pads, rows);
+        sys.scale = w;
+        sys
     }
 
     /// The residual and Jacobian over the state condensed to `target`'s unknowns.
@@ -512,6 +559,7 @@ impl TiltingPadModel {
                 j,
                 pads,
                 merit_rows: rows,
+                scale: 0.0,
             },
             Target::Eccentricity(eps) => {
                 // The attitude residual psi = atan2(Q_y, -Q_x) (zero with the force along
@@ -535,6 +583,7 @@ impl TiltingPadModel {
                     j: jr,
                     pads,
                     merit_rows: rows.rows(1, nd - 1).clone_owned(),
+                    scale: 0.0,
                 }
             }
             Target::Journal(_) => System {
@@ -543,6 +592,7 @@ impl TiltingPadModel {
                 j: j.view((2, 2), (nd - 2, nd - 2)).clone_owned(),
                 pads,
                 merit_rows: rows.rows(2, nd - 2).clone_owned(),
+                scale: 0.0,
             },
         }
     }
