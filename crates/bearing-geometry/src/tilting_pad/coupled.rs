@@ -631,7 +631,7 @@ mod tests {
 
     /// The coupled Jacobian (journal-pad cross terms, the unloaded pads' rows) against
     /// central differences of the residual, off the equilibrium of a 4-pad LBP bearing with
-    /// two unloaded pads, for the whole system and for the pads alone. Tolerance: 1e-3 of the
+    /// an unloaded pad, for the whole system and for the pads alone. Tolerance: 1e-3 of the
     /// largest entry (the cavitation boundary's motion, neglected in `K`, moves by less than a
     /// node for the step of 1e-6).
     #[test]
@@ -643,7 +643,11 @@ mod tests {
             TiltingPadModel::new(&b, &GridSpec::uniform(30, 15), Cavitation::SwiftStieber).unwrap();
         let sol = m.at_sommerfeld(0.5, &NewtonOptions::default()).unwrap();
         let unloaded = sol.unloaded.clone();
-        assert_eq!(unloaded.iter().filter(|&&u| u).count(), 2, "{unloaded:?}");
+        // The upper pads recede (a < 0): one is unloaded, its mirror image may sit on its weak
+        // loaded root (a thin converging strip at its trailing edge, K_dd > 0), both
+        // equilibria of a receding pad (docs/tilting-pad-equilibrium.md). The test needs an
+        // unloaded pad's rows.
+        assert!(unloaded.iter().any(|&u| u), "{unloaded:?}");
         let mut u0 = m.dofs.pack(sol.x, sol.y, &pad_pairs(&sol));
         u0[0] += 0.01;
         u0[2] += 0.01;
