@@ -27,6 +27,10 @@ const LOAD_STAGE: f64 = 0.25 * std::f64::consts::LN_10;
 /// Largest stage of an eccentricity continuation.
 const ECCENTRICITY_STAGE: f64 = 0.1;
 
+/// A continuation's parameter at the goal, its first values to try, its largest stage and
+/// the target at a parameter value.
+type Plan = (f64, Vec<f64>, f64, fn(f64) -> Target);
+
 /// Most halvings of the stage over a continuation.
 const MAX_HALVINGS: usize = 6;
 
@@ -40,7 +44,7 @@ impl TiltingPadModel {
         opts: &NewtonOptions,
         fact: &mut usize,
     ) -> Result<TiltingPadSolution, GeometryError> {
-        let (goal, firsts, stage, param): (f64, Vec<f64>, f64, fn(f64) -> Target) = match target {
+        let (goal, firsts, stage, param): Plan = match target {
             Target::Load(w) => (
                 w.ln(),
                 LOAD_STARTS
