@@ -1,6 +1,6 @@
 //! Continuation of the coupled equilibrium ([`super::coupled`]) from a fixed easy point to
-//! the prescribed one, the last resort of [`super::equilibrium`] for a point that neither
-//! the coupled iteration nor the nested one finds from the light-load start.
+//! the prescribed one, tried by [`super::equilibrium`] for a point that the coupled
+//! iteration does not find from its starts (before the nested iteration).
 //!
 //! A prescribed load is approached in the logarithm of the load from `S = 1`, a prescribed
 //! eccentricity in the eccentricity from `0.3`, each stage started from the converged state

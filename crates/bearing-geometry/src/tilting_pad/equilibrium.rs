@@ -171,9 +171,9 @@ impl TiltingPadModel {
 
 impl TiltingPadModel {
     /// The coupled iteration from the journal at eccentricity `e0`, the pads tilted and then
-    /// untilted ([`TiltingPadModel::start_near`]); where both fail, the nested iteration
-    /// `nested`; where that fails too, the continuation ([`super::continuation`]). A
-    /// solution's factorizations count every attempt's.
+    /// untilted ([`TiltingPadModel::start_near`]); where both fail, the continuation of the
+    /// coupled iteration ([`super::continuation`]); where that fails too, the nested
+    /// iteration `nested`. A solution's factorizations count every attempt's.
     fn solve(
         &self,
         target: Target,
@@ -188,10 +188,11 @@ impl TiltingPadModel {
                 return r;
             }
         }
-        if let Ok(s) = fallback(nested(&mut fact)) {
+        if let Ok(s) = self.by_continuation(target, &|e| self.start_near(e, false), opts, &mut fact)
+        {
             return Ok(s);
         }
-        self.by_continuation(target, &|e| self.start_near(e, false), opts, &mut fact)
+        fallback(nested(&mut fact))
     }
 }
 
