@@ -55,13 +55,17 @@ const SETTLE_BELOW: f64 = 1e-3;
 
 /// Tilt step (units of C) of a pad whose moment grows with its tilt: the slope that the
 /// step assumes is the moment over this.
-const TILT_NUDGE: f64 = 0.05;
+const TILT_NUDGE: f64 = 0.25;
 
 /// Most restarts of pads found at a non-restoring root.
 const MAX_RESTARTS: usize = 2;
 
 /// Smallest tilt stiffness (relative to the load) of a loaded pad at a solution.
 const RESTORING: f64 = 1e-9;
+
+/// Iterations without the residual halving after which the iteration gives up (the next
+/// start, or the nested iteration, is tried).
+const STALL: usize = 30;
 
 /// Relative singular-value cutoff of the least-squares Newton step.
 const RCOND: f64 = 1e-13;
@@ -94,6 +98,39 @@ struct System {
     j: DMatrix<f64>,
     journal: f64,
     pads: f64,
+    /// Per row of `r`: 1, or 0 for a pad whose moment grows with its tilt (its step follows
+    /// the moment, not Newton's, so its residual need not fall on the way).
+    merit_rows: DVector<f64>,
+    /// The load that scales the residuals.
+    scale: f64,
+}
+
+impl System {
+    /// The line search's merit: the norm of the residual over `rows` (see `merit_rows`).
+    fn merit(&self, rows: &DVector<f64>) -> f64 {
+        self.r.component_mul(rows).norm()
+    }
+}
+
+/// The best residual so far and the iterations since it last halved.
+#[derive(Default)]
+struct Progress {
+    best: Option<f64>,
+    since: usize,
+}
+
+impl Progress {
+    /// Record the residual `worst`; whether the iteration has stalled ([`STALL`]).
+    fn stalled(&mut self, worst: f64) -> bool {
+        match self.best {
+            Some(b) if !(worst < 0.5 * b) => self.since += 1,
+            _ => {
+                self.best = Some(worst);
+                self.since = 0;
+            }
+        }
+        self.since >= STALL
+    }
 }
 
 impl Target {
@@ -158,12 +195,15 @@ impl Target {
 }
 
 impl TiltingPadModel {
-    /// Equilibrium for `target` from the state `u0` (see the module docs).
+    /// Equilibrium for `target` from the state `u0` (see the module docs). Its
+    /// factorizations are added to `fact` (whether it converges or not); a solution's count
+    /// is `fact`'s total.
     pub(super) fn coupled(
         &self,
         target: Target,
         u0: Vec<f64>,
         opts: &NewtonOptions,
+        fact: &mut usize,
     ) -> Result<TiltingPadSolution, GeometryError> {
         let mut lcp = LcpOptions {
             max_iterations: LCP_STEPS,
@@ -178,13 +218,21 @@ impl TiltingPadModel {
             u: u0,
         };
         self.switch_pads(&mut it);
-        let mut fact = 0;
-        let mut sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+        let mut sol = self.evaluate(&mut it, &lcp, fact)?;
         let mut sys = self.system(&target, &sol, &it.unloaded);
         let mut worst = f64::INFINITY;
         let mut restarts = 0;
+        let mut progress = Progress::default();
         for _ in 0..opts.max_iterations {
             worst = sys.journal.max(sys.pads);
+            if progress.stalled(worst) {
+                break;
+            }
+            if self.drop_receding(&sol, &mut it) {
+                sol = self.evaluate(&mut it, &lcp, fact)?;
+                sys = self.system(&target, &sol, &it.unloaded);
+                continue;
+            }
             if worst < SETTLE_BELOW {
                 // Near the solution the sets change little: settle them at every evaluation
                 // (with a good warm start that is one factorization per pad anyway).
@@ -198,7 +246,7 @@ impl TiltingPadModel {
                 }
                 let bad = self.non_restoring(&sol, &it.unloaded, target.scale(&sol));
                 if bad.is_empty() {
-                    sol.factorizations = fact;
+                    sol.factorizations = *fact;
                     return Ok(sol);
                 }
                 if restarts == MAX_RESTARTS {
@@ -213,7 +261,7 @@ impl TiltingPadModel {
                         .transition(it.u[0], it.u[1], it.u[k], r)
                         .t;
                 }
-                sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+                sol = self.evaluate(&mut it, &lcp, fact)?;
                 sys = self.system(&target, &sol, &it.unloaded);
                 continue;
             }
@@ -222,13 +270,13 @@ impl TiltingPadModel {
                     break;
                 }
                 // Every film of this set carries nothing: take the set's next step here.
-                sol = self.evaluate(&mut it, &lcp, &mut fact)?;
+                sol = self.evaluate(&mut it, &lcp, fact)?;
                 sys = self.system(&target, &sol, &it.unloaded);
                 continue;
             };
             let settled = sol.settled;
             (sol, sys) =
-                self.line_search(&target, &mut it, &sys, settled, &dv, &lcp, opts, &mut fact)?;
+                self.line_search(&target, &mut it, &sys, settled, &dv, &lcp, opts, fact)?;
         }
         Err(GeometryError::NotConverged {
             target: String::new(),
@@ -254,7 +302,7 @@ impl TiltingPadModel {
         opts: &NewtonOptions,
         fact: &mut usize,
     ) -> Result<(TiltingPadSolution, System), GeometryError> {
-        let merit = sys.r.norm();
+        let merit = sys.merit(&sys.merit_rows);
         let mut alpha = target.step_limit(dv);
         for h in 0..=opts.max_halvings {
             let mut trial = Iterate {
@@ -270,7 +318,8 @@ impl TiltingPadModel {
             }
             let sol = self.evaluate(&mut trial, lcp, fact)?;
             let next = self.system(target, &sol, &trial.unloaded);
-            let falls = next.r.norm() <= (1.0 - 1e-4 * alpha) * merit;
+            let same_scale = self.system_scaled(target, &sol, &trial.unloaded, sys.scale);
+            let falls = same_scale.merit(&sys.merit_rows) <= (1.0 - 1e-4 * alpha) * merit;
             it.warm = trial.warm.clone();
             let comparable = settled && sol.settled;
             if falls || changed || !comparable || h == opts.max_halvings {
@@ -319,6 +368,32 @@ impl TiltingPadModel {
             }
         }
         changed
+    }
+
+    /// Move to the unloaded set every loaded pad that the journal recedes from (`a < 0`)
+    /// whose moment drives it towards its diverging film (`Q_d < 0`, `g` falls with the
+    /// tilt) without restoring (`K_dd <= 0`): between its tilt and the just-diverging one
+    /// its moment has no stable root on the way (a root on a branch with `K_dd <= 0` is
+    /// unstable), and the moment, whose magnitude grows on the way before it vanishes at
+    /// `g = 0`, would stall the line search. The pad is projected to `g = 0`. Returns
+    /// whether any pad moved.
+    fn drop_receding(&self, s: &TiltingPadSolution, it: &mut Iterate) -> bool {
+        let mut moved = false;
+        for (k, d) in self.dofs.iter().enumerate() {
+            let Dof::Tilt(i) = *d else { continue };
+            if it.unloaded[i] || self.injection[i].is_some() {
+                continue;
+            }
+            let r = self.radial_of(&it.u, i);
+            let tr = self.bearing.pads[i].transition(it.u[0], it.u[1], it.u[k], r);
+            let pushed = s.generalized_force[k] < 0.0 && !(s.film_stiffness[(k, k)] > 0.0);
+            if tr.a < -AT_TRANSITION && pushed {
+                it.unloaded[i] = true;
+                it.u[k] -= tr.g;
+                moved = true;
+            }
+        }
+        moved
     }
 
     /// The tilt coordinates of the loaded pads that the journal approaches (`a > 0`, beyond
@@ -393,11 +468,25 @@ impl TiltingPadModel {
     /// The scaled residual and Jacobian of `target` at the state of `s`, with the pads'
     /// states `unloaded` (see the module docs).
     fn system(&self, target: &Target, s: &TiltingPadSolution, unloaded: &[bool]) -> System {
-        let w = target.scale(s);
+        self.system_scaled(target, s, unloaded, target.scale(s))
+    }
+
+    /// [`TiltingPadModel::system`] with the residuals scaled by the load `w` (the line
+    /// search compares a trial with the scale of the point it starts from: at a prescribed
+    /// eccentricity the scale is the film force, which the step changes and the Jacobian
+    /// does not follow).
+    fn system_scaled(
+        &self,
+        target: &Target,
+        s: &TiltingPadSolution,
+        unloaded: &[bool],
+        w: f64,
+    ) -> System {
         let nd = self.dofs.len();
         let mut r = DVector::zeros(nd);
         let mut j = DMatrix::zeros(nd, nd);
         let mut pads: f64 = 0.0;
+        let mut rows = DVector::from_element(nd, 1.0);
         let u = self.dofs.pack(s.x, s.y, &pad_pairs(s));
         for (k, d) in self.dofs.iter().enumerate() {
             let film_row = |r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
@@ -431,6 +520,7 @@ impl TiltingPadModel {
                     // the unstable root at the just-diverging tilt) would send the Newton
                     // step away from the stable root: step along the moment instead.
                     if !(s.film_stiffness[(k, k)] > 0.0) {
+                        rows[k] = 0.0;
                         j[(k, k)] =
                             -(s.film_stiffness[(k, k)].abs() + r[k].abs() * w / TILT_NUDGE) / w;
                     }
@@ -445,7 +535,9 @@ impl TiltingPadModel {
                 pads = pads.max(r[k].abs());
             }
         }
-        self.reduce(target, s, r, j, pads)
+        let mut sys = self.reduce(target, s, r, j, pads, rows);
+        sys.scale = w;
+        sys
     }
 
     /// The residual and Jacobian over the state condensed to `target`'s unknowns.
@@ -456,6 +548,7 @@ impl TiltingPadModel {
         r: DVector<f64>,
         j: DMatrix<f64>,
         pads: f64,
+        rows: DVector<f64>,
     ) -> System {
         let nd = r.len();
         let [fx, fy] = s.force;
@@ -465,6 +558,8 @@ impl TiltingPadModel {
                 r,
                 j,
                 pads,
+                merit_rows: rows,
+                scale: 0.0,
             },
             Target::Eccentricity(eps) => {
                 // The attitude residual psi = atan2(Q_y, -Q_x) (zero with the force along
@@ -487,6 +582,8 @@ impl TiltingPadModel {
                     r: r.rows(1, nd - 1).clone_owned(),
                     j: jr,
                     pads,
+                    merit_rows: rows.rows(1, nd - 1).clone_owned(),
+                    scale: 0.0,
                 }
             }
             Target::Journal(_) => System {
@@ -494,6 +591,8 @@ impl TiltingPadModel {
                 r: r.rows(2, nd - 2).clone_owned(),
                 j: j.view((2, 2), (nd - 2, nd - 2)).clone_owned(),
                 pads,
+                merit_rows: rows.rows(2, nd - 2).clone_owned(),
+                scale: 0.0,
             },
         }
     }
@@ -532,7 +631,7 @@ mod tests {
 
     /// The coupled Jacobian (journal-pad cross terms, the unloaded pads' rows) against
     /// central differences of the residual, off the equilibrium of a 4-pad LBP bearing with
-    /// two unloaded pads, for the whole system and for the pads alone. Tolerance: 1e-3 of the
+    /// an unloaded pad, for the whole system and for the pads alone. Tolerance: 1e-3 of the
     /// largest entry (the cavitation boundary's motion, neglected in `K`, moves by less than a
     /// node for the step of 1e-6).
     #[test]
@@ -544,7 +643,11 @@ mod tests {
             TiltingPadModel::new(&b, &GridSpec::uniform(30, 15), Cavitation::SwiftStieber).unwrap();
         let sol = m.at_sommerfeld(0.5, &NewtonOptions::default()).unwrap();
         let unloaded = sol.unloaded.clone();
-        assert_eq!(unloaded.iter().filter(|&&u| u).count(), 2, "{unloaded:?}");
+        // The upper pads recede (a < 0): one is unloaded, its mirror image may sit on its weak
+        // loaded root (a thin converging strip at its trailing edge, K_dd > 0), both
+        // equilibria of a receding pad (docs/tilting-pad-equilibrium.md). The test needs an
+        // unloaded pad's rows.
+        assert!(unloaded.iter().any(|&u| u), "{unloaded:?}");
         let mut u0 = m.dofs.pack(sol.x, sol.y, &pad_pairs(&sol));
         u0[0] += 0.01;
         u0[2] += 0.01;
