@@ -34,6 +34,9 @@ pub struct GainAxes {
     /// Named gain sets (per valve), in place of the `gain_p` and `gain_d` axes (which are then
     /// empty): the axis `gain_set` indexes them.
     pub gain_sets: Vec<GainSet>,
+    /// Cross-coupling gains k_g (1) of the X-Y coupled feedback (multirecess active pockets,
+    /// `servo::CrossCoupled`), an axis after `gain_d`; empty: no axis (uncoupled).
+    pub gain_cross: Vec<f64>,
 }
 
 /// The gain axes, in the order of the table (before the frequency).
@@ -83,6 +86,14 @@ pub fn gain_axes(plan: &GainAxes) -> Vec<Axis> {
             unit: "V s/m".into(),
             description: "derivative gain G_D of every valve's controller (times its gain-scale), on the journal velocity along the valve's axis".into(),
             values: plan.gain_d.clone(),
+        });
+    }
+    if !plan.gain_cross.is_empty() {
+        axes.push(Axis {
+            name: "gain_cross".into(),
+            unit: "1".into(),
+            description: "cross-coupling gain k_g of the X-Y coupled feedback: the x valve's error signal x - k_g y, the y valve's y + k_g x (servo::CrossCoupled)".into(),
+            values: plan.gain_cross.clone(),
         });
     }
     axes

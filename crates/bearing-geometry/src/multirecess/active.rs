@@ -102,6 +102,22 @@ impl ValveResponse {
     }
 }
 
+/// Every valve on two distinct recesses of the `n`.
+fn check_valves(pockets: &ActivePockets, n: usize) -> Result<(), GeometryError> {
+    match pockets
+        .valves
+        .iter()
+        .find(|v| v.port_a >= n || v.port_b >= n || v.port_a == v.port_b)
+    {
+        Some(v) => Err(GeometryError::Invalid(format!(
+            "active.valves: ports on recesses {} and {} of {n} (two distinct recesses)",
+            v.port_a + 1,
+            v.port_b + 1
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// The volts per metre along x and y of a linear controller at `w_rad_s`.
 pub fn law_at(law: &servo::Linear, w_rad_s: f64) -> [C64; 2] {
     let (g, d) = (law.displacement_v_per_m(), law.velocity_v_s_per_m());
@@ -133,25 +149,28 @@ impl MultirecessModel {
         pockets: &ActivePockets,
         frequency_rad_s: f64,
     ) -> Result<ValveResponse, GeometryError> {
+        check_valves(pockets, s.recess_pressures_pa.len())?;
+        let h = self.held_recess(s)?;
+        self.valve_response_held(s, &h, pockets, frequency_rad_s)
+    }
+
+    /// [`MultirecessModel::valve_response`] from the held-recess responses of the solution
+    /// (`held_recess(s)`, computed once for every frequency of a table).
+    pub fn valve_response_held(
+        &self,
+        s: &MultirecessSolution,
+        h: &HeldRecess,
+        pockets: &ActivePockets,
+        frequency_rad_s: f64,
+    ) -> Result<ValveResponse, GeometryError> {
         let n = s.recess_pressures_pa.len();
-        if let Some(v) = pockets
-            .valves
-            .iter()
-            .find(|v| v.port_a >= n || v.port_b >= n || v.port_a == v.port_b)
-        {
-            return Err(GeometryError::Invalid(format!(
-                "active.valves: ports on recesses {} and {} of {n} (two distinct recesses)",
-                v.port_a + 1,
-                v.port_b + 1
-            )));
-        }
+        check_valves(pockets, n)?;
         if !(frequency_rad_s > 0.0) || !frequency_rad_s.is_finite() {
             return Err(GeometryError::Invalid(format!(
                 "frequency: must be positive and finite, got {frequency_rad_s}"
             )));
         }
-        let h = self.held_recess(s)?;
-        let a = self.balance_matrix(s, &h, pockets, frequency_rad_s);
+        let a = self.balance_matrix(s, h, pockets, frequency_rad_s);
         let w = frequency_rad_s;
         let jw = C64::new(0.0, w);
         let cols = 2 + pockets.valves.len();

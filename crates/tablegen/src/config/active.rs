@@ -626,6 +626,7 @@ pub fn no_gain_axes(raw: &RawConfig) -> Result<(), ConfigError> {
         ("sweep.supply-pressure-pa", s.supply_pressure_pa.is_some()),
         ("sweep.gain-p", s.gain_p.is_some()),
         ("sweep.gain-d", s.gain_d.is_some()),
+        ("sweep.gain-cross", s.gain_cross.is_some()),
         ("sweep.gain-pressure", s.gain_pressure.is_some()),
         ("sweep.gain-sets", s.gain_sets.is_some()),
     ] {
@@ -638,6 +639,12 @@ pub fn no_gain_axes(raw: &RawConfig) -> Result<(), ConfigError> {
 
 /// The gain axes of `[sweep]`, checked against the family's actuation.
 pub fn gains(raw: &RawConfig, family: &dyn Family) -> Result<GainAxes, ConfigError> {
+    if raw.active.is_some() && raw.sweep.gain_cross.is_some() {
+        return Err(rule(
+            "sweep.gain-cross",
+            "only with the active pockets of a multirecess bearing",
+        ));
+    }
     let (gain_p, gain_d, gain_pressure) = match &raw.active {
         Some(_) if raw.sweep.gain_sets.is_some() => {
             for (key, present) in [
@@ -731,5 +738,6 @@ pub fn gains(raw: &RawConfig, family: &dyn Family) -> Result<GainAxes, ConfigErr
         gain_d,
         gain_pressure,
         gain_sets,
+        gain_cross: Vec::new(),
     })
 }

@@ -46,6 +46,8 @@ pub struct RawSweep {
     pub supply_pressure_pa: Option<Vec<f64>>,
     pub gain_p: Option<Vec<f64>>,
     pub gain_d: Option<Vec<f64>>,
+    /// Cross-coupling gain k_g of the X-Y coupled feedback (multirecess active pockets).
+    pub gain_cross: Option<Vec<f64>>,
     pub gain_pressure: Option<Vec<f64>>,
     pub gain_sets: Option<Vec<RawGainSet>>,
 }

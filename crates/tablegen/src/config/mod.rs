@@ -24,6 +24,7 @@
 //! ```
 
 pub mod active;
+pub mod active_recess;
 pub mod budget;
 pub mod common;
 pub mod journal;
@@ -117,6 +118,10 @@ pub struct RawConfig {
     #[serde(default)]
     pub solver: common::RawSolver,
     pub output: common::RawOutput,
+    /// `[active]` of a multirecess bearing (valves on recess pairs), set aside before the
+    /// pad-oriented `active` is read ([`active_recess::split`]).
+    #[serde(skip)]
+    pub active_pockets: Option<toml::Table>,
 }
 
 /// A validated sweep: everything the solver needs, in the solver's types.
@@ -217,7 +222,16 @@ impl Plan {
 
 /// Parse and validate a config.
 pub fn parse(text: &str) -> Result<Plan, ConfigError> {
-    let raw: RawConfig = toml::from_str(text).map_err(|e| ConfigError::Parse(e.to_string()))?;
+    let raw: RawConfig = match active_recess::split(text) {
+        Some((rest, pockets)) => {
+            let mut raw: RawConfig = toml::Value::Table(rest)
+                .try_into()
+                .map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))?;
+            raw.active_pockets = Some(pockets);
+            raw
+        }
+        None => toml::from_str(text).map_err(|e| ConfigError::Parse(e.to_string()))?,
+    };
     validate(&raw, text)
 }
 
@@ -268,7 +282,10 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
     operating::check_family_keys(raw, family.as_ref())?;
     let points = common::points(&raw.sweep, operating.as_ref())?;
     let frequency = common::frequency(&raw.sweep, operating.as_ref(), &points)?;
-    let gains = active::gains(raw, family.as_ref())?;
+    let gains = match &raw.active_pockets {
+        Some(_) => active_recess::gains(&raw.sweep)?,
+        None => active::gains(raw, family.as_ref())?,
+    };
     let (cavitation, grid, newton) = common::solver(&raw.solver)?;
     let name = common::output_name(&raw.output)?;
     let plan = Plan {

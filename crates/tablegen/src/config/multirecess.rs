@@ -146,7 +146,9 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
         bulk_modulus_pa: ro.bulk_modulus_pa,
     };
     base.validate_for(&bearing).map_err(geometry_rule)?;
+    let pockets = super::active_recess::read(s, &bearing, op.clearance_m)?;
     Ok(Arc::new(Multirecess {
+        pockets,
         bearing,
         operating: base,
         table_operating: *op,
@@ -366,24 +368,23 @@ fn rest_rules(s: &Section) -> Result<(), ConfigError> {
 /// Axes and sections of other families.
 fn no_other_axes(s: &Section) -> Result<(), ConfigError> {
     let sw = &s.raw.sweep;
-    if s.raw.active.is_some() {
+    if s.raw.sweep.chamber_pressure_pa.is_some() {
         return Err(rule(
-            "active",
-            "active pockets on a multirecess bearing are not implemented yet",
+            "sweep.chamber-pressure-pa",
+            "not read by a multirecess bearing",
         ));
     }
-    for (key, given) in [
-        (
-            "sweep.chamber-pressure-pa",
-            sw.chamber_pressure_pa.is_some(),
-        ),
-        ("sweep.gain-p", sw.gain_p.is_some()),
-        ("sweep.gain-d", sw.gain_d.is_some()),
-        ("sweep.gain-pressure", sw.gain_pressure.is_some()),
-        ("sweep.gain-sets", sw.gain_sets.is_some()),
-    ] {
-        if given {
-            return Err(rule(key, "not read by a multirecess bearing"));
+    if s.raw.active_pockets.is_none() {
+        for (key, given) in [
+            ("sweep.gain-p", sw.gain_p.is_some()),
+            ("sweep.gain-d", sw.gain_d.is_some()),
+            ("sweep.gain-cross", sw.gain_cross.is_some()),
+            ("sweep.gain-pressure", sw.gain_pressure.is_some()),
+            ("sweep.gain-sets", sw.gain_sets.is_some()),
+        ] {
+            if given {
+                return Err(rule(key, "only with an [active] section (active pockets)"));
+            }
         }
     }
     if s.raw

@@ -32,6 +32,8 @@
 //! (the bearing ends are the only exits of the film; with Swift-Stieber cavitation the flow
 //! across the rupture boundary is not conserved, so that 1 is a definition there).
 
+mod active;
+
 use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
 use crate::assemble::dimensional::Scales;
 use crate::config::operating::rad_s;
@@ -66,6 +68,8 @@ pub struct Multirecess {
     pub at_rest: bool,
     /// Solved as the mirror image (`rotation = "y-to-x"`).
     pub mirrored: bool,
+    /// Active pockets (`[active]`): servo valves on opposed recess pairs.
+    pub pockets: Option<crate::config::active_recess::RecessPockets>,
     pub description: String,
 }
 
@@ -130,6 +134,9 @@ impl Family for Multirecess {
             "design_supply_pressure_pa".to_string(),
             format!("{}", self.design_supply_pa),
         )];
+        if let Some(p) = &self.pockets {
+            a.push(("active_pockets".to_string(), active::attribute(p)));
+        }
         if self.at_rest {
             a.push((
                 "at_rest".into(),
@@ -201,7 +208,13 @@ impl PointSolver for MultirecessSolver<'_> {
         };
         recesses_pressurized(&sol, *ps)?;
         let mut row = if omega > 0.0 {
-            running_row(self.family, model, &sol, &point.frequency_ratio)?
+            let mut row = running_row(self.family, model, &sol, &point.frequency_ratio)?;
+            if let Some(p) = &self.family.pockets {
+                let sc = scales(model, load_of(&sol)?);
+                let freqs = &point.frequency_ratio;
+                active::active_rows(model, &sol, &sc, p, self.ctx.gains, freqs, &mut row)?;
+            }
+            row
         } else {
             rest_row(self.family, model, &sol)?
         };
