@@ -31,12 +31,13 @@ mod help;
 /// The CSV columns of a fixed-geometry journal bearing table, in DESIGN.md order
 /// ("Table contents"), then `status` and the table's identity `table_id`.
 /// Axis columns that bearing types add to the documented list.
-const EXTRA_AXES: [&str; 5] = [
+const EXTRA_AXES: [&str; 6] = [
     "chamber_pressure",
     "supply_pressure",
     "gain_pressure",
     "gain_p",
     "gain_d",
+    "gain_cross",
 ];
 
 /// The dimensional columns that follow the documented list in a table whose `[operating]`

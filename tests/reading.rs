@@ -29,7 +29,7 @@ static FORK_GUARD: RwLock<()> = RwLock::new(());
 /// Continuity: the relative step from a node, as a fraction of the neighbouring cell.
 const EPS: f64 = 1e-9;
 /// Continuity: how far the value a step `EPS` away may be from the node value, relative
-/// to max(1, |node value|). The coefficients' slopes are O(10) per unit of ln S or of
+/// to max(1, |node value|, |neighbouring node value|). The coefficients' slopes are O(10) per unit of ln S or of
 /// freq_ratio, so a step of 1e-9 of a cell moves them by far less.
 const CONTINUITY_TOL: f64 = 1e-6;
 

@@ -78,8 +78,13 @@ fn interpolation_is_continuous_at_the_nodes_and_stays_between_them() {
                                 continue;
                             }
                             let ve = grid.interpolate(&q.name, &at(near), &opts).unwrap();
+                            // Relative to the cell's larger end value: a quantity that
+                            // crosses zero near a node of a wide cell (the cancelled
+                            // kxy - kyx of multirecess_active) moves EPS of the cell's
+                            // difference, which the node value alone does not bound.
+                            let scale = v0.abs().max(v1.abs()).max(1.0);
                             assert!(
-                                (ve - v0).abs() <= CONTINUITY_TOL * v0.abs().max(1.0),
+                                (ve - v0).abs() <= CONTINUITY_TOL * scale,
                                 "{name}: {} ({:?}) jumps at {}={x}: {v0} there, {ve} at {near}",
                                 q.name,
                                 opts.method,

@@ -29,13 +29,14 @@ use std::str::FromStr;
 use crate::table::FlatTable;
 
 /// Columns that locate a point in a report, when the reference has them.
-pub const POINT_COLUMNS: [&str; 6] = [
+pub const POINT_COLUMNS: [&str; 7] = [
     "sommerfeld",
     "eccentricity",
     "freq_ratio",
     "supply_pressure",
     "gain_p",
     "gain_d",
+    "gain_cross",
 ];
 
 /// Most detail lines that [`CompareReport`]'s `Display` prints after the verdict.

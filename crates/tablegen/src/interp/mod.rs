@@ -49,7 +49,7 @@
 //! A CSV table has one row per point but does not say which columns are axes (HDF5 does).
 //! The rule: the axis columns are the point axis, `sommerfeld` or `eccentricity`, followed
 //! by those of [`TRAILING_AXES`] (`freq_ratio`, `supply_pressure`, `gain_pressure`, `gain_set`, `gain_p`, `gain_d`,
-//! `chamber_pressure`) that the file has, in the file's column order; they are axes when
+//! `gain_cross`, `chamber_pressure`) that the file has, in the file's column order; they are axes when
 //! the rows form a full row-major grid over them in that order (the last one fastest, every
 //! combination once, every value finite). `sommerfeld` is tried first, then
 //! `eccentricity` (in a table of prescribed eccentricities both usually qualify, as every
@@ -80,13 +80,14 @@ const LOAD_N: &str = "load_n";
 const FREQUENCY_HZ: &str = "frequency_hz";
 
 /// Axes that follow the point axis in a CSV file, when present (see the module docs).
-pub const TRAILING_AXES: [&str; 7] = [
+pub const TRAILING_AXES: [&str; 8] = [
     "freq_ratio",
     "supply_pressure",
     "gain_pressure",
     "gain_set",
     "gain_p",
     "gain_d",
+    "gain_cross",
     "chamber_pressure",
 ];
 
