@@ -491,7 +491,8 @@ fn grid_convergence_of_load_stiffness_and_flow() {
     }
 }
 
-/// Benchmark (run with `--ignored --nocapture`; timing is not asserted on a shared machine):
+/// Benchmark (run with `--ignored --nocapture`; timing is not asserted on a shared machine;
+/// the best of 20 repetitions is printed, the least disturbed by other load):
 /// one 4-recess hybrid point, 40 x 20 nodes per land segment, at eps 0.5: the static closure
 /// plus the coefficients at one frequency, for both restrictors; prints the land solves and
 /// factorizations the closure needed.
@@ -509,40 +510,43 @@ fn bench_hybrid_point() {
         // The unit of cost: one Gumbel solve (one factorization) of the same grid, no ports.
         let solver = reynolds_core::Reynolds::new(g.clone(), 1.0).unwrap();
         let h = g.sample(&|t, _| 1.0 - 0.5 * t.cos());
-        let t = std::time::Instant::now();
+        let mut unit = f64::INFINITY;
         for _ in 0..reps {
+            let t = std::time::Instant::now();
             let e = reynolds_core::Edges::ambient();
             solver.solve(&h, Cavitation::Gumbel, &e, None).unwrap();
+            unit = unit.min(t.elapsed().as_secs_f64());
         }
-        let unit = t.elapsed().as_secs_f64() / reps as f64;
         println!(
             "one factorization + solve of the film grid: {:.2} ms",
             unit * 1e3
         );
-        let t = std::time::Instant::now();
         let mut last = None;
+        let mut dt = f64::INFINITY;
         for _ in 0..reps {
+            let t = std::time::Instant::now();
             let s = m.at_eccentricity(0.5, 0.6).unwrap();
             let c = m.coefficients(&s, 300.0).unwrap();
+            dt = dt.min(t.elapsed().as_secs_f64());
             last = Some((s, c));
         }
-        let dt = t.elapsed().as_secs_f64() / reps as f64;
         let (s, _) = last.unwrap();
         println!(
             "{kind:?}, cold: {:.2} ms per point ({} x {} nodes), {} land solves, {} factorizations (+{} coarse)",
             dt * 1e3, g.nt(), g.nz(), s.land_solves, s.factorizations, s.coarse_factorizations
         );
         // Along a sweep: warm-started from the neighbouring point (attitude 0.01 rad away).
-        let t = std::time::Instant::now();
         let mut w = None;
+        let mut dt = f64::INFINITY;
         for _ in 0..reps {
+            let t = std::time::Instant::now();
             let n = m
                 .at_position_near(0.5 * 0.61f64.cos(), 0.5 * 0.61f64.sin(), &s)
                 .unwrap();
             let c = m.coefficients(&n, 300.0).unwrap();
+            dt = dt.min(t.elapsed().as_secs_f64());
             w = Some((n, c));
         }
-        let dt = t.elapsed().as_secs_f64() / reps as f64;
         let (n, _) = w.unwrap();
         println!(
             "{kind:?}, warm: {:.2} ms per point, {} land solves, {} factorizations (+{} coarse)",
@@ -888,6 +892,48 @@ fn single_recess_dynamics_match_the_closed_form() {
             1.0,
             1.5e-2,
             &format!("B / closed form at w c/G = {q}"),
+        );
+    }
+}
+
+/// Benchmark (run with `--ignored --nocapture`): a table point, the load equilibrium of the
+/// 4-recess hybrid bearing (capillary and orifice, beta 0.5, 40 x 20 per land segment,
+/// 3000 rpm, 5 kN, P_s 2 MPa, compressible recesses) by Newton from the centred journal,
+/// plus the coefficients at three frequencies; prints the time, the Newton closures' land
+/// solves and factorizations.
+#[test]
+#[ignore]
+fn bench_table_point() {
+    let omega = 3000.0 * std::f64::consts::PI / 30.0;
+    for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
+        let m = model(
+            &four(design(kind, BETA)),
+            &op(omega, supplied(), Some(BULK)),
+            (40, 20),
+        );
+        let (mut best, mut mean, reps) = (f64::INFINITY, 0.0, 10);
+        let mut last = None;
+        for _ in 0..reps {
+            let t = std::time::Instant::now();
+            let s = m
+                .equilibrium(5000.0, &bearing_geometry::NewtonOptions::default())
+                .unwrap();
+            for f in [0.5, 1.0, 2.0] {
+                m.coefficients(&s, f * omega).unwrap();
+            }
+            let dt = t.elapsed().as_secs_f64();
+            (best, mean) = (best.min(dt), mean + dt / reps as f64);
+            last = Some(s);
+        }
+        let s = last.unwrap();
+        println!(
+            "{kind:?} table point: best {:.2} ms, mean {:.2} ms, eps {:.6}, {} land solves, {} factorizations (+{} coarse)",
+            best * 1e3,
+            mean * 1e3,
+            s.eccentricity(),
+            s.land_solves,
+            s.factorizations,
+            s.coarse_factorizations
         );
     }
 }

@@ -70,7 +70,8 @@ pub struct MultirecessSolution {
     /// the cavitated zone.
     pub cavitated_fraction: f64,
     /// Land solves (static problems with ports held; after the first, one active-set step
-    /// each) the closure needed.
+    /// each) the closure needed; of a load equilibrium, every closure of its Newton
+    /// iteration (likewise the factorization counts).
     pub land_solves: usize,
     /// Sparse factorizations of the film operator those solves performed on the film's grid
     /// (active-set iterations included).
@@ -90,6 +91,10 @@ pub(crate) struct Linearization {
     pub g_dev: Vec<f64>,
     pub r: Vec<f64>,
     pub active: Option<Vec<bool>>,
+    /// An intermediate state of a load equilibrium's Newton iteration: one land solve (one
+    /// active-set step) and the closure exact for that set, its cavitation set not checked
+    /// ([`MultirecessModel::equilibrium`] settles the last iterate).
+    pub provisional: bool,
 }
 
 impl MultirecessSolution {
@@ -288,6 +293,19 @@ impl MultirecessModel {
         y: f64,
         warm: Option<&[bool]>,
     ) -> Result<MultirecessSolution, GeometryError> {
+        self.at_position_with(x, y, warm, true)
+    }
+
+    /// [`MultirecessModel::at_position_warm`]; without `settle` a running journal's closure
+    /// stops after its first land solve with the state that solve's set predicts
+    /// (`Linearization::provisional`).
+    fn at_position_with(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&[bool]>,
+        settle: bool,
+    ) -> Result<MultirecessSolution, GeometryError> {
         if !(x.hypot(y) < 1.0) {
             return Err(GeometryError::OutsideClearance {
                 target: format!("position ({x}, {y})"),
@@ -295,7 +313,7 @@ impl MultirecessModel {
             });
         }
         let (lin, tally) = if self.running() {
-            self.running_closure(x, y, warm)?
+            self.running_closure(x, y, warm, settle)?
         } else {
             self.rest_closure(x, y)?
         };
@@ -307,6 +325,7 @@ impl MultirecessModel {
         x: f64,
         y: f64,
         warm: Option<&[bool]>,
+        settle: bool,
     ) -> Result<(Linearization, Tally), GeometryError> {
         let g = self.device();
         let mut p = vec![self.first_port_pressure(g[0]); g.len()];
@@ -335,18 +354,9 @@ impl MultirecessModel {
                 .zip(&p)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
-            if ls.sol.settled && moved <= CLOSURE_TOL * self.supply.abs().max(1.0) {
-                let dh = self.film_derivatives();
-                let per = ls.sol.perturb(&[&dh[0], &dh[1]])?;
-                let lin = Linearization {
-                    p: ls.sol.p.clone(),
-                    disp: [per[0].displacement.clone(), per[1].displacement.clone()],
-                    vel: [per[0].velocity.clone(), per[1].velocity.clone()],
-                    phi: ls.phi,
-                    g_dev: g,
-                    r: ls.r,
-                    active: Some(ls.sol.active_set().to_vec()),
-                };
+            let closed = ls.sol.settled && moved <= CLOSURE_TOL * self.supply.abs().max(1.0);
+            if closed || !settle {
+                let lin = self.linearization(ls, &p, &next, g, !closed)?;
                 return Ok((lin, tally));
             }
             p = next;
@@ -356,6 +366,43 @@ impl MultirecessModel {
             target: format!("recess closure at ({x}, {y})"),
             residual: f64::NAN,
             iterations: MAX_CLOSURE,
+        })
+    }
+
+    /// The state of a land solve at port pressures `p` moved to `next` along its unit-port
+    /// responses (exact for its cavitation set), with its perturbations.
+    fn linearization(
+        &self,
+        ls: LandSolve,
+        p: &[f64],
+        next: &[f64],
+        g: Vec<f64>,
+        provisional: bool,
+    ) -> Result<Linearization, GeometryError> {
+        let dh = self.film_derivatives();
+        let per = ls.sol.perturb(&[&dh[0], &dh[1]])?;
+        let mut field = ls.sol.p.clone();
+        let mut r = ls.r.clone();
+        if provisional {
+            let dp: Vec<f64> = next.iter().zip(p).map(|(a, b)| a - b).collect();
+            for (phi, d) in ls.phi.iter().zip(&dp) {
+                for (f, v) in field.iter_mut().zip(phi) {
+                    *f += d * v;
+                }
+            }
+            for (k, rk) in r.iter_mut().enumerate() {
+                *rk += (0..dp.len()).map(|j| ls.j[(k, j)] * dp[j]).sum::<f64>();
+            }
+        }
+        Ok(Linearization {
+            p: field,
+            disp: [per[0].displacement.clone(), per[1].displacement.clone()],
+            vel: [per[0].velocity.clone(), per[1].velocity.clone()],
+            phi: ls.phi,
+            g_dev: g,
+            r,
+            active: Some(ls.sol.active_set().to_vec()),
+            provisional,
         })
     }
 
@@ -391,6 +438,7 @@ impl MultirecessModel {
             g_dev: g,
             r,
             active: None,
+            provisional: false,
         };
         Ok((lin, tally))
     }
@@ -470,9 +518,23 @@ impl MultirecessModel {
     ) -> Result<MultirecessSolution, GeometryError> {
         let target = format!("load {load_n} N");
         let mut s = self.at_position(0.0, 0.0)?;
+        // Work of every closure of the Newton iteration, reported with the solution.
+        let mut work = (0, 0, 0);
         for it in 0..opts.max_iterations {
+            work = (
+                work.0 + s.land_solves,
+                work.1 + s.factorizations,
+                work.2 + s.coarse_factorizations,
+            );
             let res = [s.force_n[0] + load_n, s.force_n[1]];
             if res[0].hypot(res[1]) <= opts.tolerance * load_n.abs().max(1e-300) {
+                if s.lin.provisional {
+                    // Converged on a provisional state: settle its set and closure here
+                    // and test again.
+                    s = self.at_position_warm(s.x, s.y, s.lin.active.as_deref())?;
+                    continue;
+                }
+                (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
                 return Ok(s);
             }
             let k = self.static_stiffness(&s)?;
@@ -485,7 +547,7 @@ impl MultirecessModel {
             for _ in 0..=opts.max_halvings {
                 let (nx, ny) = (s.x + t * dx, s.y + t * dy);
                 if nx.hypot(ny) <= opts.max_eccentricity {
-                    next = Some(self.at_position_warm(nx, ny, s.lin.active.as_deref())?);
+                    next = Some(self.at_position_with(nx, ny, s.lin.active.as_deref(), false)?);
                     break;
                 }
                 t *= 0.5;

@@ -80,6 +80,9 @@ pub struct MultirecessModel {
     pub(crate) centred_ratio: f64,
     /// The restrictors' physical law (sized once; `None` while never supplied).
     restrictor_law: Option<Law>,
+    /// `cos theta`, `sin theta` and the recess mask (1 inside a recess, else 0) sampled on
+    /// the grid once: every film thickness is a combination of them ([`Self::film_with`]).
+    basis: std::sync::Arc<[Field; 3]>,
 }
 
 impl MultirecessModel {
@@ -97,7 +100,9 @@ impl MultirecessModel {
         let dl = op.diameter_m / op.length_m;
         let solver = Reynolds::new(grid, dl * dl)?;
         let recess = footprints(bearing, solver.grid());
+        let basis = std::sync::Arc::new(film_basis(bearing, solver.grid()));
         let mut model = MultirecessModel {
+            basis,
             bearing: bearing.clone(),
             op: *op,
             cavitation,
@@ -224,15 +229,19 @@ impl MultirecessModel {
     /// Film of the solve with the journal at `(x, y)` (units of C): `1 - x cos - y sin`, plus
     /// [`DEEP_FILM`] inside the recesses (`depth`: the value added there).
     pub(crate) fn film_with(&self, x: f64, y: f64, depth: f64) -> Field {
-        let b = &self.bearing;
-        self.grid().sample(&|t, z| {
-            let land = 1.0 - x * t.cos() - y * t.sin();
-            if inside(b, t, z, -EDGE_TOL).is_some() {
-                land + depth
-            } else {
-                land
-            }
-        })
+        let [c, s, m] = &*self.basis;
+        let comb = |c: &[f64], s: &[f64], m: &[f64]| -> Vec<f64> {
+            c.iter()
+                .zip(s)
+                .zip(m)
+                .map(|((c, s), m)| 1.0 - x * c - y * s + depth * m)
+                .collect()
+        };
+        Field {
+            node: comb(&c.node, &s.node, &m.node),
+            face_t: comb(&c.face_t, &s.face_t, &m.face_t),
+            face_z: comb(&c.face_z, &s.face_z, &m.face_z),
+        }
     }
 
     /// `dh/dx`, `dh/dy` sampled on the grid.
@@ -378,4 +387,20 @@ fn footprints(b: &MultirecessBearing, g: &Grid) -> Vec<Vec<(usize, f64)>> {
         w.iter_mut().for_each(|x| x.1 /= s);
     }
     out
+}
+
+/// `cos theta`, `sin theta` and the recess mask sampled on the grid (see
+/// [`MultirecessModel::film_with`]).
+fn film_basis(b: &MultirecessBearing, g: &Grid) -> [Field; 3] {
+    [
+        g.sample(&|t, _| t.cos()),
+        g.sample(&|t, _| t.sin()),
+        g.sample(&|t, z| {
+            if inside(b, t, z, -EDGE_TOL).is_some() {
+                1.0
+            } else {
+                0.0
+            }
+        }),
+    ]
 }
