@@ -1,6 +1,7 @@
 //! The multirecess family end to end (issue 12): bad input exits 2 naming the key and the
 //! rule with no table written; the bundled tables at rest and at speed hold finite rows
-//! whose physical and dimensionless columns agree, with the per-recess columns.
+//! (at rest `flow_in` is NaN, undefined) whose physical and dimensionless columns agree,
+//! with the per-recess columns.
 
 mod support;
 
@@ -116,6 +117,14 @@ fn at_rest_the_table_is_physical_and_finite() {
         // No cross-coupling at rest on the symmetric layout: no whirl threshold.
         assert_eq!(value(r, "wfr"), 0.0);
         assert_eq!(r["mcrit"], "inf");
+        // flow_in = Q / (R C N L) is undefined at rest: NaN in a valid row (the finite-row
+        // guard exempts it at rest); the supply flow is the physical column.
+        assert!(value(r, "flow_in").is_nan(), "flow_in {}", r["flow_in"]);
+        same(
+            value(r, "flow_in_m3_per_s"),
+            value(r, "supply_flow_m3_per_s"),
+            "flow_in_m3_per_s",
+        );
         let q: f64 = (1..=4)
             .map(|k| value(r, &format!("recess_flow_{k}_m3_per_s")))
             .sum();

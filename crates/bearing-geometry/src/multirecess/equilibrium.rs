@@ -47,6 +47,10 @@ pub(crate) const MAX_CLOSURE: usize = 60;
 /// deep-film operator, ~1e-10.)
 pub(crate) const CLOSURE_TOL: f64 = 1e-9;
 
+/// Relative force residual of a load equilibrium below which its Newton steps go to
+/// settled states (above: provisional, one land solve each).
+const SETTLED_STEPS_BELOW: f64 = 1e-3;
+
 /// The static solution at one journal position (physical units unless said otherwise).
 #[derive(Debug, Clone)]
 pub struct MultirecessSolution {
@@ -527,7 +531,8 @@ impl MultirecessModel {
                 work.2 + s.coarse_factorizations,
             );
             let res = [s.force_n[0] + load_n, s.force_n[1]];
-            if res[0].hypot(res[1]) <= opts.tolerance * load_n.abs().max(1e-300) {
+            let rel = res[0].hypot(res[1]) / load_n.abs().max(1e-300);
+            if rel <= opts.tolerance {
                 if s.lin.provisional {
                     // Converged on a provisional state: settle its set and closure here
                     // and test again.
@@ -537,6 +542,10 @@ impl MultirecessModel {
                 (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
                 return Ok(s);
             }
+            // Provisional steps far from the solution only: the last steps are taken
+            // between settled states, so that the answer does not depend on where the
+            // provisional path happened to stop.
+            let settle = rel <= SETTLED_STEPS_BELOW;
             let k = self.static_stiffness(&s)?;
             let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
             let c = self.op.clearance_m;
@@ -547,7 +556,7 @@ impl MultirecessModel {
             for _ in 0..=opts.max_halvings {
                 let (nx, ny) = (s.x + t * dx, s.y + t * dy);
                 if nx.hypot(ny) <= opts.max_eccentricity {
-                    next = Some(self.at_position_with(nx, ny, s.lin.active.as_deref(), false)?);
+                    next = Some(self.at_position_with(nx, ny, s.lin.active.as_deref(), settle)?);
                     break;
                 }
                 t *= 0.5;

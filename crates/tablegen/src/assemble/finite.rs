@@ -13,15 +13,23 @@ use crate::table::SATURATED;
 /// (`mcrit = inf`: stable for any rotor mass).
 pub const MAY_BE_INFINITE: &[&str] = &["mcrit"];
 
+/// Quantities undefined, and written NaN, in a table of a journal at rest (root attribute
+/// `at_rest`: multirecess hydrostatic tables): `flow_in = Q / (R C N L)` divides by the
+/// speed. That NaN is not an overflow.
+pub const UNDEFINED_AT_REST: &[&str] = &["flow_in"];
+
 /// Start of the status of a row failed by this guard.
 pub const NON_FINITE: &str = "non-finite result";
 
 /// The first quantity of row `r` whose value is not a valid result, with the value.
 fn first_non_finite(table: &Table, r: usize) -> Option<(&str, f64)> {
+    let at_rest = table.attribute("at_rest").is_some();
     table.quantities.iter().find_map(|q| {
         let x = q.values[r];
-        let allowed = x == f64::INFINITY && MAY_BE_INFINITE.contains(&q.name.as_str());
-        (!x.is_finite() && !allowed).then_some((q.name.as_str(), x))
+        let name = q.name.as_str();
+        let allowed = (x == f64::INFINITY && MAY_BE_INFINITE.contains(&name))
+            || (x.is_nan() && at_rest && UNDEFINED_AT_REST.contains(&name));
+        (!x.is_finite() && !allowed).then_some((name, x))
     })
 }
 

@@ -15,8 +15,8 @@
 //! **At rest** (`operating.speed-rpm = 0`, a hydrostatic table over eccentricity): the
 //! groups scaled by the speed are written as the values their definitions give at
 //! `Omega = 0`: `sommerfeld = 0`, damping `B = b C Omega / W = 0`, `friction = 0` (no
-//! friction at rest), and `flow_in = 0`, which its definition `Q / (R C N L)` does not give
-//! (it is infinite): 0 marks it undefined, finite so that the row is not failed. The
+//! friction at rest), and `flow_in = NaN`: its definition `Q / (R C N L)` gives no value
+//! (the finite-row guard lets that NaN through in a table at rest). The
 //! physical values are columns of their own, with the names the dimensional columns of a
 //! running table have (`load_n`, `kxx_n_per_m` .., `cxx_n_s_per_m` .., `hmin_m`, `pmax_pa`,
 //! `friction_power_w`, `flow_in_m3_per_s`, `eccentricity_m`): the coefficients at zero
@@ -140,7 +140,7 @@ impl Family for Multirecess {
         if self.at_rest {
             a.push((
                 "at_rest".into(),
-                "journal at rest (speed-rpm = 0): sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in is undefined (written 0); the physical columns (load_n, kxx_n_per_m .., cxx_n_s_per_m ..) hold the zero-frequency coefficients".into(),
+                "journal at rest (speed-rpm = 0): sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in = Q / (R C N L) is undefined (written NaN; the supply flow is flow_in_m3_per_s); the physical columns (load_n, kxx_n_per_m .., cxx_n_s_per_m ..) hold the zero-frequency coefficients".into(),
             ));
         }
         a
@@ -321,10 +321,12 @@ fn statics(family: &Multirecess, sol: &MultirecessSolution, sc: &Scales) -> Dime
         hmin: sol.hmin_m / sc.clearance_m,
         pmax: sol.pmax_pa * area / sc.load_n,
         friction: sol.friction_n * sc.radius_m / (sc.clearance_m * sc.load_n),
+        // Undefined at rest (Q / (R C N L) with N = 0): NaN, which the finite-row guard
+        // lets through in a table at rest (`assemble::finite::UNDEFINED_AT_REST`).
         flow_in: if omega > 0.0 {
             q * 2.0 * PI / (sc.radius_m * sc.clearance_m * sc.length_m * omega)
         } else {
-            0.0
+            f64::NAN
         },
         flow_side: 1.0,
         k: [[0.0; 2]; 2],
