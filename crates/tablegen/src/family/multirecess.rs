@@ -15,8 +15,8 @@
 //! **At rest** (`operating.speed-rpm = 0`, a hydrostatic table over eccentricity): the
 //! groups scaled by the speed are written as the values their definitions give at
 //! `Omega = 0`: `sommerfeld = 0`, damping `B = b C Omega / W = 0`, `friction = 0` (no
-//! friction at rest), and `flow_in = 0`, which its definition `Q / (R C N L)` does not give
-//! (it is infinite): 0 marks it undefined, finite so that the row is not failed. The
+//! friction at rest), and `flow_in = NaN`: its definition `Q / (R C N L)` gives no value
+//! (the finite-row guard lets that NaN through in a table at rest). The
 //! physical values are columns of their own, with the names the dimensional columns of a
 //! running table have (`load_n`, `kxx_n_per_m` .., `cxx_n_s_per_m` .., `hmin_m`, `pmax_pa`,
 //! `friction_power_w`, `flow_in_m3_per_s`, `eccentricity_m`): the coefficients at zero
@@ -31,6 +31,8 @@
 //! `P_s Q`; HDF5 only: `cavitated_fraction`. `flow_in` is the supply flow, `flow_side = 1`
 //! (the bearing ends are the only exits of the film; with Swift-Stieber cavitation the flow
 //! across the rupture boundary is not conserved, so that 1 is a definition there).
+
+mod active;
 
 use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
 use crate::assemble::dimensional::Scales;
@@ -66,6 +68,8 @@ pub struct Multirecess {
     pub at_rest: bool,
     /// Solved as the mirror image (`rotation = "y-to-x"`).
     pub mirrored: bool,
+    /// Active pockets (`[active]`): servo valves on opposed recess pairs.
+    pub pockets: Option<crate::config::active_recess::RecessPockets>,
     pub description: String,
 }
 
@@ -130,10 +134,13 @@ impl Family for Multirecess {
             "design_supply_pressure_pa".to_string(),
             format!("{}", self.design_supply_pa),
         )];
+        if let Some(p) = &self.pockets {
+            a.push(("active_pockets".to_string(), active::attribute(p)));
+        }
         if self.at_rest {
             a.push((
                 "at_rest".into(),
-                "journal at rest (speed-rpm = 0): sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in is undefined (written 0); the physical columns (load_n, kxx_n_per_m .., cxx_n_s_per_m ..) hold the zero-frequency coefficients".into(),
+                "journal at rest (speed-rpm = 0): sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in = Q / (R C N L) is undefined (written NaN; the supply flow is flow_in_m3_per_s); the physical columns (load_n, kxx_n_per_m .., cxx_n_s_per_m ..) hold the zero-frequency coefficients".into(),
             ));
         }
         a
@@ -201,7 +208,13 @@ impl PointSolver for MultirecessSolver<'_> {
         };
         recesses_pressurized(&sol, *ps)?;
         let mut row = if omega > 0.0 {
-            running_row(self.family, model, &sol, &point.frequency_ratio)?
+            let mut row = running_row(self.family, model, &sol, &point.frequency_ratio)?;
+            if let Some(p) = &self.family.pockets {
+                let sc = scales(model, load_of(&sol)?);
+                let freqs = &point.frequency_ratio;
+                active::active_rows(model, &sol, &sc, p, self.ctx.gains, freqs, &mut row)?;
+            }
+            row
         } else {
             rest_row(self.family, model, &sol)?
         };
@@ -308,10 +321,12 @@ fn statics(family: &Multirecess, sol: &MultirecessSolution, sc: &Scales) -> Dime
         hmin: sol.hmin_m / sc.clearance_m,
         pmax: sol.pmax_pa * area / sc.load_n,
         friction: sol.friction_n * sc.radius_m / (sc.clearance_m * sc.load_n),
+        // Undefined at rest (Q / (R C N L) with N = 0): NaN, which the finite-row guard
+        // lets through in a table at rest (`assemble::finite::UNDEFINED_AT_REST`).
         flow_in: if omega > 0.0 {
             q * 2.0 * PI / (sc.radius_m * sc.clearance_m * sc.length_m * omega)
         } else {
-            0.0
+            f64::NAN
         },
         flow_side: 1.0,
         k: [[0.0; 2]; 2],
