@@ -312,6 +312,12 @@ fn accuracy_lines(plan: &tablegen::Plan, a: &tablegen::sweep::AccuracySummary) -
         )),
         None => lines.push("no error estimate available".into()),
     }
+    if let Some(w) = a.worst_saturated {
+        lines.push(format!(
+            "saturated rows (coefficients held at the valves' linear-range limit): worst err_max = {:.3} %",
+            100.0 * w
+        ));
+    }
     if a.unavailable > 0 {
         lines.push(format!(
             "{} without an estimate (a coarse-grid point failed; err_max = NaN)",

@@ -38,8 +38,12 @@ pub struct SweepResult {
 /// What a sweep's summary says of its discretization errors.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct AccuracySummary {
-    /// The largest `err_max` over the valid rows (None: no estimate).
+    /// The largest `err_max` over the `ok` rows (None: no estimate).
     pub worst: Option<f64>,
+    /// The largest `err_max` over the [`SATURATED`] rows of an active table (None: none):
+    /// their coefficients are held at the valve's linear-range limit, where the coarse
+    /// grids may saturate at other gains, so it is reported apart.
+    pub worst_saturated: Option<f64>,
     /// Valid rows without an estimate (a coarse point failed).
     pub unavailable: usize,
     /// Valid rows whose estimate exceeds `solver.accuracy` (at the last grid of the ladder).
@@ -77,7 +81,12 @@ fn accuracy_summary(
             s.unavailable += 1;
             continue;
         }
-        s.worst = Some(s.worst.map_or(e, |w: f64| w.max(e)));
+        let worst = if table.status[r] == SATURATED {
+            &mut s.worst_saturated
+        } else {
+            &mut s.worst
+        };
+        *worst = Some(worst.map_or(e, |w: f64| w.max(e)));
         s.above_target += usize::from(e > target);
     }
     s
