@@ -106,11 +106,11 @@ fn one() -> f64 {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawRange {
+pub(super) struct RawRange {
     #[serde(default = "thesis_voltage")]
-    max_voltage_v: f64,
+    pub(super) max_voltage_v: f64,
     #[serde(default = "thesis_fraction")]
-    amplitude_fraction: f64,
+    pub(super) amplitude_fraction: f64,
 }
 
 fn thesis_voltage() -> f64 {
@@ -120,29 +120,46 @@ fn thesis_fraction() -> f64 {
     servo::THESIS_AMPLITUDE_FRACTION
 }
 
-/// The documented ranges of the valve's keys ([`ranges`]).
-fn valve_ranges(v: &RawValve) -> Result<(), ConfigError> {
+/// The documented ranges of the keys every valve has (`active.valve.*`): gain, natural
+/// frequency, damping ratio, pressure-flow coefficient.
+pub(super) fn check_valve_dynamics(
+    gain_m3_per_s_per_v: f64,
+    natural_frequency_hz: f64,
+    damping_ratio: f64,
+    pressure_flow_m3_per_s_per_pa: f64,
+) -> Result<(), ConfigError> {
     for (key, x, bounds) in [
         (
             "gain-m3-per-s-per-v",
-            v.gain_m3_per_s_per_v,
+            gain_m3_per_s_per_v,
             ranges::VALVE_GAIN,
         ),
         (
             "natural-frequency-hz",
-            v.natural_frequency_hz,
+            natural_frequency_hz,
             ranges::VALVE_NATURAL_FREQUENCY_HZ,
         ),
-        (
-            "damping-ratio",
-            v.damping_ratio,
-            ranges::VALVE_DAMPING_RATIO,
-        ),
+        ("damping-ratio", damping_ratio, ranges::VALVE_DAMPING_RATIO),
         (
             "pressure-flow-m3-per-s-per-pa",
-            v.pressure_flow_m3_per_s_per_pa,
+            pressure_flow_m3_per_s_per_pa,
             ranges::VALVE_CONDUCTANCE,
         ),
+    ] {
+        bounds.check(&format!("active.valve.{key}"), x)?;
+    }
+    Ok(())
+}
+
+/// The documented ranges of the valve's keys ([`ranges`]).
+fn valve_ranges(v: &RawValve) -> Result<(), ConfigError> {
+    check_valve_dynamics(
+        v.gain_m3_per_s_per_v,
+        v.natural_frequency_hz,
+        v.damping_ratio,
+        v.pressure_flow_m3_per_s_per_pa,
+    )?;
+    for (key, x, bounds) in [
         (
             "leakage-m3-per-s-per-pa",
             v.leakage_m3_per_s_per_pa,

@@ -14,8 +14,9 @@
 //! linear-range = { max-voltage-v = 0.25, amplitude-fraction = 0.3 }   # optional
 //! ```
 
+use super::active::{check_valve_dynamics, RawRange};
 use super::common::{self, Range};
-use super::{ranges, rule, ConfigError, GainAxes, Section};
+use super::{rule, ConfigError, GainAxes, Section};
 use crate::number::num;
 use bearing_geometry::multirecess::active::{ActivePockets, PocketValve};
 use bearing_geometry::multirecess::MultirecessBearing;
@@ -62,22 +63,6 @@ struct RawLine {
     axis: RawAxis,
     port_a_recess: i64,
     port_b_recess: i64,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawRange {
-    #[serde(default = "thesis_voltage")]
-    max_voltage_v: f64,
-    #[serde(default = "thesis_fraction")]
-    amplitude_fraction: f64,
-}
-
-fn thesis_voltage() -> f64 {
-    servo::THESIS_MAX_VOLTAGE_V
-}
-fn thesis_fraction() -> f64 {
-    servo::THESIS_AMPLITUDE_FRACTION
 }
 
 /// A config whose `bearing.type` is `"multirecess"` and that has an `[active]` table: the
@@ -152,30 +137,12 @@ fn running_only(s: &Section) -> Result<(), ConfigError> {
 }
 
 fn valve_of(v: &RawValve) -> Result<servo::ServoValve, ConfigError> {
-    for (key, x, bounds) in [
-        (
-            "gain-m3-per-s-per-v",
-            v.gain_m3_per_s_per_v,
-            ranges::VALVE_GAIN,
-        ),
-        (
-            "natural-frequency-hz",
-            v.natural_frequency_hz,
-            ranges::VALVE_NATURAL_FREQUENCY_HZ,
-        ),
-        (
-            "damping-ratio",
-            v.damping_ratio,
-            ranges::VALVE_DAMPING_RATIO,
-        ),
-        (
-            "pressure-flow-m3-per-s-per-pa",
-            v.pressure_flow_m3_per_s_per_pa,
-            ranges::VALVE_CONDUCTANCE,
-        ),
-    ] {
-        bounds.check(&format!("active.valve.{key}"), x)?;
-    }
+    check_valve_dynamics(
+        v.gain_m3_per_s_per_v,
+        v.natural_frequency_hz,
+        v.damping_ratio,
+        v.pressure_flow_m3_per_s_per_pa,
+    )?;
     servo::ServoValve::new(
         v.gain_m3_per_s_per_v,
         2.0 * std::f64::consts::PI * v.natural_frequency_hz,
