@@ -27,7 +27,8 @@
 //! root; it restarts at the tilt whose film is symmetric about the pivot (`t = 0`).
 
 use super::coefficients::TiltingPadSolution;
-use super::kinematics::Dof;
+use super::injected::TILT_REGULARIZATION;
+use super::kinematics::{follow_tilt, Dof};
 use super::model::TiltingPadModel;
 use super::transition::{FilmState, AT_TRANSITION, DIVERGING};
 use crate::error::GeometryError;
@@ -225,6 +226,9 @@ impl TiltingPadModel {
         let mut progress = Progress::default();
         for _ in 0..opts.max_iterations {
             worst = sys.journal.max(sys.pads);
+            if std::env::var("TP_TRACE").is_ok() {
+                eprintln!("  it worst {worst:.3e} j {:.3e} p {:.3e} settled {} fact {} u {:?} r {:?}", sys.journal, sys.pads, sol.settled, *fact, it.u.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>(), sys.r.iter().map(|v| format!("{v:.2e}")).collect::<Vec<_>>());
+            }
             if progress.stalled(worst) {
                 break;
             }
@@ -274,6 +278,7 @@ impl TiltingPadModel {
                 sys = self.system(&target, &sol, &it.unloaded);
                 continue;
             };
+            let dv = self.clip_injected(&target, &mut sys, dv);
             let settled = sol.settled;
             (sol, sys) =
                 self.line_search(&target, &mut it, &sys, settled, &dv, &lcp, opts, fact)?;
@@ -332,6 +337,66 @@ impl TiltingPadModel {
             target: String::new(),
             eccentricity: it.u[0].hypot(it.u[1]),
         })
+    }
+
+    /// The Newton step `dv` with the coordinates of injected pads that it would move by more
+    /// than [`MAX_STEP`] held at that limit and the other unknowns solved again with them
+    /// held (their rows dropped): a receding injected pad carries only the small pressure
+    /// island of its orifice, its moment is nearly flat in its tilt (`K_dd` about 1e-6 of the
+    /// load per C on the bench's example) and Newton's step for it is long; scaling the whole
+    /// step to it (as [`Target::step_limit`] does) left the journal still. The held rows
+    /// leave the merit of this step (`sys.merit_rows`): the pad walks towards its root by
+    /// [`MAX_STEP`] per iteration while the rest converges.
+    fn clip_injected(&self, target: &Target, sys: &mut System, dv: DVector<f64>) -> DVector<f64> {
+        let nj = target.journal_unknowns();
+        let n = dv.len();
+        let injected = |c: usize| {
+            c >= nj
+                && match self.dofs.iter().nth(c + 2 - nj) {
+                    Some(&Dof::Tilt(i)) | Some(&Dof::Radial(i)) => self.injection[i].is_some(),
+                    _ => false,
+                }
+        };
+        let mut held = vec![false; n];
+        let mut dv = dv;
+        loop {
+            let mut more = false;
+            for c in 0..n {
+                if !held[c] && injected(c) && dv[c].abs() > MAX_STEP {
+                    held[c] = true;
+                    dv[c] = MAX_STEP * dv[c].signum();
+                    more = true;
+                }
+            }
+            if !more {
+                break;
+            }
+            let free: Vec<usize> = (0..n).filter(|&c| !held[c]).collect();
+            if free.is_empty() {
+                break;
+            }
+            let jf = DMatrix::from_fn(free.len(), free.len(), |r, c| sys.j[(free[r], free[c])]);
+            let rhs = DVector::from_fn(free.len(), |r, _| {
+                let row = free[r];
+                -sys.r[row]
+                    - (0..n)
+                        .filter(|&c| held[c])
+                        .map(|c| sys.j[(row, c)] * dv[c])
+                        .sum::<f64>()
+            });
+            let Some(sub) = least_squares(&jf, &rhs) else {
+                break;
+            };
+            for (r, &c) in free.iter().enumerate() {
+                dv[c] = sub[r];
+            }
+        }
+        for c in 0..n {
+            if held[c] {
+                sys.merit_rows[c] = 0.0;
+            }
+        }
+        dv
     }
 
     /// Update the pads' states at `it.u`: a loaded pad whose film diverges everywhere
@@ -405,12 +470,13 @@ impl TiltingPadModel {
     /// and stiffness vanishing together.)
     fn non_restoring(&self, s: &TiltingPadSolution, unloaded: &[bool], w: f64) -> Vec<usize> {
         let u = self.dofs.pack(s.x, s.y, &pad_pairs(s));
+        let kf = self.closed_stiffness(s);
         let mut out = Vec::new();
         for (k, d) in self.dofs.iter().enumerate() {
             let Dof::Tilt(i) = *d else { continue };
             let r = self.radial_of(&u, i);
             let a = self.bearing.pads[i].transition(s.x, s.y, s.tilts[i], r).a;
-            if a > AT_TRANSITION && !unloaded[i] && !(s.film_stiffness[(k, k)] > RESTORING * w) {
+            if a > AT_TRANSITION && !unloaded[i] && !(kf[(k, k)] > RESTORING * w) {
                 out.push(k);
             }
         }
@@ -488,10 +554,12 @@ impl TiltingPadModel {
         let mut pads: f64 = 0.0;
         let mut rows = DVector::from_element(nd, 1.0);
         let u = self.dofs.pack(s.x, s.y, &pad_pairs(s));
+        // Injected ports closed by their static supply (`super::injected`).
+        let kf = self.closed_stiffness(s);
         for (k, d) in self.dofs.iter().enumerate() {
             let film_row = |r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
                 for c in 0..nd {
-                    j[(k, c)] = -(s.film_stiffness[(k, c)] + s.support_stiffness[(k, c)]) / w;
+                    j[(k, c)] = -(kf[(k, c)] + s.support_stiffness[(k, c)]) / w;
                 }
                 r[k] = s.generalized_force[k] / w;
             };
@@ -514,15 +582,23 @@ impl TiltingPadModel {
                         j[(k, kr)] = -tr.dg[3];
                     }
                 }
-                Dof::Tilt(_) => {
+                Dof::Tilt(i) => {
                     film_row(&mut r, &mut j);
+                    if self.injection[i].is_some() {
+                        // The nested iteration's tilt regularization (`super::injected`).
+                        let (sn, cs) = self.bearing.pads[i].pivot_angle.sin_cos();
+                        let eps = TILT_REGULARIZATION;
+                        r[k] -= eps * (u[k] - follow_tilt(self.bearing.pads[i].pivot_angle, s.x, s.y));
+                        j[(k, k)] -= eps;
+                        j[(k, 0)] += eps * sn;
+                        j[(k, 1)] -= eps * cs;
+                    }
                     // A moment that grows with the tilt (near the transition, on the way to
                     // the unstable root at the just-diverging tilt) would send the Newton
                     // step away from the stable root: step along the moment instead.
-                    if !(s.film_stiffness[(k, k)] > 0.0) {
+                    if !(kf[(k, k)] > 0.0) {
                         rows[k] = 0.0;
-                        j[(k, k)] =
-                            -(s.film_stiffness[(k, k)].abs() + r[k].abs() * w / TILT_NUDGE) / w;
+                        j[(k, k)] = -(kf[(k, k)].abs() + r[k].abs() * w / TILT_NUDGE) / w;
                     }
                 }
                 Dof::Radial(i) => {
@@ -610,16 +686,22 @@ fn pad_pairs(s: &TiltingPadSolution) -> Vec<(f64, f64)> {
 /// The Newton step `J dv = -r` in the least-squares sense (minimum norm where `J` is
 /// singular); `None` without a usable Jacobian.
 fn least_squares_step(sys: &System) -> Option<DVector<f64>> {
-    let n = sys.r.len();
+    least_squares(&sys.j, &(-&sys.r))
+}
+
+/// `j x = b` in the least-squares sense (minimum norm where `j` is singular); `None`
+/// without a usable matrix.
+fn least_squares(j: &DMatrix<f64>, b: &DVector<f64>) -> Option<DVector<f64>> {
+    let n = b.len();
     if n == 0 {
         return Some(DVector::zeros(0));
     }
-    let svd = sys.j.clone().svd(true, true);
+    let svd = j.clone().svd(true, true);
     let smax = svd.singular_values.max();
     if !(smax > 0.0) || !smax.is_finite() {
         return None;
     }
-    svd.solve(&(-&sys.r), RCOND * smax).ok()
+    svd.solve(b, RCOND * smax).ok()
 }
 
 #[cfg(test)]

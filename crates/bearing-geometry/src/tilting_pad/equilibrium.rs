@@ -89,13 +89,6 @@ impl TiltingPadModel {
         Ok((s.force, self.pad_residual(&s, w)))
     }
 
-    /// Whether the bearing has active lubrication (in any mode, passive included, so that
-    /// its modes compare on one solver). Such bearings keep the nested iteration for now: the
-    /// coupled one, untuned for injected pads, took far longer on them (BENCHMARKS.md).
-    fn injected(&self) -> bool {
-        self.bearing.active.is_some()
-    }
-
     /// Largest pad equilibrium residual (moment about the pivot, radial balance) over `w`.
     pub fn pad_residual(&self, s: &TiltingPadSolution, w: f64) -> f64 {
         let mut worst: f64 = 0.0;
@@ -127,10 +120,6 @@ impl TiltingPadModel {
         let w = load_of_sommerfeld(s);
         // Start from a light-load guess below the pads' clearance, near the load line.
         let e0 = 0.3;
-        if self.injected() {
-            return fallback(self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts, &mut 0))
-                .map_err(|e| retarget(e, format!("Sommerfeld number {s}")));
-        }
         let nested =
             |f: &mut usize| self.legacy_newton(Some(w), None, self.start(e0, 0.0), opts, f);
         self.solve(Target::Load(w), e0, nested, opts)
@@ -150,17 +139,6 @@ impl TiltingPadModel {
             return Err(GeometryError::Invalid(format!(
                 "eccentricity must be positive and finite, got {eps}"
             )));
-        }
-
-        if self.injected() {
-            return fallback(self.legacy_newton(
-                None,
-                Some(eps),
-                self.start(eps, 0.0),
-                opts,
-                &mut 0,
-            ))
-            .map_err(|e| retarget(e, format!("eccentricity {eps}")));
         }
         let nested =
             |f: &mut usize| self.legacy_newton(None, Some(eps), self.start(eps, 0.0), opts, f);

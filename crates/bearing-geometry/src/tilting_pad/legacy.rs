@@ -6,6 +6,7 @@
 //! zero tilt.
 
 use super::coefficients::TiltingPadSolution;
+use super::injected::TILT_REGULARIZATION;
 use super::kinematics::follow_tilt;
 use super::model::TiltingPadModel;
 use crate::error::GeometryError;
@@ -77,8 +78,6 @@ fn root_1d(
     Ok(best)
 }
 
-/// Regularizing tilt stiffness, relative to the load (see the module docs).
-const TILT_REGULARIZATION: f64 = 1e-6;
 
 /// Where a Newton iteration on the journal goes next.
 enum Step {

@@ -19,6 +19,7 @@ mod continuation;
 mod coupled;
 pub mod direct;
 pub mod equilibrium;
+mod injected;
 pub mod kinematics;
 mod legacy;
 pub mod model;
