@@ -54,6 +54,13 @@ const LCP_STEPS: usize = 2;
 /// Residual below which every evaluation settles the cavitation sets.
 const SETTLE_BELOW: f64 = 1e-3;
 
+/// [`SETTLE_BELOW`] for a bearing with injected pads: a receding injected pad's pressure
+/// island changes its cavitation set with every step of its tilt, and settling the sets
+/// before the pads have walked to their roots cost several active-set steps per pad and
+/// evaluation (measured on the bench's active example, S 3 .. 0.04: 77.9 factorizations per
+/// point at 1e-3, 54.5 at 1e-5, 53.9 at 3e-6; 67.6 at 3e-5, where one point took 336).
+const SETTLE_INJECTED: f64 = 1e-5;
+
 /// Tilt step (units of C) of a pad whose moment grows with its tilt: the slope that the
 /// step assumes is the moment over this.
 const TILT_NUDGE: f64 = 0.25;
@@ -224,11 +231,13 @@ impl TiltingPadModel {
         let mut worst = f64::INFINITY;
         let mut restarts = 0;
         let mut progress = Progress::default();
+        let settle_below = if self.injection.iter().any(|p| p.is_some()) {
+            SETTLE_INJECTED
+        } else {
+            SETTLE_BELOW
+        };
         for _ in 0..opts.max_iterations {
             worst = sys.journal.max(sys.pads);
-            if std::env::var("TP_TRACE").is_ok() {
-                eprintln!("  it worst {worst:.3e} j {:.3e} p {:.3e} settled {} fact {} u {:?} r {:?}", sys.journal, sys.pads, sol.settled, *fact, it.u.iter().map(|v| format!("{v:.5}")).collect::<Vec<_>>(), sys.r.iter().map(|v| format!("{v:.2e}")).collect::<Vec<_>>());
-            }
             if progress.stalled(worst) {
                 break;
             }
@@ -237,7 +246,7 @@ impl TiltingPadModel {
                 sys = self.system(&target, &sol, &it.unloaded);
                 continue;
             }
-            if worst < SETTLE_BELOW {
+            if worst < settle_below {
                 // Near the solution the sets change little: settle them at every evaluation
                 // (with a good warm start that is one factorization per pad anyway).
                 lcp.max_iterations = LcpOptions::default().max_iterations;
@@ -531,6 +540,18 @@ impl TiltingPadModel {
         Ok(sol)
     }
 
+    /// The scaled residual and Jacobian of `target` at the state of `s` (for the tests).
+    #[cfg(test)]
+    pub(super) fn residual_and_jacobian(
+        &self,
+        target: &Target,
+        s: &TiltingPadSolution,
+        unloaded: &[bool],
+    ) -> (DVector<f64>, DMatrix<f64>) {
+        let sys = self.system(target, s, unloaded);
+        (sys.r, sys.j)
+    }
+
     /// The scaled residual and Jacobian of `target` at the state of `s`, with the pads'
     /// states `unloaded` (see the module docs).
     fn system(&self, target: &Target, s: &TiltingPadSolution, unloaded: &[bool]) -> System {
@@ -585,10 +606,12 @@ impl TiltingPadModel {
                 Dof::Tilt(i) => {
                     film_row(&mut r, &mut j);
                     if self.injection[i].is_some() {
-                        // The nested iteration's tilt regularization (`super::injected`).
-                        let (sn, cs) = self.bearing.pads[i].pivot_angle.sin_cos();
+                        // The nested iteration's tilt regularization (`super::injected`):
+                        // the residual Q_d / w - eps (d - follow(x, y)).
+                        let theta = self.bearing.pads[i].pivot_angle;
+                        let (sn, cs) = theta.sin_cos();
                         let eps = TILT_REGULARIZATION;
-                        r[k] -= eps * (u[k] - follow_tilt(self.bearing.pads[i].pivot_angle, s.x, s.y));
+                        r[k] -= eps * (u[k] - follow_tilt(theta, s.x, s.y));
                         j[(k, k)] -= eps;
                         j[(k, 0)] += eps * sn;
                         j[(k, 1)] -= eps * cs;

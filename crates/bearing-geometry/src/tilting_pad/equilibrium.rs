@@ -126,6 +126,24 @@ impl TiltingPadModel {
             .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
     }
 
+    /// [`TiltingPadModel::at_sommerfeld`] by the nested iteration alone (the fallback of the
+    /// coupled one, see docs/tilting-pad-equilibrium.md), for comparisons of the two paths.
+    /// The solution is marked `nested_fallback`.
+    pub fn at_sommerfeld_nested(
+        &self,
+        s: f64,
+        opts: &NewtonOptions,
+    ) -> Result<TiltingPadSolution, GeometryError> {
+        if !(s > 0.0) || !s.is_finite() {
+            return Err(GeometryError::Invalid(format!(
+                "Sommerfeld number must be positive and finite, got {s}"
+            )));
+        }
+        let w = load_of_sommerfeld(s);
+        fallback(self.legacy_newton(Some(w), None, self.start(0.3, 0.0), opts, &mut 0))
+            .map_err(|e| retarget(e, format!("Sommerfeld number {s}")))
+    }
+
     /// Equilibrium for a prescribed eccentricity ratio (load along +x): the pads in
     /// equilibrium, the journal's attitude such that the film force points along -x.
     pub fn at_eccentricity(

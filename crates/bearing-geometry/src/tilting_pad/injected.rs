@@ -21,6 +21,8 @@ pub(super) const TILT_REGULARIZATION: f64 = 1e-6;
 
 use super::coefficients::TiltingPadSolution;
 use super::model::TiltingPadModel;
+#[cfg(test)]
+use crate::newton::NewtonOptions;
 use nalgebra::DMatrix;
 
 impl TiltingPadModel {
@@ -81,15 +83,17 @@ mod tests {
     use super::*;
     use crate::actuation::{ActiveLubrication, Mode, OrificeSite, ValveLine};
     use crate::grid_spec::GridSpec;
-    use crate::newton::NewtonOptions;
+    use crate::groups::load_of_sommerfeld;
     use crate::physical::Physical;
     use crate::tilting_pad::bearing::{Pivot, TiltingPadBearing};
-    use reynolds_core::Cavitation;
+    use crate::tilting_pad::coupled::Target;
+    use reynolds_core::{Cavitation, LcpOptions};
     use servo::{Lap, LinearRange, ServoValve};
     use std::f64::consts::PI;
 
-    /// configs/active_tpjb_4pad_lbp.toml's bearing at supply `supply_pa`.
-    pub(crate) fn lbp_rig(supply_pa: f64) -> TiltingPadBearing {
+    /// The bearing of configs/active_tpjb_4pad_lbp.toml (4 pads LBP, an orifice mid-pad,
+    /// two valves on the 45 and 135 degree axes) supplied at `supply_pa`.
+    fn lbp_rig(supply_pa: f64) -> TiltingPadBearing {
         let mut b =
             TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 45.0, Pivot::Rigid, 0.0, 0.0)
                 .unwrap();
@@ -141,60 +145,109 @@ mod tests {
         b
     }
 
+    /// The coupled Jacobian of an injected bearing (ports closed by their static supply,
+    /// the injected pads' tilt regularization) against central differences of its residual,
+    /// off the equilibrium at S 0.63, where the upper pads recede and carry only their
+    /// orifices' pressure islands (tilt stiffness about 1e-5 of the load per C). Tolerance:
+    /// 1e-4 of each entry plus 1e-9 (the step of 1e-5 C moves no cavitation boundary across
+    /// a node here; measured agreement 7 digits). The same entries with the ports held at
+    /// their pressure (the film stiffness as it comes from Lund's fields) are off by more
+    /// than 1e-3 of the largest entry: the closure is what makes Newton exact.
     #[test]
-    fn probe() {
+    fn closed_jacobian_matches_finite_differences() {
         let b = lbp_rig(2e6);
-        let m = TiltingPadModel::new(&b, &GridSpec::uniform(30, 30), Cavitation::SwiftStieber)
-            .unwrap();
-        let s = 0.2577;
-        let w = crate::groups::load_of_sommerfeld(s);
-        let x = 0.817;
-        let lcp = reynolds_core::LcpOptions::default();
-        for k in 0..25 {
-            let tilt = 0.8 - 0.15 * k as f64;
-            let u = vec![x, 0.0, 1.0218, tilt, -1.2, -0.1337];
-            let (sol, _) = m.at_state(&u, None, &lcp).unwrap();
-            let kf = m.closed_stiffness(&sol);
-            let t = -x * (135f64.to_radians()).sin() + tilt;
-            eprintln!(
-                "tilt {tilt:.3} t {t:.3} Q_d/w {:.4e} Kdd(closed)/w {:.4e} Kdd(held)/w {:.4e} Qx/w {:.6e} Qy/w {:.6e} P {:.4e}",
-                sol.generalized_force[3] / w,
-                kf[(3, 3)] / w,
-                sol.film_stiffness[(3, 3)] / w,
-                sol.generalized_force[0] / w,
-                sol.generalized_force[1] / w,
-                sol.ports.as_ref().unwrap().pressures[2],
-            );
+        let m =
+            TiltingPadModel::new(&b, &GridSpec::uniform(30, 30), Cavitation::SwiftStieber).unwrap();
+        let w = load_of_sommerfeld(0.63);
+        let u0 = vec![0.5365, 0.0001, 0.8052, -0.12, -0.88, 0.0466];
+        let lcp = LcpOptions::default();
+        let unloaded = vec![false; 4];
+        let target = Target::Load(w);
+        let state = |u: &[f64]| m.at_state(u, None, &lcp).unwrap().0;
+        let s0 = state(&u0);
+        let (_, j0) = m.residual_and_jacobian(&target, &s0, &unloaded);
+        let scale = j0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let mut held_off: f64 = 0.0;
+        for c in 0..u0.len() {
+            let h = 1e-5;
+            let (mut up, mut um) = (u0.clone(), u0.clone());
+            up[c] += h;
+            um[c] -= h;
+            let (rp, _) = m.residual_and_jacobian(&target, &state(&up), &unloaded);
+            let (rm, _) = m.residual_and_jacobian(&target, &state(&um), &unloaded);
+            for row in 0..u0.len() {
+                let fd = (rp[row] - rm[row]) / (2.0 * h);
+                let got = j0[(row, c)];
+                assert!(
+                    (fd - got).abs() < 1e-4 * fd.abs() + 1e-9,
+                    "J[{row}][{c}] = {got:e}, central difference {fd:e}"
+                );
+                if row < 2 {
+                    // The journal rows with the ports held: -K / w.
+                    let held = -s0.film_stiffness[(row, c)] / w;
+                    held_off = held_off.max((held - fd).abs());
+                }
+            }
         }
+        assert!(
+            held_off > 1e-3 * scale,
+            "held ports agree to {held_off:e} of {scale:e}: the closure is not tested"
+        );
     }
 
+    /// The coupled iteration and the nested one find the same equilibrium of the injected
+    /// bearing over the bench's loads (S 3 .. 0.04): light loads with every pad loaded, heavy
+    /// ones whose upper pads carry only their orifices' islands. Both solve the same
+    /// equations (the regularized tilt rows) to tolerance 1e-7 (the nested one its pads to
+    /// 1e-9), so the journal agrees within 2e-6 C (measured: 2.5e-7 at most) and each tilt
+    /// within `4 tol / (K_dd / w + eps)` or 2e-6 C, whichever is larger (a pad residual of
+    /// `tol` moves the tilt by `tol / (K_dd / w + eps)`; measured: loaded pads 3.4e-7, weak
+    /// upper pads 1.5e-3 at S 0.043, where their bound is about 0.15). The coupled iteration
+    /// needs no nested fallback and at most 120 pad factorizations per point (measured: 20
+    /// to 72 at these five loads).
     #[test]
-    fn diag() {
+    fn coupled_matches_nested_on_the_active_example() {
         let b = lbp_rig(2e6);
-        let m = TiltingPadModel::new(&b, &GridSpec::uniform(30, 30), Cavitation::SwiftStieber)
-            .unwrap();
+        let m =
+            TiltingPadModel::new(&b, &GridSpec::uniform(30, 30), Cavitation::SwiftStieber).unwrap();
         let opts = NewtonOptions {
             tolerance: 1e-7,
             max_iterations: 100,
             ..NewtonOptions::default()
         };
-        for k in 0..20 {
+        for k in [0, 6, 7, 11, 19] {
             let s = 3.0 * 0.8f64.powi(k);
-            let w = crate::groups::load_of_sommerfeld(s);
-            let mut f = 0;
-            let old = m.legacy_newton(Some(w), None, m.start(0.3, 0.0), &opts, &mut f).unwrap();
-            let kf = m.closed_stiffness(&old);
+            let w = load_of_sommerfeld(s);
+            let new = m.at_sommerfeld(s, &opts).unwrap();
+            let old = m.at_sommerfeld_nested(s, &opts).unwrap();
             eprintln!(
-                "S {s:.4} nested fact {} x {:.6} y {:.6} tilts {:?} kdd {:?} q {:?}",
-                old.factorizations, old.x, old.y, old.tilts,
-                (2..6).map(|k| kf[(k, k)] / w).collect::<Vec<_>>(),
-                (2..6).map(|k| old.generalized_force[k] / w).collect::<Vec<_>>()
+                "S {s:.4}: coupled {} factorizations, nested {}; dx {:.1e} dy {:.1e} dtilt {:?}",
+                new.factorizations,
+                old.factorizations,
+                new.x - old.x,
+                new.y - old.y,
+                new.tilts
+                    .iter()
+                    .zip(&old.tilts)
+                    .map(|(a, b)| format!("{:.1e}", a - b))
+                    .collect::<Vec<_>>()
             );
-            let sol = m.at_sommerfeld(s, &opts).unwrap();
-            eprintln!(
-                "S {s:.4} fact {} fallback {} x {:.6} y {:.6} tilts {:?}",
-                sol.factorizations, sol.nested_fallback, sol.x, sol.y, sol.tilts
+            assert!(!new.nested_fallback, "S {s}: nested fallback");
+            assert!(new.factorizations <= 120, "S {s}: {}", new.factorizations);
+            assert!(
+                (new.x - old.x).abs() < 2e-6 && (new.y - old.y).abs() < 2e-6,
+                "S {s}"
             );
+            let kf = m.closed_stiffness(&new);
+            for (i, (a, b)) in new.tilts.iter().zip(&old.tilts).enumerate() {
+                let kdd = kf[(2 + i, 2 + i)] / w + TILT_REGULARIZATION;
+                let bound = (4.0 * opts.tolerance / kdd.abs()).max(2e-6);
+                assert!(
+                    (a - b).abs() < bound,
+                    "S {s} pad {}: {a} vs {b} (bound {bound:e})",
+                    i + 1
+                );
+            }
         }
     }
 }

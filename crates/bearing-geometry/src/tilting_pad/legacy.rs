@@ -78,7 +78,6 @@ fn root_1d(
     Ok(best)
 }
 
-
 /// Where a Newton iteration on the journal goes next.
 enum Step {
     /// The residual is below the tolerance: the solution is the equilibrium.
