@@ -157,9 +157,12 @@ impl<'a> ActiveDynamics<'a> {
         (m, gammas)
     }
 
-    /// `Z_eff(w)` over all coordinates for explicit complex gains per valve (V/m), without
-    /// the affine shortcut: the controller inside the lumped linear system. Used to check
-    /// [`ActiveDynamics::at_frequency`].
+    /// `Z_eff(w)` for explicit complex gains per valve (V/m), without the affine shortcut:
+    /// the controller inside the lumped linear system. Used to check
+    /// [`ActiveDynamics::at_frequency`]. Over the journal and every coordinate that carries
+    /// impedance: a coordinate with an empty row and column (the tilt of an unloaded massless
+    /// pad) is left out, as [`ActiveDynamics::at_frequency`] leaves it out of the
+    /// condensation, so that the matrix can be condensed by a dense inverse.
     pub fn impedance_with_gains(
         &self,
         w: f64,
@@ -191,7 +194,11 @@ impl<'a> ActiveDynamics<'a> {
         let e = DMatrix::from_fn(n, np, |r, c| {
             Complex::new(pl.force_per_pressure[(r, c)], 0.0)
         });
-        Ok(z - e * dp)
+        let full = z - e * dp;
+        let keep: Vec<usize> = (0..2).chain(carrying_coordinates(&full)).collect();
+        Ok(DMatrix::from_fn(keep.len(), keep.len(), |r, c| {
+            full[(keep[r], keep[c])]
+        }))
     }
 
     /// `Z_0(w)` and the per-valve gain terms `R_v(w)` (module docs).
@@ -249,6 +256,14 @@ impl<'a> ActiveDynamics<'a> {
     }
 }
 
+/// The coordinates beyond the journal's whose row or column of `z` is not empty.
+fn carrying_coordinates(z: &DMatrix<Complex<f64>>) -> Vec<usize> {
+    let n = z.nrows();
+    (2..n)
+        .filter(|&k| (0..n).any(|j| z[(k, j)].norm() > 1e-300 || z[(j, k)].norm() > 1e-300))
+        .collect()
+}
+
 /// Condense the coordinates other than the journal's out of `Z_0` and every `R_v`, given the
 /// passive-with-ports impedance `zp` over all coordinates and the per-valve `Delta_v`.
 fn condense_coordinates(
@@ -261,10 +276,7 @@ fn condense_coordinates(
     // coordinates are condensed together, not pad by pad. A coordinate with an empty
     // row and column (a fully cavitated pad with nothing holding it) carries nothing and
     // is left out, as the passive reduction skips such a pad.
-    let nn = zp.nrows();
-    let keep: Vec<usize> = (2..nn)
-        .filter(|&k| (0..nn).any(|j| zp[(k, j)].norm() > 1e-300 || zp[(j, k)].norm() > 1e-300))
-        .collect();
+    let keep = carrying_coordinates(zp);
     if !keep.is_empty() {
         let m = keep.len();
         let zpp = DMatrix::from_fn(m, m, |a, b| zp[(keep[a], keep[b])]);

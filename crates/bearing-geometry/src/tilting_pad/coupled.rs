@@ -27,8 +27,7 @@
 //! root; it restarts at the tilt whose film is symmetric about the pivot (`t = 0`).
 
 use super::coefficients::TiltingPadSolution;
-use super::injected::TILT_REGULARIZATION;
-use super::kinematics::{follow_tilt, Dof};
+use super::kinematics::Dof;
 use super::model::TiltingPadModel;
 use super::transition::{FilmState, AT_TRANSITION, DIVERGING};
 use crate::error::GeometryError;
@@ -605,16 +604,16 @@ impl TiltingPadModel {
                 }
                 Dof::Tilt(i) => {
                     film_row(&mut r, &mut j);
-                    if self.injection[i].is_some() {
-                        // The nested iteration's tilt regularization (`super::injected`):
-                        // the residual Q_d / w - eps (d - follow(x, y)).
-                        let theta = self.bearing.pads[i].pivot_angle;
-                        let (sn, cs) = theta.sin_cos();
-                        let eps = TILT_REGULARIZATION;
-                        r[k] -= eps * (u[k] - follow_tilt(theta, s.x, s.y));
-                        j[(k, k)] -= eps;
-                        j[(k, 0)] += eps * sn;
-                        j[(k, 1)] -= eps * cs;
+                    // An injected pad's tilt regularization (`super::injected`).
+                    let (reg, dreg) = self.regularization(i, s.x, s.y, u[k], s.radial[i]);
+                    if reg != 0.0 || dreg.iter().any(|v| *v != 0.0) {
+                        r[k] -= reg;
+                        j[(k, 0)] -= dreg[0];
+                        j[(k, 1)] -= dreg[1];
+                        j[(k, k)] -= dreg[2];
+                        if let Some(kr) = self.dofs.iter().position(|q| *q == Dof::Radial(i)) {
+                            j[(k, kr)] -= dreg[3];
+                        }
                     }
                     // A moment that grows with the tilt (near the transition, on the way to
                     // the unstable root at the just-diverging tilt) would send the Newton

@@ -25,7 +25,49 @@ use super::model::TiltingPadModel;
 use crate::newton::NewtonOptions;
 use nalgebra::DMatrix;
 
+/// Width (units of C, in `g`) over which the regularization of an injected pad whose film
+/// diverges everywhere grows from nothing (at `g = 0`) to [`TILT_REGULARIZATION`].
+const REGULARIZED_BEYOND: f64 = 0.02;
+
 impl TiltingPadModel {
+    /// The tilt regularization of pad `i` at a state, relative to the load: `eps(g) (d -
+    /// follow(x, y))`, and its derivatives with respect to `(x, y, tilt, radial)`. Zero for a
+    /// pad without injection and for an injected pad whose film converges somewhere
+    /// (`g > 0`: it is loaded and balances its moment alone); `eps` ramps linearly to
+    /// [`TILT_REGULARIZATION`] over [`REGULARIZED_BEYOND`] of `g` beyond the just-diverging
+    /// tilt (module docs).
+    pub(super) fn regularization(
+        &self,
+        i: usize,
+        x: f64,
+        y: f64,
+        tilt: f64,
+        radial: f64,
+    ) -> (f64, [f64; 4]) {
+        if self.injection[i].is_none() {
+            return (0.0, [0.0; 4]);
+        }
+        let pad = &self.bearing.pads[i];
+        let tr = pad.transition(x, y, tilt, radial);
+        let z = -tr.g / REGULARIZED_BEYOND;
+        let (ramp, dramp_dg) = if z <= 0.0 {
+            (0.0, 0.0)
+        } else if z >= 1.0 {
+            (1.0, 0.0)
+        } else {
+            (z, -1.0 / REGULARIZED_BEYOND)
+        };
+        let (sn, cs) = pad.pivot_angle.sin_cos();
+        let off = tilt - super::kinematics::follow_tilt(pad.pivot_angle, x, y);
+        let eps = TILT_REGULARIZATION;
+        let doff = [-sn, cs, 1.0, 0.0];
+        let mut d = [0.0; 4];
+        for (q, dq) in d.iter_mut().enumerate() {
+            *dq = eps * (dramp_dg * tr.dg[q] * off + ramp * doff[q]);
+        }
+        (eps * ramp * off, d)
+    }
+
     /// Per port: the static supply conductance `G_s` of an injected pad's port (solver
     /// units), `None` for a port that feeds no injected pad.
     fn injected_ports(&self) -> Vec<Option<f64>> {
@@ -93,7 +135,7 @@ mod tests {
 
     /// The bearing of configs/active_tpjb_4pad_lbp.toml (4 pads LBP, an orifice mid-pad,
     /// two valves on the 45 and 135 degree axes) supplied at `supply_pa`.
-    fn lbp_rig(supply_pa: f64) -> TiltingPadBearing {
+    pub(super) fn lbp_rig(supply_pa: f64) -> TiltingPadBearing {
         let mut b =
             TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 45.0, Pivot::Rigid, 0.0, 0.0)
                 .unwrap();
@@ -249,5 +291,133 @@ mod tests {
                 );
             }
         }
+    }
+}
+#[cfg(test)]
+mod chamber_debug {
+    use crate::actuation::{ActiveLubrication, Mode, ValveLine};
+    use crate::grid_spec::GridSpec;
+    use crate::newton::NewtonOptions;
+    use crate::physical::Physical;
+    use crate::tilting_pad::bearing::{Pivot, TiltingPadBearing};
+    use crate::tilting_pad::model::TiltingPadModel;
+    use reynolds_core::Cavitation;
+    use servo::{Lap, LinearRange, ServoValve};
+    use std::f64::consts::PI;
+    #[test]
+    fn chamber_debug() {
+        let mut b =
+            TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 0.0, Pivot::Rigid, 0.0, 0.0)
+                .unwrap();
+        b.physical = Some(Physical {
+            radius_m: 0.05,
+            length_m: 0.05,
+            clearance_m: 1.0e-4,
+            pad_thickness_m: 0.015,
+            viscosity_pa_s: 0.03,
+            speed_rad_s: 2400.0 / 60.0 * 2.0 * PI,
+        });
+        for k in [0, 2] {
+            b.pads[k].pivot = Pivot::Chamber {
+                membrane_stiffness_n_per_m: 1.0e8,
+                area_m2: 4.0e-4,
+                pressure_pa: 4.0e5,
+            };
+            b.pads[k].mass_kg = 0.3;
+        }
+        let valve = ServoValve::new(4.0e-5, 2.0 * PI * 400.0, 0.7, 0.0, Lap::ZeroLapped).unwrap();
+        b.active = Some(ActiveLubrication {
+            orifices: Vec::new(),
+            valves: vec![ValveLine {
+                valve,
+                axis_deg: 0.0,
+                sensor_axis_deg: None,
+                pad_a: 0,
+                pad_b: 2,
+                line_capacitance_m3_per_pa: 2.0e-5 / 1.5e9,
+                gain_scale: 1.0,
+                pressure_gain_v_per_pa: 0.0,
+            }],
+            mode: Mode::Active,
+            cells_across: 4.0,
+            range: LinearRange::thesis(1.0e-4).unwrap(),
+            chambers: true,
+        });
+        let m =
+            TiltingPadModel::new(&b, &GridSpec::uniform(20, 11), Cavitation::SwiftStieber).unwrap();
+        let opts = NewtonOptions {
+            tolerance: 1e-9,
+            max_iterations: 100,
+            ..Default::default()
+        };
+        for nested in [false, true] {
+            let sol = if nested {
+                m.at_sommerfeld_nested(1.0, &opts).unwrap()
+            } else {
+                m.at_sommerfeld(1.0, &opts).unwrap()
+            };
+            eprintln!(
+                "nested {nested} fact {} x {} y {} tilts {:?} radial {:?} unloaded {:?} fb {}",
+                sol.factorizations,
+                sol.x,
+                sol.y,
+                sol.tilts,
+                sol.radial,
+                sol.unloaded,
+                sol.nested_fallback
+            );
+            eprintln!(
+                "inertia diag {:?}",
+                (0..sol.inertia.nrows())
+                    .map(|k| sol.inertia[(k, k)])
+                    .collect::<Vec<_>>()
+            );
+            eprintln!("dense {:?}", sol.reduced_dense(1.0).map(|r| r.k));
+            eprintln!(
+                "Kfilm diag {:?}",
+                (0..sol.inertia.nrows())
+                    .map(|k| sol.film_stiffness[(k, k)])
+                    .collect::<Vec<_>>()
+            );
+        }
+    }
+}
+#[cfg(test)]
+mod diag20 {
+    use super::*;
+    use crate::grid_spec::GridSpec;
+    use reynolds_core::Cavitation;
+    #[test]
+    fn diag20() {
+        let b = super::tests::lbp_rig(2e6);
+        let m =
+            TiltingPadModel::new(&b, &GridSpec::uniform(30, 30), Cavitation::SwiftStieber).unwrap();
+        let opts = NewtonOptions {
+            tolerance: 1e-7,
+            max_iterations: 100,
+            ..NewtonOptions::default()
+        };
+        let mut v = Vec::new();
+        for k in 0..20 {
+            let s = 3.0 * 0.8f64.powi(k);
+            let sol = m.at_sommerfeld(s, &opts).unwrap();
+            v.push(sol.factorizations);
+            let g: Vec<f64> = (0..4)
+                .map(|i| {
+                    m.bearing.pads[i]
+                        .transition(sol.x, sol.y, sol.tilts[i], sol.radial[i])
+                        .g
+                })
+                .collect();
+            eprintln!(
+                "S {s:.4} fact {} fb {} g {:?}",
+                sol.factorizations, sol.nested_fallback, g
+            );
+        }
+        eprintln!(
+            "DIAG {:?} mean {}",
+            v,
+            v.iter().sum::<usize>() as f64 / 20.0
+        );
     }
 }

@@ -170,7 +170,13 @@ impl TiltingPadModel {
                     *warm = blk.active.clone();
                     let mut res = blk.q[2 + c];
                     let mut slope = blk.k[(2 + c, 2 + c)];
-                    if tilt_free && c == 0 {
+                    if tilt_free && c == 0 && self.injection[i].is_some() {
+                        // An injected pad: the coupled iteration's regularization
+                        // (`super::injected`), so that both paths solve one problem.
+                        let (reg, dreg) = self.regularization(i, x, y, t, r);
+                        res -= w * reg;
+                        slope += w * dreg[2];
+                    } else if tilt_free && c == 0 {
                         res -= TILT_REGULARIZATION * w * (z - follow);
                         slope += TILT_REGULARIZATION * w;
                     } else {

@@ -52,17 +52,14 @@ impl TiltingPadSolution {
     }
 
     /// Reduced coefficients by inverting the whole pad block at once (a check of
-    /// [`TiltingPadSolution::reduced`]); the coordinates of pads with no impedance at all
-    /// (unloaded massless pads on rigid pivots) are left out, as there.
+    /// [`TiltingPadSolution::reduced`]); coordinates with no impedance at all (an empty row
+    /// and column: the tilt of an unloaded massless pad, whose film carries nothing) are
+    /// left out, as there (a pad block that cannot be inverted carries no film coupling to
+    /// the journal).
     pub fn reduced_dense(&self, w: f64) -> Option<Reduced> {
         let wz = off_zero(w);
         let z = self.impedance(wz);
-        let keep: Vec<usize> = self
-            .pad_blocks
-            .iter()
-            .filter(|&&(a, m)| z.view((a, a), (m, m)).iter().any(|v| v.norm() >= 1e-300))
-            .flat_map(|&(a, m)| a..a + m)
-            .collect();
+        let keep = carrying(&z);
         let n = keep.len();
         let zpp = DMatrix::from_fn(n, n, |r, c| z[(keep[r], keep[c])]);
         let inv = zpp.try_inverse()?;
@@ -75,6 +72,14 @@ impl TiltingPadSolution {
         ];
         Some(Reduced::from_impedance(&zr, wz))
     }
+}
+
+/// The coordinates beyond the journal's whose row or column of `z` is not empty.
+fn carrying(z: &DMatrix<Complex<f64>>) -> Vec<usize> {
+    let n = z.nrows();
+    (2..n)
+        .filter(|&k| (0..n).any(|j| z[(k, j)].norm() >= 1e-300 || z[(j, k)].norm() >= 1e-300))
+        .collect()
 }
 
 impl ActuatedSolution for TiltingPadSolution {
