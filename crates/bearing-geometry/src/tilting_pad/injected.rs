@@ -85,8 +85,14 @@ impl TiltingPadModel {
     }
 
     /// The film stiffness of state `s` over all coordinates with every injected port closed
-    /// by its static supply (module docs); the film stiffness itself where no pad injects or
-    /// the state carries no port responses.
+    /// by its static supply (module docs): with the support stiffness, the Jacobian of the
+    /// static equilibrium, `-dQ/dq`. The film stiffness itself where no pad injects or the
+    /// state carries no port responses.
+    pub fn static_stiffness(&self, s: &TiltingPadSolution) -> DMatrix<f64> {
+        self.closed_stiffness(s)
+    }
+
+    /// See [`TiltingPadModel::static_stiffness`].
     pub(super) fn closed_stiffness(&self, s: &TiltingPadSolution) -> DMatrix<f64> {
         let mut k = s.film_stiffness.clone();
         let Some(pl) = &s.ports else {
