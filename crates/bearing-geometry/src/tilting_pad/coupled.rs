@@ -360,7 +360,7 @@ impl TiltingPadModel {
         let n = dv.len();
         let injected = |c: usize| {
             c >= nj
-                && match self.dofs.iter().nth(c + 2 - nj) {
+                && match self.dofs.get(c + 2 - nj) {
                     Some(&Dof::Tilt(i)) | Some(&Dof::Radial(i)) => self.injection[i].is_some(),
                     _ => false,
                 }
@@ -399,9 +399,9 @@ impl TiltingPadModel {
                 dv[c] = sub[r];
             }
         }
-        for c in 0..n {
-            if held[c] {
-                sys.merit_rows[c] = 0.0;
+        for (row, &h) in sys.merit_rows.iter_mut().zip(&held) {
+            if h {
+                *row = 0.0;
             }
         }
         dv

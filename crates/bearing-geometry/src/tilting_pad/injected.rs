@@ -141,7 +141,7 @@ mod tests {
 
     /// The bearing of configs/active_tpjb_4pad_lbp.toml (4 pads LBP, an orifice mid-pad,
     /// two valves on the 45 and 135 degree axes) supplied at `supply_pa`.
-    pub(super) fn lbp_rig(supply_pa: f64) -> TiltingPadBearing {
+    fn lbp_rig(supply_pa: f64) -> TiltingPadBearing {
         let mut b =
             TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 45.0, Pivot::Rigid, 0.0, 0.0)
                 .unwrap();
@@ -165,7 +165,7 @@ mod tests {
         )
         .unwrap();
         let line = |axis_deg: f64, pad_a: usize, pad_b: usize| ValveLine {
-            valve: valve.clone(),
+            valve,
             axis_deg,
             sensor_axis_deg: None,
             pad_a,
@@ -297,133 +297,5 @@ mod tests {
                 );
             }
         }
-    }
-}
-#[cfg(test)]
-mod chamber_debug {
-    use crate::actuation::{ActiveLubrication, Mode, ValveLine};
-    use crate::grid_spec::GridSpec;
-    use crate::newton::NewtonOptions;
-    use crate::physical::Physical;
-    use crate::tilting_pad::bearing::{Pivot, TiltingPadBearing};
-    use crate::tilting_pad::model::TiltingPadModel;
-    use reynolds_core::Cavitation;
-    use servo::{Lap, LinearRange, ServoValve};
-    use std::f64::consts::PI;
-    #[test]
-    fn chamber_debug() {
-        let mut b =
-            TiltingPadBearing::equal_pads(0.5, 4, 80.0, 0.5, 0.25, 0.0, Pivot::Rigid, 0.0, 0.0)
-                .unwrap();
-        b.physical = Some(Physical {
-            radius_m: 0.05,
-            length_m: 0.05,
-            clearance_m: 1.0e-4,
-            pad_thickness_m: 0.015,
-            viscosity_pa_s: 0.03,
-            speed_rad_s: 2400.0 / 60.0 * 2.0 * PI,
-        });
-        for k in [0, 2] {
-            b.pads[k].pivot = Pivot::Chamber {
-                membrane_stiffness_n_per_m: 1.0e8,
-                area_m2: 4.0e-4,
-                pressure_pa: 4.0e5,
-            };
-            b.pads[k].mass_kg = 0.3;
-        }
-        let valve = ServoValve::new(4.0e-5, 2.0 * PI * 400.0, 0.7, 0.0, Lap::ZeroLapped).unwrap();
-        b.active = Some(ActiveLubrication {
-            orifices: Vec::new(),
-            valves: vec![ValveLine {
-                valve,
-                axis_deg: 0.0,
-                sensor_axis_deg: None,
-                pad_a: 0,
-                pad_b: 2,
-                line_capacitance_m3_per_pa: 2.0e-5 / 1.5e9,
-                gain_scale: 1.0,
-                pressure_gain_v_per_pa: 0.0,
-            }],
-            mode: Mode::Active,
-            cells_across: 4.0,
-            range: LinearRange::thesis(1.0e-4).unwrap(),
-            chambers: true,
-        });
-        let m =
-            TiltingPadModel::new(&b, &GridSpec::uniform(20, 11), Cavitation::SwiftStieber).unwrap();
-        let opts = NewtonOptions {
-            tolerance: 1e-9,
-            max_iterations: 100,
-            ..Default::default()
-        };
-        for nested in [false, true] {
-            let sol = if nested {
-                m.at_sommerfeld_nested(1.0, &opts).unwrap()
-            } else {
-                m.at_sommerfeld(1.0, &opts).unwrap()
-            };
-            eprintln!(
-                "nested {nested} fact {} x {} y {} tilts {:?} radial {:?} unloaded {:?} fb {}",
-                sol.factorizations,
-                sol.x,
-                sol.y,
-                sol.tilts,
-                sol.radial,
-                sol.unloaded,
-                sol.nested_fallback
-            );
-            eprintln!(
-                "inertia diag {:?}",
-                (0..sol.inertia.nrows())
-                    .map(|k| sol.inertia[(k, k)])
-                    .collect::<Vec<_>>()
-            );
-            eprintln!("dense {:?}", sol.reduced_dense(1.0).map(|r| r.k));
-            eprintln!(
-                "Kfilm diag {:?}",
-                (0..sol.inertia.nrows())
-                    .map(|k| sol.film_stiffness[(k, k)])
-                    .collect::<Vec<_>>()
-            );
-        }
-    }
-}
-#[cfg(test)]
-mod diag20 {
-    use super::*;
-    use crate::grid_spec::GridSpec;
-    use reynolds_core::Cavitation;
-    #[test]
-    fn diag20() {
-        let b = super::tests::lbp_rig(2e6);
-        let m =
-            TiltingPadModel::new(&b, &GridSpec::uniform(30, 30), Cavitation::SwiftStieber).unwrap();
-        let opts = NewtonOptions {
-            tolerance: 1e-7,
-            max_iterations: 100,
-            ..NewtonOptions::default()
-        };
-        let mut v = Vec::new();
-        for k in 0..20 {
-            let s = 3.0 * 0.8f64.powi(k);
-            let sol = m.at_sommerfeld(s, &opts).unwrap();
-            v.push(sol.factorizations);
-            let g: Vec<f64> = (0..4)
-                .map(|i| {
-                    m.bearing.pads[i]
-                        .transition(sol.x, sol.y, sol.tilts[i], sol.radial[i])
-                        .g
-                })
-                .collect();
-            eprintln!(
-                "S {s:.4} fact {} fb {} g {:?}",
-                sol.factorizations, sol.nested_fallback, g
-            );
-        }
-        eprintln!(
-            "DIAG {:?} mean {}",
-            v,
-            v.iter().sum::<usize>() as f64 / 20.0
-        );
     }
 }
