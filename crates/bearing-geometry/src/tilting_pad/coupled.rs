@@ -25,6 +25,13 @@
 //! released: a diverging film that starts to converge at its leading edge has its pressure
 //! ahead of the pivot, so its moment tilts it forward into the loaded region, where it has a
 //! root; it restarts at the tilt whose film is symmetric about the pivot (`t = 0`).
+//!
+//! Injected pads (active lubrication, [`super::injected`]): their film rows use the
+//! stiffness with the ports closed by their static supply, a pad whose film diverges
+//! everywhere is regularized as in the nested iteration (its orifice's island gives it a
+//! moment without a root), a coordinate of theirs that the step would move by more than
+//! [`MAX_STEP`] is held there with the rest of the step solved again, and the cavitation
+//! sets settle below [`SETTLE_INJECTED`].
 
 use super::coefficients::TiltingPadSolution;
 use super::kinematics::Dof;

@@ -3,7 +3,9 @@
 //! condensed stiffness), kept as the fallback of the coupled iteration
 //! ([`super::coupled`]) for a point where that one fails. A pad that carries no pressure has
 //! no moment for any tilt; a regularizing tilt stiffness of `1e-6 W` drives such a pad to
-//! zero tilt.
+//! zero tilt. For an injected pad the regularization is the coupled iteration's
+//! ([`super::injected`]: only where its film diverges everywhere), so that both paths solve
+//! one problem.
 
 use super::coefficients::TiltingPadSolution;
 use super::injected::TILT_REGULARIZATION;
