@@ -9,15 +9,23 @@
 //! the port responses that the state carries (no new factorization: they are solves with the
 //! pad's factorization), `E = dQ/dP`, `N_q = dN/dq`, `F = dN/dP`:
 //!
-//!     dP = -(F + G_s)^-1 N_q dq,    K_closed = -dQ/dq = K + E (F + G_s)^-1 N_q
+//! ```text
+//! dP = -(F + G_s)^-1 N_q dq,    K_closed = -dQ/dq = K + E (F + G_s)^-1 N_q
+//! ```
 //!
 //! exact on the discrete problem wherever the cavitation set does not change. The chambers'
 //! ports (hydraulic chambers, whose static pressure is prescribed) are left as they are.
-
-/// Regularizing tilt stiffness (relative to the load, per C of tilt) that ties a pad's tilt
-/// to the journal's motion across its pivot line: the nested iteration's (`super::legacy`,
-/// every pad) and the coupled iteration's for injected pads (module docs).
-pub(super) const TILT_REGULARIZATION: f64 = 1e-6;
+//!
+//! An injected pad that the journal recedes from so far that its film diverges everywhere
+//! (`g <= 0`) carries only the pressure island of its orifice. Its moment then decays
+//! monotonically as it tilts away, without a root (measured on configs/active_tpjb_4pad_lbp
+//! .toml at S 0.26: `Q_d / W` from -1.4e-5 just past the diverging tilt to below 1e-7 a C
+//! further, zero only at the 1e-8 level of the discretization's noise), so the tilt at which
+//! the moment falls below a tolerance depends on the tolerance. Such a pad is tied to the
+//! journal's motion across its pivot line by the nested iteration's regularizing tilt
+//! stiffness, `eps (d - follow(x, y))` with `eps` = [`TILT_REGULARIZATION`] of the load per C,
+//! ramped in from nothing at `g = 0` over [`REGULARIZED_BEYOND`] so that the residual stays
+//! continuous; a pad with a converging part balances its moment alone.
 
 use super::coefficients::TiltingPadSolution;
 use super::model::TiltingPadModel;
@@ -25,8 +33,15 @@ use super::model::TiltingPadModel;
 use crate::newton::NewtonOptions;
 use nalgebra::DMatrix;
 
+/// Regularizing tilt stiffness (relative to the load, per C of tilt) that ties a pad's tilt
+/// to the journal's motion across its pivot line: the nested iteration's (`super::legacy`,
+/// every pad without injection) and, ramped, that of injected pads (module docs).
+pub(super) const TILT_REGULARIZATION: f64 = 1e-6;
+
 /// Width (units of C, in `g`) over which the regularization of an injected pad whose film
-/// diverges everywhere grows from nothing (at `g = 0`) to [`TILT_REGULARIZATION`].
+/// diverges everywhere grows from nothing (at `g = 0`) to [`TILT_REGULARIZATION`]
+/// (measured on the bench's example: 0.005 and 0.02 gave 56.1 and 56.9 pad factorizations
+/// per point, 0.1 gave 73.1, one point's pads sitting inside the ramp).
 const REGULARIZED_BEYOND: f64 = 0.02;
 
 impl TiltingPadModel {
