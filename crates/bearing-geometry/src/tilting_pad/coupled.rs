@@ -357,7 +357,7 @@ impl TiltingPadModel {
     /// The Newton step `dv` with the coordinates of injected pads that it would move by more
     /// than [`MAX_STEP`] held at that limit and the other unknowns solved again with them
     /// held (their rows dropped): a receding injected pad carries only the small pressure
-    /// island of its orifice, its moment is nearly flat in its tilt (`K_dd` about 1e-6 of the
+    /// island of its orifice, its moment is nearly flat in its tilt (`K_dd` 1e-5 to 1e-6 of the
     /// load per C on the bench's example) and Newton's step for it is long; scaling the whole
     /// step to it (as [`Target::step_limit`] does) left the journal still. The held rows
     /// leave the merit of this step (`sys.merit_rows`): the pad walks towards its root by
