@@ -3,9 +3,12 @@
 //! condensed stiffness), kept as the fallback of the coupled iteration
 //! ([`super::coupled`]) for a point where that one fails. A pad that carries no pressure has
 //! no moment for any tilt; a regularizing tilt stiffness of `1e-6 W` drives such a pad to
-//! zero tilt.
+//! zero tilt. For an injected pad the regularization is the coupled iteration's
+//! ([`super::injected`]: only where its film diverges everywhere), so that both paths solve
+//! one problem.
 
 use super::coefficients::TiltingPadSolution;
+use super::injected::TILT_REGULARIZATION;
 use super::kinematics::follow_tilt;
 use super::model::TiltingPadModel;
 use crate::error::GeometryError;
@@ -76,9 +79,6 @@ fn root_1d(
     }
     Ok(best)
 }
-
-/// Regularizing tilt stiffness, relative to the load (see the module docs).
-const TILT_REGULARIZATION: f64 = 1e-6;
 
 /// Where a Newton iteration on the journal goes next.
 enum Step {
@@ -172,7 +172,13 @@ impl TiltingPadModel {
                     *warm = blk.active.clone();
                     let mut res = blk.q[2 + c];
                     let mut slope = blk.k[(2 + c, 2 + c)];
-                    if tilt_free && c == 0 {
+                    if tilt_free && c == 0 && self.injection[i].is_some() {
+                        // An injected pad: the coupled iteration's regularization
+                        // (`super::injected`), so that both paths solve one problem.
+                        let (reg, dreg) = self.regularization(i, x, y, t, r);
+                        res -= w * reg;
+                        slope += w * dreg[2];
+                    } else if tilt_free && c == 0 {
                         res -= TILT_REGULARIZATION * w * (z - follow);
                         slope += TILT_REGULARIZATION * w;
                     } else {
