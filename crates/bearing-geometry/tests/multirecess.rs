@@ -292,24 +292,40 @@ fn coefficients_equal_recess_balances_with_compressibility() {
     }
 }
 
-/// Supply off, recesses vented, spanning the full length: the lands are exactly the lands of
-/// the axially grooved bearing of `journal/` with the same groove arcs (grooves at ambient
-/// pressure), solved on the same land nodes; force, stiffness and damping agree. A vented
-/// recess over part of the length is *not* a groove (the axial lands beside it carry film
-/// and close the land around it), so only the full-length case is an equivalence. Tolerance
-/// 1e-5 of the norms: the recess pressure is uniform only to the deep film's conductance
-/// ratio `DEEP_FILM^3 = 1e6` and the vent holds it at ambient to `1 / VENT = 1e-6` of the
-/// land flow; observed <= 3e-7 (force), 5e-8 (K, B).
+/// Supply off, recesses spanning the full length: the lands are exactly the lands of the
+/// axially grooved bearing of `journal/` with the same groove arcs (grooves at ambient
+/// pressure), solved on the same land nodes; force, stiffness and damping agree. A recess
+/// at ambient over part of the length is *not* a groove (the axial lands beside it carry
+/// film and close the land around it), so only the full-length case is an equivalence; it
+/// holds for any restrictor, since a full-length recess is held at ambient by the bearing
+/// ends through its own deep film. Cases: vented (zero resistance) and the supply off
+/// through a capillary and an orifice (`Feed::Supplied { pressure_pa: 0 }`).
+///
+/// Tolerance vented 1e-5 of the norms: the recess pressure is uniform only to the deep
+/// film's conductance ratio `DEEP_FILM^3 = 1e6` and the vent holds it at ambient to
+/// `1 / VENT = 1e-6` of the land flow; observed <= 3e-7 (force), 5e-8 (K, B). Supply off
+/// through a restrictor: [`OFF_TOL`].
 #[test]
 fn vented_full_length_recesses_are_the_grooved_bearing() {
     use bearing_geometry::{JournalBearing, Model};
     let (n, m_ax) = (40, 13);
-    let mut b = four(design(RestrictorKind::Capillary, 0.5));
-    b.arc = 30f64.to_radians();
-    b.length_fraction = 1.0;
-    for first in [45.0f64, 0.0] {
+    let orifice = Restrictor::Orifice {
+        diameter_m: 3e-4,
+        discharge_coefficient: 0.6,
+        density_kg_m3: Some(870.0),
+    };
+    let off = Feed::Supplied { pressure_pa: 0.0 };
+    let cases = [
+        (Feed::Vented, design(RestrictorKind::Capillary, 0.5)),
+        (off, design(RestrictorKind::Capillary, 0.5)),
+        (off, orifice),
+    ];
+    for ((feed, restrictor), first) in cases.into_iter().zip([45.0f64, 0.0, 45.0]) {
+        let mut b = four(restrictor);
+        b.arc = 30f64.to_radians();
+        b.length_fraction = 1.0;
         b.first_center = first.to_radians();
-        let mr = model(&b, &op(300.0, Feed::Vented, None), (n, m_ax));
+        let mr = model(&b, &op(300.0, feed, None), (n, m_ax));
         let ld = mr.operating().length_m / mr.operating().diameter_m;
         let jb = JournalBearing::grooved(ld, 4, 30.0, first, 0.0, 0.0, 0.5).unwrap();
         let jm = Model::new(
@@ -329,16 +345,25 @@ fn vented_full_length_recesses_are_the_grooved_bearing() {
             let bd = co.damping_n_s_per_m.map(|r| r.map(|v| v / (ks * u.time_s)));
             let fe =
                 (f[0] - js.force[0]).hypot(f[1] - js.force[1]) / js.force[0].hypot(js.force[1]);
-            println!("first {first}, ({x}, {y}): F {f:?} vs {:?} (rel {fe:.2e})\n K {k:?}\n vs {:?}\n B {bd:?}\n vs {:?}", js.force, js.stiffness, js.damping);
-            assert!(fe < 1e-5, "force off by {fe:e}");
-            matrix_close(&k, &js.stiffness, 1e-5, "K vented vs grooved");
-            matrix_close(&bd, &js.damping, 1e-5, "B vented vs grooved");
+            println!("{feed:?} {restrictor:?} first {first}, ({x}, {y}): F {f:?} vs {:?} (rel {fe:.2e})\n K {k:?}\n vs {:?}\n B {bd:?}\n vs {:?}", js.force, js.stiffness, js.damping);
+            let tol = if feed == Feed::Vented { 1e-5 } else { OFF_TOL };
+            assert!(fe < tol, "force off by {fe:e}");
+            matrix_close(&k, &js.stiffness, tol, "K vented vs grooved");
+            matrix_close(&bd, &js.damping, tol, "B vented vs grooved");
             for p in &s.recess_pressures_pa {
-                assert!(p.abs() < 1e-5 * s.pmax_pa, "vented recess at {p} Pa");
+                assert!(p.abs() < tol * s.pmax_pa, "vented recess at {p} Pa");
             }
         }
     }
 }
+
+/// Tolerance of the supply-off equivalence through a restrictor: the deep film's Couette
+/// flux, `DEEP_FILM` times the land's, is created where the recess's upstream edge
+/// cavitates and leaves through the bearing ends along the recess, raising its pressure by
+/// about `3 (L/D)^2 / DEEP_FILM^2 = 3e-4` of the pressure unit (the vent drains it instead);
+/// observed at 40 x 13: force <= 1.0e-3 of its norm (2.4e-4 of the pressure unit, absolute,
+/// at the lightly loaded position), K <= 1.2e-3, B <= 1.6e-3 of the norms.
+const OFF_TOL: f64 = 3e-3;
 
 /// Bad input is refused with the field named.
 #[test]
@@ -935,5 +960,89 @@ fn bench_table_point() {
             s.factorizations,
             s.coarse_factorizations
         );
+    }
+}
+
+/// The supply off (`Feed::Supplied { pressure_pa: 0 }`, the line at ambient, restrictors in
+/// place) at 300 rad/s, capillary (designed) and orifice (physical), four positions:
+///
+/// - it is the limit of the supplied bearing as `P_s -> 0` (the model moved to 1e-3 Pa by
+///   `at_operating`): force within 1e-6 of its norm (the closure's changes are O(P_s));
+/// - every restrictor flow equals the flow the lands take from its recess at the recess
+///   pressures found (`lands_at`, an independent prescribed-pressure solve): 1e-9 of the
+///   largest flow;
+/// - a recess the film pressurizes returns oil to the line (`Q_R = -g P_r < 0`); a recess
+///   at ambient sits there to the deep film's resolution: below `6 arc / DEEP_FILM^2` of
+///   the pressure unit (the Couette pressure rise across a recess of depth `DEEP_FILM C`).
+#[test]
+fn supply_off_flows_balance_and_are_the_limit_of_the_supply() {
+    let omega = 300.0;
+    let orifice = Restrictor::Orifice {
+        diameter_m: 3e-4,
+        discharge_coefficient: 0.6,
+        density_kg_m3: Some(870.0),
+    };
+    let resolution = 6.0 * 60f64.to_radians() / (model::DEEP_FILM * model::DEEP_FILM);
+    for r in [design(RestrictorKind::Capillary, 0.5), orifice] {
+        let b = four(r);
+        let off = op(omega, Feed::Supplied { pressure_pa: 0.0 }, None);
+        let m = model(&b, &off, (40, 20));
+        let tiny = m
+            .at_operating(&op(omega, Feed::Supplied { pressure_pa: 1e-3 }, None))
+            .unwrap();
+        let u = m.units();
+        for (x, y) in [(0.0, 0.0), (0.5, 0.2), (0.8, 0.3), (0.3, -0.5)] {
+            let s = m.at_position(x, y).unwrap();
+            let t = tiny.at_position(x, y).unwrap();
+            let fnorm = s.force_n[0].hypot(s.force_n[1]).max(1e-300);
+            let df = (s.force_n[0] - t.force_n[0]).hypot(s.force_n[1] - t.force_n[1]);
+            let pr: Vec<f64> = s.recess_pressures_pa.iter().map(|p| p / u.pressure_pa).collect();
+            println!(
+                "{r:?} ({x}, {y}): F {:?} N (P_s 1e-3 Pa: off by {:.1e}), P_r/p_u {pr:?}, Q_R {:?} m^3/s",
+                s.force_n,
+                df / fnorm,
+                s.restrictor_flows_m3_per_s
+            );
+            if x.hypot(y) > 0.0 {
+                assert!(df <= 1e-6 * fnorm, "supply off vs P_s -> 0: {df:e} N of {fnorm:e}");
+            }
+            let lands = m.lands_at(x, y, &s.recess_pressures_pa).unwrap();
+            let qmax = s
+                .restrictor_flows_m3_per_s
+                .iter()
+                .fold(0.0f64, |a, q| a.max(q.abs()));
+            for k in 0..4 {
+                let (q, ql) = (s.restrictor_flows_m3_per_s[k], lands.land_flows_m3_per_s[k]);
+                assert!((q - ql).abs() <= 1e-9 * qmax, "recess {k}: restrictor {q:e} vs lands {ql:e}");
+                assert!(pr[k] >= 0.0, "recess {k} below ambient: {}", pr[k]);
+                if pr[k] > resolution {
+                    assert!(q < 0.0, "pressurized recess {k} draws {q:e} m^3/s from the line");
+                }
+            }
+            // Some recess is at ambient at every position here (the diverging film).
+            let at_ambient = pr.iter().filter(|&&p| p <= resolution).count();
+            assert!(at_ambient >= 1, "no recess at ambient: {pr:?}");
+        }
+    }
+}
+
+#[test]
+#[ignore]
+fn explore_high_eps() {
+    let omega = 3000.0 * std::f64::consts::PI / 30.0;
+    for kind in [RestrictorKind::Orifice, RestrictorKind::Capillary] {
+        let m = model(&four(design(kind, 0.5)), &op(omega, supplied(), None), (20, 10));
+        let u = m.units();
+        for i in 0..=19 {
+            let e = 0.05 * i as f64;
+            let e = if i == 19 { 0.95 } else { e.max(0.01) };
+            for att in [0.0f64, 30.0, 60.0] {
+                match m.at_eccentricity(e, att.to_radians()) {
+                    Ok(s) => println!("{kind:?} e {e:.2} att {att}: Pr/Ps {:?} solves {}", s.recess_pressures_pa.iter().map(|p| p / PS).collect::<Vec<_>>(), s.land_solves),
+                    Err(er) => println!("{kind:?} e {e:.2} att {att}: ERROR {er}"),
+                }
+            }
+        }
+        let _ = u;
     }
 }

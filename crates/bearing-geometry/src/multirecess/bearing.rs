@@ -13,7 +13,8 @@ pub struct MultirecessBearing {
     /// Arc of each recess (rad).
     pub arc: f64,
     /// Fraction of the bearing length each recess spans, centred on the mid-plane, in (0, 1];
-    /// 1 (recesses over the full length, i.e. axial grooves) only for vented recesses.
+    /// 1 (recesses over the full length, i.e. axial grooves) only with the supply off
+    /// ([`Feed::is_off`]).
     pub length_fraction: f64,
     /// Centre of the first recess (rad, from the load line x in the direction of rotation):
     /// 0 puts the load on a recess, `pi / N` between two recesses.
@@ -56,11 +57,29 @@ pub enum RestrictorKind {
 /// What feeds the recesses.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Feed {
-    /// Supply at gauge pressure `pressure_pa` upstream of the restrictors.
+    /// Supply at gauge pressure `pressure_pa >= 0` upstream of the restrictors. `0` is the
+    /// **supply off** of a running journal: the supply line at ambient pressure, every
+    /// recess a deep pocket connected through its restrictor to that ambient reservoir. A
+    /// recess the converging film pressurizes returns oil through its restrictor
+    /// (`Q_R(-P_r) < 0`); a recess the film would draw below ambient sits at ambient
+    /// (cavitation pressure), its restrictor carrying no flow (Swift-Stieber conserves no
+    /// flow at ambient pressure: the lands draw from such a recess as from a groove at
+    /// ambient). Refused at rest (no load).
     Supplied { pressure_pa: f64 },
-    /// Supply off, recesses vented to ambient (zero gauge) pressure: a purely hydrodynamic
-    /// bearing whose recesses are deep pockets at ambient pressure.
+    /// Recesses vented straight to ambient (a restrictor of zero resistance, modelled as a
+    /// conductance [`super::model::VENT`] times the land's): the limit of the supply off
+    /// with negligible restrictor resistance.
     Vented,
+}
+
+impl Feed {
+    /// Whether the recesses are fed from ambient pressure (supply off or vented).
+    pub fn is_off(&self) -> bool {
+        match *self {
+            Feed::Supplied { pressure_pa } => pressure_pa == 0.0,
+            Feed::Vented => true,
+        }
+    }
 }
 
 /// The physical bearing and operating point (SI units).
@@ -207,7 +226,7 @@ impl Operating {
     /// Check the operating point together with the bearing.
     pub fn validate_for(&self, b: &MultirecessBearing) -> Result<(), GeometryError> {
         self.validate()?;
-        if b.length_fraction >= 1.0 && self.feed != Feed::Vented {
+        if b.length_fraction >= 1.0 && !self.feed.is_off() {
             return Err(invalid(
                 "recesses.length-fraction",
                 "a supplied recess must leave an axial land (length fraction < 1): over the \
@@ -235,7 +254,18 @@ impl Operating {
             positive("lubricant.bulk-modulus-pa", k)?;
         }
         match self.feed {
-            Feed::Supplied { pressure_pa } => positive("supply.pressure-pa", pressure_pa),
+            Feed::Supplied { pressure_pa } if w > 0.0 && pressure_pa == 0.0 => Ok(()),
+            Feed::Supplied { pressure_pa } if !(pressure_pa >= 0.0) || !pressure_pa.is_finite() => {
+                Err(invalid(
+                    "supply.pressure-pa",
+                    format!("must be >= 0 and finite, got {pressure_pa}"),
+                ))
+            }
+            Feed::Supplied { pressure_pa } if w == 0.0 && pressure_pa == 0.0 => Err(invalid(
+                "supply.pressure-pa",
+                "with the supply off (0) and the journal at rest the film carries no load".into(),
+            )),
+            Feed::Supplied { .. } => Ok(()),
             Feed::Vented if w == 0.0 => Err(invalid(
                 "supply.pressure-pa",
                 "with the supply off and the journal at rest the film carries no load".into(),

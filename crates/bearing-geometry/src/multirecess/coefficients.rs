@@ -65,7 +65,7 @@ impl MultirecessModel {
         let mut m = DMatrix::<C64>::zeros(n, n);
         let mut rhs = DMatrix::<C64>::zeros(n, 2);
         for k in 0..n {
-            let gr = self.law.conductance(self.supply - lin.r[k], self.supply);
+            let gr = self.law.conductance(self.supply - lin.r[k], self.pressure_scale());
             let d = C64::from(lin.g_dev[k] - gr) - jw * c;
             for j in 0..n {
                 m[(k, j)] = -d * jm[(k, j)];

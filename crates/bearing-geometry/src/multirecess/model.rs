@@ -120,12 +120,12 @@ impl MultirecessModel {
         let u = model.units;
         model.land_conductance = m_solver * u.flow_m3_per_s / u.pressure_pa;
         model.restrictor_law = match op.feed {
-            Feed::Supplied { pressure_pa } => Some(Law::new(
+            Feed::Supplied { pressure_pa } => Some(sized_law(
                 &bearing.restrictor,
                 op.viscosity_pa_s,
                 model.land_conductance,
                 pressure_pa,
-            )),
+            )?),
             Feed::Vented => None,
         };
         model.configure(op);
@@ -159,7 +159,7 @@ impl MultirecessModel {
         if m.restrictor_law.is_none() {
             if let Feed::Supplied { pressure_pa } = op.feed {
                 let r = &self.bearing.restrictor;
-                let law = Law::new(r, op.viscosity_pa_s, self.land_conductance, pressure_pa);
+                let law = sized_law(r, op.viscosity_pa_s, self.land_conductance, pressure_pa)?;
                 m.restrictor_law = Some(law);
             }
         }
@@ -177,7 +177,12 @@ impl MultirecessModel {
             (Feed::Supplied { pressure_pa }, Some(law)) => {
                 self.law = law.scaled(u.pressure_pa, u.flow_m3_per_s);
                 self.supply = pressure_pa / u.pressure_pa;
-                self.centred_ratio = law.centred_ratio(self.land_conductance, pressure_pa);
+                // Not defined with the supply off (the recesses are not fed at rest).
+                self.centred_ratio = if pressure_pa > 0.0 {
+                    law.centred_ratio(self.land_conductance, pressure_pa)
+                } else {
+                    f64::NAN
+                };
             }
             _ => {
                 self.law = Law::Linear { g: VENT * m_solver };
@@ -187,6 +192,12 @@ impl MultirecessModel {
         self.compliance = op.bulk_modulus_pa.map_or(0.0, |k| {
             self.recess_volume_m3() / k * u.pressure_pa / (u.flow_m3_per_s * u.time_s)
         });
+    }
+
+    /// Pressure (solver units) below which an orifice's conductance is floored, relative:
+    /// the supply pressure, or the solver's pressure unit with the supply off.
+    pub(crate) fn pressure_scale(&self) -> f64 {
+        self.supply.max(1.0)
     }
 
     /// Land conductance of one recess with the journal centred (m^3/(s Pa)): the flow the
@@ -306,6 +317,33 @@ pub(crate) fn inside(b: &MultirecessBearing, theta: f64, z: f64, tol: f64) -> Op
         };
         rel >= -tol && rel <= b.arc + tol
     })
+}
+
+/// The law of a restrictor sized at supply pressure `ps` (see [`Law::new`]); an orifice given
+/// by its design pressure ratio cannot be sized with the supply off.
+fn sized_law(
+    r: &super::bearing::Restrictor,
+    viscosity_pa_s: f64,
+    m: f64,
+    ps: f64,
+) -> Result<Law, GeometryError> {
+    use super::bearing::{Restrictor, RestrictorKind};
+    if let (
+        Restrictor::Design {
+            kind: RestrictorKind::Orifice,
+            ..
+        },
+        true,
+    ) = (r, ps == 0.0)
+    {
+        return Err(GeometryError::Invalid(
+            "restrictor.design-pressure-ratio: an orifice sized by its design pressure ratio \
+             needs a positive supply pressure to be sized at (with the supply off, build the \
+             model at its supplied design point and move it with at_operating)"
+                .into(),
+        ));
+    }
+    Ok(Law::new(r, viscosity_pa_s, m, ps))
 }
 
 fn solver_units(op: &Operating) -> SolverUnits {

@@ -21,15 +21,10 @@ use serde::Deserialize;
 use std::sync::Arc;
 
 /// Supply pressure (Pa, gauge), `operating.supply-pressure-pa` and `sweep.supply-pressure-pa`:
-/// (0, 1e9]. The supply off (recesses vented, `Feed::Vented`) is not tabulated: with
-/// Swift-Stieber cavitation the deep film's Couette flow through a recess at ambient pressure
-/// is not conserved where the recess edge cavitates, and the vent flows are then not
-/// physical (docs/multirecess.md, Limits); its forces and coefficients are (the grooved
-/// bearing's, tested in bearing-geometry).
+/// (0, 1e9], or 0: the **supply off** of a running journal (the supply line at ambient
+/// pressure, the restrictors in place: `Feed::Supplied { pressure_pa: 0 }`, see
+/// `bearing_geometry::multirecess::Feed`), refused at rest (no load).
 pub const SUPPLY_PRESSURE_PA: Bounds = ranges::positive_up_to(1e9);
-
-/// Why a supply pressure of 0 is refused.
-const NO_SUPPLY_OFF: &str = "the supply off (0, recesses vented) is not available in tables yet: its vent flows are not conserved under Swift-Stieber cavitation";
 /// Lubricant density (kg/m^3): (0, 1e5].
 pub const DENSITY_KG_M3: Bounds = ranges::positive_up_to(1e5);
 /// Recess depth (m): (0, 0.1].
@@ -104,9 +99,12 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
         depth_m: raw.recesses.depth_m,
         restrictor: restrictor(&raw.restrictor, ro.density_kg_m3)?,
     };
-    recesses(&raw.recesses, bearing.recess_count)?;
-    bearing.validate().map_err(geometry_rule)?;
     let (design_pa, supply_axis) = supply(s, ro.supply_pressure_pa)?;
+    // Every supply pressure of the table (and the design one) 0.
+    let supply_off_only = design_pa == 0.0 && supply_axis.iter().all(|&p| p == 0.0);
+    recesses(&raw.recesses, bearing.recess_count, supply_off_only)?;
+    bearing.validate().map_err(geometry_rule)?;
+    supply_off_rules(s, &bearing, at_rest, design_pa, &supply_axis)?;
     if let Some(k) = ro.bulk_modulus_pa {
         ranges::BULK_MODULUS_PA.check("operating.bulk-modulus-pa", k)?;
     }
@@ -160,13 +158,50 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     }))
 }
 
-/// The feed of a supply pressure: 0 is the supply off.
+/// The feed of a supply pressure: 0 is the supply off (the line at ambient pressure, the
+/// restrictors in place).
 pub fn feed(pressure_pa: f64) -> Feed {
-    if pressure_pa > 0.0 {
-        Feed::Supplied { pressure_pa }
+    Feed::Supplied { pressure_pa }
+}
+
+/// The rules of the supply off (a supply pressure of 0): only for a running journal, and a
+/// restrictor given by its design pressure ratio of an orifice is sized at a positive
+/// design pressure.
+fn supply_off_rules(
+    s: &Section,
+    b: &MultirecessBearing,
+    at_rest: bool,
+    design_pa: f64,
+    axis: &[f64],
+) -> Result<(), ConfigError> {
+    let key = if axis.contains(&0.0) {
+        "sweep.supply-pressure-pa"
     } else {
-        Feed::Vented
+        "operating.supply-pressure-pa"
+    };
+    if !(axis.contains(&0.0) || design_pa == 0.0) {
+        return Ok(());
     }
+    if at_rest || (s.raw.sweep.speed_rpm.as_ref()).is_some_and(|v| v.contains(&0.0)) {
+        return Err(rule(
+            key,
+            "the supply off (0) needs a running journal: with the journal at rest the film carries no load",
+        ));
+    }
+    let designed_orifice = matches!(
+        b.restrictor,
+        Restrictor::Design {
+            kind: RestrictorKind::Orifice,
+            ..
+        }
+    );
+    if designed_orifice && design_pa == 0.0 {
+        return Err(rule(
+            "operating.supply-pressure-pa",
+            "an orifice given by design-pressure-ratio is sized at a positive design supply pressure: give operating.supply-pressure-pa > 0 (with the axis sweep.supply-pressure-pa it is only the design pressure), or the orifice physically",
+        ));
+    }
+    Ok(())
 }
 
 /// A rule broken inside the geometry's validation (its message starts with the key).
@@ -203,8 +238,10 @@ fn recess_count(n: i64) -> Result<usize, ConfigError> {
     Ok(n as usize)
 }
 
-/// The recess rules that the messages of the geometry do not spell as the config does.
-fn recesses(r: &RawRecesses, n: usize) -> Result<(), ConfigError> {
+/// The recess rules that the messages of the geometry do not spell as the config does
+/// (`supply_off`: every supply pressure of the table is 0, where recesses over the full
+/// length, axial grooves at ambient pressure, are allowed).
+fn recesses(r: &RawRecesses, n: usize, supply_off: bool) -> Result<(), ConfigError> {
     let pitch = 360.0 / n as f64;
     if !(r.arc_deg > 0.0) || !(r.arc_deg < pitch) {
         return Err(rule(
@@ -216,11 +253,12 @@ fn recesses(r: &RawRecesses, n: usize) -> Result<(), ConfigError> {
             ),
         ));
     }
-    if !(r.length_fraction > 0.0 && r.length_fraction < 1.0) {
+    let full_length_allowed = supply_off && r.length_fraction == 1.0;
+    if !(r.length_fraction > 0.0 && r.length_fraction < 1.0) && !full_length_allowed {
         return Err(rule(
             "bearing.recesses.length-fraction",
             format!(
-                "must lie in (0, 1): a recess must leave an axial land to the bearing ends, got {}",
+                "must lie in (0, 1): a supplied recess must leave an axial land to the bearing ends (1, axial grooves, only with the supply off: every supply pressure 0), got {}",
                 num(r.length_fraction)
             ),
         ));
@@ -320,7 +358,7 @@ fn restrictor(r: &RawRestrictor, density: Option<f64>) -> Result<Restrictor, Con
 fn supply(s: &Section, single: Option<f64>) -> Result<(f64, Vec<f64>), ConfigError> {
     let positive = |key: &str, p: f64| {
         if p == 0.0 {
-            return Err(rule(key, format!("must be positive: {NO_SUPPLY_OFF}")));
+            return Ok(());
         }
         SUPPLY_PRESSURE_PA.check(key, p)
     };

@@ -46,6 +46,9 @@ use bearing_geometry::stability::{lund_stability, Stability};
 use bearing_geometry::{Dimensionless, GeometryError, NewtonOptions};
 use std::f64::consts::PI;
 
+/// Root attribute of a table with the supply off (a supply pressure of 0).
+const SUPPLY_OFF: &str = "rows with supply_pressure 0 (or operating.supply-pressure-pa = 0): the supply off, the supply line at ambient pressure and the restrictors in place. A recess the converging film pressurizes returns oil to the line through its restrictor: recess_flow_<k>_m3_per_s < 0; a recess the film would draw below ambient sits at ambient (the cavitation pressure) to the deep-film model's resolution (about 3e-4 mu Omega (R/C)^2 for a 60 deg recess) and its restrictor flow is that pressure's back flow (Swift-Stieber conserves no flow at ambient pressure: the lands draw from such a recess as from a groove at ambient). supply_flow_m3_per_s and flow_in are the net flow from the supply (<= 0: returned), pumping_power_w = 0";
+
 /// Attitude step (rad) at which the search for the attitude of a prescribed eccentricity
 /// stops.
 const ATTITUDE_TOL: f64 = 1e-10;
@@ -137,6 +140,9 @@ impl Family for Multirecess {
         if let Some(p) = &self.pockets {
             a.push(("active_pockets".to_string(), active::attribute(p)));
         }
+        if self.supplies().contains(&0.0) {
+            a.push(("supply_off".into(), SUPPLY_OFF.into()));
+        }
         if self.at_rest {
             a.push((
                 "at_rest".into(),
@@ -206,7 +212,9 @@ impl PointSolver for MultirecessSolver<'_> {
             }
             Target::Eccentricity(e) => along_load(model, e, self.ctx.newton)?,
         };
-        recesses_pressurized(&sol, *ps)?;
+        if *ps > 0.0 {
+            recesses_pressurized(&sol, *ps)?;
+        }
         let mut row = if omega > 0.0 {
             let mut row = running_row(self.family, model, &sol, &point.frequency_ratio)?;
             if let Some(p) = &self.family.pockets {
