@@ -362,7 +362,8 @@ fn vented_full_length_recesses_are_the_grooved_bearing() {
 /// cavitates and leaves through the bearing ends along the recess, raising its pressure by
 /// about `3 (L/D)^2 / DEEP_FILM^2 = 3e-4` of the pressure unit (the vent drains it instead);
 /// observed at 40 x 13: force <= 1.0e-3 of its norm (2.4e-4 of the pressure unit, absolute,
-/// at the lightly loaded position), K <= 1.2e-3, B <= 1.6e-3 of the norms.
+/// at the lightly loaded position); K and B pass at this tolerance (largest printed
+/// differences 1.9e-3 in K, 3.7e-3 in B, absolute, at that position).
 const OFF_TOL: f64 = 3e-3;
 
 /// Bad input is refused with the field named.

@@ -179,7 +179,7 @@ fn bad_input_names_the_key_and_the_rule() {
                 1,
             ),
             "operating.supply-pressure-pa",
-            "not available in tables yet",
+            "needs a running journal",
         ),
         (
             "centred journal",

@@ -494,7 +494,8 @@ fn recess_extras(family: &Multirecess, sol: &MultirecessSolution, ps: f64) -> Ve
             "pumping_power_w".into(),
             "W",
             "pumping power P_s Q".into(),
-            ps * q,
+            // 0 with the supply off (not the -0 of 0 times a returned flow).
+            if ps > 0.0 { ps * q } else { 0.0 },
         )
         .in_csv(),
     );
