@@ -1027,23 +1027,42 @@ fn supply_off_flows_balance_and_are_the_limit_of_the_supply() {
     }
 }
 
+/// The recess closure converges at every attitude (every 30 deg) at eps 0.75, 0.9, 0.94 and
+/// 0.95 for orifices (designed, beta 0.5) and capillaries at 3000 rpm, P_s 2 MPa, 20 x 10:
+/// the Newton iteration in the port pressures failed where a recess passed through the
+/// supply pressure (eps 0.75, attitude 0: `P_r / P_s = 0.99997`), at the orifice's infinite
+/// conductance; the closure in the square roots of the drops has no singular point there.
+/// Each state is checked against an independent solve: the restrictor flows equal the flows
+/// the lands take at the recess pressures found (`lands_at`), 1e-8 of the largest flow
+/// (two closures to CLOSURE_TOL = 1e-9).
 #[test]
-#[ignore]
-fn explore_high_eps() {
+fn closure_converges_up_to_eps_095() {
     let omega = 3000.0 * std::f64::consts::PI / 30.0;
+    let mut through_supply = 0;
     for kind in [RestrictorKind::Orifice, RestrictorKind::Capillary] {
         let m = model(&four(design(kind, 0.5)), &op(omega, supplied(), None), (20, 10));
-        let u = m.units();
-        for i in 0..=19 {
-            let e = 0.05 * i as f64;
-            let e = if i == 19 { 0.95 } else { e.max(0.01) };
-            for att in [0.0f64, 30.0, 60.0] {
-                match m.at_eccentricity(e, att.to_radians()) {
-                    Ok(s) => println!("{kind:?} e {e:.2} att {att}: Pr/Ps {:?} solves {}", s.recess_pressures_pa.iter().map(|p| p / PS).collect::<Vec<_>>(), s.land_solves),
-                    Err(er) => println!("{kind:?} e {e:.2} att {att}: ERROR {er}"),
+        for e in [0.75, 0.9, 0.94, 0.95] {
+            for a in 0..12 {
+                let att = (30.0 * a as f64).to_radians();
+                let s = m
+                    .at_eccentricity(e, att)
+                    .unwrap_or_else(|er| panic!("{kind:?} eps {e} attitude {a}x30 deg: {er}"));
+                let lands = m.lands_at(s.x, s.y, &s.recess_pressures_pa).unwrap();
+                let q = &s.restrictor_flows_m3_per_s;
+                let qmax = q.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                for k in 0..4 {
+                    let d = (q[k] - lands.land_flows_m3_per_s[k]).abs();
+                    assert!(d <= 1e-8 * qmax, "{kind:?} eps {e} att {a}: recess {k} off by {d:e}");
                 }
+                through_supply += s
+                    .recess_pressures_pa
+                    .iter()
+                    .filter(|&&p| (p / PS - 1.0).abs() < 0.05)
+                    .count();
             }
         }
-        let _ = u;
     }
+    // The sweep passes through recesses near the supply pressure (the former failures).
+    assert!(through_supply > 0);
+    println!("{through_supply} recess states within 5 % of the supply pressure");
 }

@@ -231,8 +231,16 @@ impl PointSolver for MultirecessSolver<'_> {
     }
 }
 
-/// The journal at eccentricity `e` with the film force along -x (the load along +x): Newton
-/// on the attitude with the static stiffness (recesses re-balanced).
+/// The journal at eccentricity `e` with the film force along -x (the load along +x): a
+/// safeguarded Newton iteration on the attitude for `F_y = 0`.
+///
+/// The Newton slope `dF_y/dtheta` comes from the static stiffness (recesses re-balanced),
+/// which holds the rupture boundary fixed (Lund). Where the boundary moves fast with the
+/// attitude (eps >= 0.9 with the load between recesses) that slope can have the wrong sign:
+/// observed at eps 0.94, the iteration then cycled through three attitudes and failed. So
+/// the slope is checked against the secant of the last two iterates (the secant is used
+/// where their signs differ), and once two iterates bracket the root every step stays
+/// inside the bracket (bisection otherwise): the iteration cannot cycle.
 fn along_load(
     model: &MultirecessModel,
     e: f64,
@@ -241,6 +249,9 @@ fn along_load(
     let c = model.operating().clearance_m;
     let mut th = 0.0f64;
     let mut s = model.at_eccentricity(e, th)?;
+    // The last iterate and the bracket (attitudes of opposite F_y), with their F_y.
+    let mut prev: Option<(f64, f64)> = None;
+    let mut bracket: Option<((f64, f64), (f64, f64))> = None;
     for _ in 0..newton.max_iterations {
         let f = s.force_n;
         if f[1].abs() <= newton.tolerance * f[0].hypot(f[1]) {
@@ -249,13 +260,39 @@ fn along_load(
             }
             break;
         }
+        if let Some((tp, fp)) = prev {
+            if fp.signum() != f[1].signum() {
+                bracket = Some(((tp, fp), (th, f[1])));
+            } else if let Some((a, b)) = bracket {
+                // Replace the end of the bracket on the same side as this iterate.
+                bracket = Some(if a.1.signum() == f[1].signum() {
+                    ((th, f[1]), b)
+                } else {
+                    (a, (th, f[1]))
+                });
+            }
+        }
         let k = model.coefficients(&s, 0.0)?.stiffness_n_per_m;
         // dF_y/dtheta = -(k_yx dx/dtheta + k_yy dy/dtheta) C, (x, y) = e (cos, sin).
-        let dfy = -(k[1][0] * (-e * th.sin()) + k[1][1] * (e * th.cos())) * c;
-        let step = (-f[1] / dfy).clamp(-0.5, 0.5);
+        let mut slope = -(k[1][0] * (-e * th.sin()) + k[1][1] * (e * th.cos())) * c;
+        if let Some((tp, fp)) = prev {
+            let secant = (f[1] - fp) / (th - tp);
+            if secant.is_finite() && secant != 0.0 && secant.signum() != slope.signum() {
+                slope = secant;
+            }
+        }
+        let mut step = (-f[1] / slope).clamp(-0.5, 0.5);
+        if let Some(((a, _), (b, _))) = bracket {
+            let (lo, hi) = (a.min(b), a.max(b));
+            let next = th + step;
+            if !(next > lo && next < hi) || !step.is_finite() {
+                step = 0.5 * (lo + hi) - th;
+            }
+        }
         if !step.is_finite() {
             break;
         }
+        prev = Some((th, f[1]));
         th += step;
         s = model.at_position_near(e * th.cos(), e * th.sin(), &s)?;
         // The force of a nearly centred journal is a small difference of large recess
