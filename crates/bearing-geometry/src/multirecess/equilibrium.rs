@@ -51,6 +51,16 @@ pub(crate) const CLOSURE_TOL: f64 = 1e-9;
 /// settled states (above: provisional, one land solve each).
 const SETTLED_STEPS_BELOW: f64 = 1e-3;
 
+/// Newton step (units of C) of a settled state below which a load equilibrium is accepted
+/// although its relative residual is above the tolerance: the residual of settled states has
+/// a noise floor of a few 1e-9 (the settled land solves' round-off, observed 1e-9 to 5e-9 at
+/// the orifice benchmark point), close to the default tolerance 1e-9, where the iteration
+/// otherwise wanders within 1e-9 C until a lucky state (observed up to 25 iterations).
+const SETTLED_POSITION: f64 = 1e-9;
+/// Largest relative residual at which [`SETTLED_POSITION`] applies (well inside Newton's
+/// quadratic convergence, well above the noise floor).
+const NOISE_FLOOR_BELOW: f64 = 1e-7;
+
 /// The static solution at one journal position (physical units unless said otherwise).
 #[derive(Debug, Clone)]
 pub struct MultirecessSolution {
@@ -663,6 +673,11 @@ impl MultirecessModel {
             let c = self.op.clearance_m;
             let dx = (k[1][1] * res[0] - k[0][1] * res[1]) / det / c;
             let dy = (k[0][0] * res[1] - k[1][0] * res[0]) / det / c;
+            if !s.lin.provisional && rel <= NOISE_FLOOR_BELOW && dx.hypot(dy) <= SETTLED_POSITION {
+                // The position is settled to the force residual's noise floor.
+                (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
+                return Ok(s);
+            }
             let mut t = 1.0;
             let mut next = None;
             for _ in 0..=opts.max_halvings {
