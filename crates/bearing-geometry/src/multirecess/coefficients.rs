@@ -42,6 +42,16 @@ impl MultirecessModel {
     /// `Z = -dF/dq` (solver units) at dimensionless frequency `w`, with the recess
     /// compliance `c` (solver units).
     pub(crate) fn impedance(&self, s: &MultirecessSolution, w: f64, c: f64) -> [[C64; 2]; 2] {
+        self.impedance_and_ports(s, w, c).0
+    }
+
+    /// [`MultirecessModel::impedance`] and the port pressures' response `dP/dq` (N x 2).
+    fn impedance_and_ports(
+        &self,
+        s: &MultirecessSolution,
+        w: f64,
+        c: f64,
+    ) -> ([[C64; 2]; 2], DMatrix<C64>) {
         let lin = &s.lin;
         let grid = self.grid();
         let n = lin.phi.len();
@@ -90,15 +100,19 @@ impl MultirecessModel {
                 z[i][q] = -v;
             }
         }
-        z
+        (z, dp)
     }
 
-    /// Static stiffness (N/m): `K` at zero frequency.
-    pub(crate) fn static_stiffness(
+    /// Static stiffness (N/m), `K` at zero frequency, and the closed ports' derivatives
+    /// `[dP_k/dx, dP_k/dy]` (solver pressure units per unit of C).
+    pub(crate) fn static_stiffness_and_ports(
         &self,
         s: &MultirecessSolution,
-    ) -> Result<[[f64; 2]; 2], GeometryError> {
-        let z = self.impedance(s, 0.0, 0.0);
+    ) -> Result<([[f64; 2]; 2], Vec<[f64; 2]>), GeometryError> {
+        let (z, dp) = self.impedance_and_ports(s, 0.0, 0.0);
+        let dports = (0..dp.nrows())
+            .map(|k| [dp[(k, 0)].re, dp[(k, 1)].re])
+            .collect();
         let scale = self.units.force_n / self.units.length_m;
         let k = [
             [z[0][0].re * scale, z[0][1].re * scale],
@@ -109,7 +123,7 @@ impl MultirecessModel {
                 "recess closure: singular perturbation system".into(),
             ));
         }
-        Ok(k)
+        Ok((k, dports))
     }
 
     /// Stiffness and damping of a solution at the excitation frequency `frequency_rad_s`.

@@ -105,6 +105,9 @@ pub(crate) struct Linearization {
     pub g_dev: Vec<f64>,
     pub r: Vec<f64>,
     pub active: Option<Vec<bool>>,
+    /// The port pressures that close the recesses (solver units; empty at rest): a start
+    /// for the closure of a nearby position.
+    pub ports: Vec<f64>,
     /// An intermediate state of a load equilibrium's Newton iteration: one land solve (one
     /// active-set step) and the closure exact for that set, its cavitation set not checked
     /// ([`MultirecessModel::equilibrium`] settles the last iterate).
@@ -383,6 +386,26 @@ impl MultirecessModel {
     }
 }
 
+/// Where a closure starts: a cavitation set and port pressures (solver units) of a nearby
+/// state.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Start<'a> {
+    pub warm: Option<&'a [bool]>,
+    pub ports: Option<&'a [f64]>,
+}
+
+/// Ports `P + dP/dx dx + dP/dy dy` (`dports[k] = [dP_k/dx, dP_k/dy]`); empty if `ports` is.
+fn predicted(ports: &[f64], dports: &[[f64; 2]], dx: f64, dy: f64) -> Vec<f64> {
+    if ports.len() != dports.len() {
+        return Vec::new();
+    }
+    ports
+        .iter()
+        .zip(dports)
+        .map(|(p, d)| p + d[0] * dx + d[1] * dy)
+        .collect()
+}
+
 fn signed_sqrt(d: f64) -> f64 {
     d.signum() * d.abs().sqrt()
 }
@@ -409,7 +432,11 @@ impl MultirecessModel {
         y: f64,
         near: &MultirecessSolution,
     ) -> Result<MultirecessSolution, GeometryError> {
-        self.at_position_warm(x, y, near.lin.active.as_deref())
+        let start = Start {
+            warm: near.lin.active.as_deref(),
+            ports: Some(&near.lin.ports).filter(|p| !p.is_empty()).map(|p| p.as_slice()),
+        };
+        self.at_position_with(x, y, start, true)
     }
 
     /// [`MultirecessModel::at_position`] with a cavitation set to start from.
@@ -419,7 +446,7 @@ impl MultirecessModel {
         y: f64,
         warm: Option<&[bool]>,
     ) -> Result<MultirecessSolution, GeometryError> {
-        self.at_position_with(x, y, warm, true)
+        self.at_position_with(x, y, Start { warm, ports: None }, true)
     }
 
     /// [`MultirecessModel::at_position_warm`]; without `settle` a running journal's closure
@@ -429,7 +456,7 @@ impl MultirecessModel {
         &self,
         x: f64,
         y: f64,
-        warm: Option<&[bool]>,
+        start: Start,
         settle: bool,
     ) -> Result<MultirecessSolution, GeometryError> {
         if !(x.hypot(y) < 1.0) {
@@ -439,7 +466,7 @@ impl MultirecessModel {
             });
         }
         let (lin, tally) = if self.running() {
-            self.running_closure(x, y, warm, settle)?
+            self.running_closure(x, y, start, settle)?
         } else {
             self.rest_closure(x, y)?
         };
@@ -450,11 +477,15 @@ impl MultirecessModel {
         &self,
         x: f64,
         y: f64,
-        warm: Option<&[bool]>,
+        start: Start,
         settle: bool,
     ) -> Result<(Linearization, Tally), GeometryError> {
         let g = self.device();
-        let mut p = vec![self.first_port_pressure(g[0]); g.len()];
+        let warm = start.warm;
+        let mut p = match start.ports {
+            Some(p) if p.len() == g.len() => p.to_vec(),
+            _ => vec![self.first_port_pressure(g[0]); g.len()],
+        };
         let mut tally = Tally::default();
         let cold_start = warm.is_none();
         let mut warm: Option<Vec<bool>> = warm.map(|w| w.to_vec());
@@ -528,6 +559,7 @@ impl MultirecessModel {
             g_dev: g,
             r,
             active: Some(ls.sol.active_set().to_vec()),
+            ports: next.to_vec(),
             provisional,
         })
     }
@@ -564,6 +596,7 @@ impl MultirecessModel {
             g_dev: g,
             r,
             active: None,
+            ports: Vec::new(),
             provisional: false,
         };
         Ok((lin, tally))
@@ -658,7 +691,11 @@ impl MultirecessModel {
                 if s.lin.provisional {
                     // Converged on a provisional state: settle its set and closure here
                     // and test again.
-                    s = self.at_position_warm(s.x, s.y, s.lin.active.as_deref())?;
+                    let start = Start {
+                        warm: s.lin.active.as_deref(),
+                        ports: Some(&s.lin.ports),
+                    };
+                    s = self.at_position_with(s.x, s.y, start, true)?;
                     continue;
                 }
                 (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
@@ -668,7 +705,7 @@ impl MultirecessModel {
             // between settled states, so that the answer does not depend on where the
             // provisional path happened to stop.
             let settle = rel <= SETTLED_STEPS_BELOW;
-            let k = self.static_stiffness(&s)?;
+            let (k, dports) = self.static_stiffness_and_ports(&s)?;
             let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
             let c = self.op.clearance_m;
             let dx = (k[1][1] * res[0] - k[0][1] * res[1]) / det / c;
@@ -683,7 +720,15 @@ impl MultirecessModel {
             for _ in 0..=opts.max_halvings {
                 let (nx, ny) = (s.x + t * dx, s.y + t * dy);
                 if nx.hypot(ny) <= opts.max_eccentricity {
-                    next = Some(self.at_position_with(nx, ny, s.lin.active.as_deref(), settle)?);
+                    // The closure starts from the ports predicted by the linearized
+                    // closure (exact to second order in the step): near the solution one
+                    // land solve closes it.
+                    let ports = predicted(&s.lin.ports, &dports, t * dx, t * dy);
+                    let start = Start {
+                        warm: s.lin.active.as_deref(),
+                        ports: Some(&ports).filter(|p| !p.is_empty()).map(|p| p.as_slice()),
+                    };
+                    next = Some(self.at_position_with(nx, ny, start, settle)?);
                     break;
                 }
                 t *= 0.5;
