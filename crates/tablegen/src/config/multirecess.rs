@@ -108,6 +108,12 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     if let Some(k) = ro.bulk_modulus_pa {
         ranges::BULK_MODULUS_PA.check("operating.bulk-modulus-pa", k)?;
     }
+    if s.raw.sweep.speed_rpm.as_ref().is_some_and(|v| v.contains(&0.0)) {
+        return Err(rule(
+            "sweep.speed-rpm",
+            "0 (the journal at rest) cannot share a speed axis with running speeds yet: a row's coefficients are dimensionless (B = b C Omega / W, 0 at rest) and the physical ones of a journal at rest have no column over a speed axis; tabulate the journal at rest in a table of its own (operating.speed-rpm = 0, over sweep.eccentricity)",
+        ));
+    }
     if at_rest {
         rest_rules(s)?;
     } else if op.speed_rpm.is_none() && s.raw.sweep.speed_rpm.is_none() {
