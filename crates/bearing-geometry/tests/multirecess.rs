@@ -997,7 +997,11 @@ fn supply_off_flows_balance_and_are_the_limit_of_the_supply() {
             let t = tiny.at_position(x, y).unwrap();
             let fnorm = s.force_n[0].hypot(s.force_n[1]).max(1e-300);
             let df = (s.force_n[0] - t.force_n[0]).hypot(s.force_n[1] - t.force_n[1]);
-            let pr: Vec<f64> = s.recess_pressures_pa.iter().map(|p| p / u.pressure_pa).collect();
+            let pr: Vec<f64> = s
+                .recess_pressures_pa
+                .iter()
+                .map(|p| p / u.pressure_pa)
+                .collect();
             println!(
                 "{r:?} ({x}, {y}): F {:?} N (P_s 1e-3 Pa: off by {:.1e}), P_r/p_u {pr:?}, Q_R {:?} m^3/s",
                 s.force_n,
@@ -1005,7 +1009,10 @@ fn supply_off_flows_balance_and_are_the_limit_of_the_supply() {
                 s.restrictor_flows_m3_per_s
             );
             if x.hypot(y) > 0.0 {
-                assert!(df <= 1e-6 * fnorm, "supply off vs P_s -> 0: {df:e} N of {fnorm:e}");
+                assert!(
+                    df <= 1e-6 * fnorm,
+                    "supply off vs P_s -> 0: {df:e} N of {fnorm:e}"
+                );
             }
             let lands = m.lands_at(x, y, &s.recess_pressures_pa).unwrap();
             let qmax = s
@@ -1014,10 +1021,16 @@ fn supply_off_flows_balance_and_are_the_limit_of_the_supply() {
                 .fold(0.0f64, |a, q| a.max(q.abs()));
             for k in 0..4 {
                 let (q, ql) = (s.restrictor_flows_m3_per_s[k], lands.land_flows_m3_per_s[k]);
-                assert!((q - ql).abs() <= 1e-9 * qmax, "recess {k}: restrictor {q:e} vs lands {ql:e}");
+                assert!(
+                    (q - ql).abs() <= 1e-9 * qmax,
+                    "recess {k}: restrictor {q:e} vs lands {ql:e}"
+                );
                 assert!(pr[k] >= 0.0, "recess {k} below ambient: {}", pr[k]);
                 if pr[k] > resolution {
-                    assert!(q < 0.0, "pressurized recess {k} draws {q:e} m^3/s from the line");
+                    assert!(
+                        q < 0.0,
+                        "pressurized recess {k} draws {q:e} m^3/s from the line"
+                    );
                 }
             }
             // Some recess is at ambient at every position here (the diverging film).
@@ -1040,7 +1053,11 @@ fn closure_converges_up_to_eps_095() {
     let omega = 3000.0 * std::f64::consts::PI / 30.0;
     let mut through_supply = 0;
     for kind in [RestrictorKind::Orifice, RestrictorKind::Capillary] {
-        let m = model(&four(design(kind, 0.5)), &op(omega, supplied(), None), (20, 10));
+        let m = model(
+            &four(design(kind, 0.5)),
+            &op(omega, supplied(), None),
+            (20, 10),
+        );
         for e in [0.75, 0.9, 0.94, 0.95] {
             for a in 0..12 {
                 let att = (30.0 * a as f64).to_radians();
@@ -1052,7 +1069,10 @@ fn closure_converges_up_to_eps_095() {
                 let qmax = q.iter().fold(0.0f64, |a, v| a.max(v.abs()));
                 for k in 0..4 {
                     let d = (q[k] - lands.land_flows_m3_per_s[k]).abs();
-                    assert!(d <= 1e-8 * qmax, "{kind:?} eps {e} att {a}: recess {k} off by {d:e}");
+                    assert!(
+                        d <= 1e-8 * qmax,
+                        "{kind:?} eps {e} att {a}: recess {k} off by {d:e}"
+                    );
                 }
                 through_supply += s
                     .recess_pressures_pa

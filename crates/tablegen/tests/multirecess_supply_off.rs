@@ -57,8 +57,7 @@ fn table(text: &str) -> FlatTable {
 }
 
 fn col<'a>(t: &'a FlatTable, name: &str) -> &'a [f64] {
-    t.column(name)
-        .unwrap_or_else(|| panic!("no column {name}"))
+    t.column(name).unwrap_or_else(|| panic!("no column {name}"))
 }
 
 fn matrix(t: &FlatTable, r: usize, k: char) -> [[f64; 2]; 2] {
@@ -100,7 +99,10 @@ fn supply_off_full_length_recesses_are_the_grooved_bearing() {
         let jm = Model::new(&jb, &GridSpec::uniform(40, 24), Cavitation::SwiftStieber).unwrap();
         for r in 0..t.len() {
             assert_eq!(t.status[r], "ok", "row {r}");
-            let (e, att) = (col(&t, "eccentricity")[r], col(&t, "attitude_deg")[r].to_radians());
+            let (e, att) = (
+                col(&t, "eccentricity")[r],
+                col(&t, "attitude_deg")[r].to_radians(),
+            );
             let (js, _) = jm.at_position(e * att.cos(), e * att.sin(), None).unwrap();
             let d = js.dimensionless();
             // The grooved film's force at the table's position is along the load line.
@@ -113,7 +115,10 @@ fn supply_off_full_length_recesses_are_the_grooved_bearing() {
                 "{restrictor:.40} e {e}: S {s:.6} vs {:.6} ({ds:.1e}), F_y/|F| {fy:.1e}, K off {dk:.1e}, B off {db:.1e}",
                 d.sommerfeld
             );
-            assert!(js.force[0] < 0.0, "the grooved film carries no load along x");
+            assert!(
+                js.force[0] < 0.0,
+                "the grooved film carries no load along x"
+            );
             assert!(fy < OFF_TOL, "grooved force off the load line by {fy:e}");
             assert!(ds < OFF_TOL, "S {s} vs grooved {}", d.sommerfeld);
             assert!(dk < OFF_TOL, "K {k:?} vs grooved {:?}", d.k);
@@ -144,12 +149,22 @@ fn supply_off_rows_have_honest_flows() {
         let q = col(&t, "supply_flow_m3_per_s")[r];
         let power = col(&t, "pumping_power_w")[r];
         if ps > 0.0 {
-            assert!(q > 0.0 && power > 0.0, "supplied row {r}: Q {q}, power {power}");
+            assert!(
+                q > 0.0 && power > 0.0,
+                "supplied row {r}: Q {q}, power {power}"
+            );
             continue;
         }
         off_rows += 1;
-        assert_eq!(power.to_bits(), 0f64.to_bits(), "row {r}: pumping power {power}");
-        assert!(q < 0.0, "row {r}: the supply-off bearing draws {q} m^3/s from the line");
+        assert_eq!(
+            power.to_bits(),
+            0f64.to_bits(),
+            "row {r}: pumping power {power}"
+        );
+        assert!(
+            q < 0.0,
+            "row {r}: the supply-off bearing draws {q} m^3/s from the line"
+        );
         let mut sum = 0.0;
         let mut pressurized = 0;
         for k in 1..=4 {
@@ -162,10 +177,19 @@ fn supply_off_rows_have_honest_flows() {
                 assert!(qk < 0.0, "row {r}: pressurized recess {k} draws {qk}");
             }
         }
-        assert!(pressurized >= 1, "row {r}: no recess pressurized by the film");
-        assert!((sum - q).abs() <= 1e-12 * q.abs(), "row {r}: sum {sum} vs {q}");
+        assert!(
+            pressurized >= 1,
+            "row {r}: no recess pressurized by the film"
+        );
+        assert!(
+            (sum - q).abs() <= 1e-12 * q.abs(),
+            "row {r}: sum {sum} vs {q}"
+        );
         let flow_in = col(&t, "flow_in")[r];
-        assert!(flow_in < 0.0, "row {r}: flow_in {flow_in}: the net supply flow is returned");
+        assert!(
+            flow_in < 0.0,
+            "row {r}: flow_in {flow_in}: the net supply flow is returned"
+        );
     }
     assert_eq!(off_rows, 6);
 }
@@ -194,7 +218,10 @@ fn supply_off_rules_name_their_key() {
             r#"type = "capillary", design-pressure-ratio"#,
             r#"type = "orifice", design-pressure-ratio"#,
         )
-        .replace("supply-pressure-pa = 0.0", "supply-pressure-pa = 0.0\ndensity-kg-m3 = 870.0");
+        .replace(
+            "supply-pressure-pa = 0.0",
+            "supply-pressure-pa = 0.0\ndensity-kg-m3 = 870.0",
+        );
     let (key, rule) = rule_of(&orifice);
     assert_eq!(key, "operating.supply-pressure-pa", "{rule}");
     assert!(rule.contains("design supply pressure"), "{rule}");

@@ -136,7 +136,8 @@ impl MultirecessModel {
             .r
             .iter()
             .map(|&r| {
-                self.law.conductance(self.supply - r, self.pressure_scale()) * u.flow_m3_per_s / u.pressure_pa
+                self.law.conductance(self.supply - r, self.pressure_scale()) * u.flow_m3_per_s
+                    / u.pressure_pa
             })
             .collect()
     }

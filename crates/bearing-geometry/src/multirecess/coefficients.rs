@@ -37,6 +37,8 @@ pub struct Coefficients {
 }
 
 type C64 = Complex<f64>;
+/// A 2 x 2 real matrix `[row][column]`.
+type Matrix2 = [[f64; 2]; 2];
 
 impl MultirecessModel {
     /// `Z = -dF/dq` (solver units) at dimensionless frequency `w`, with the recess
@@ -75,7 +77,9 @@ impl MultirecessModel {
         let mut m = DMatrix::<C64>::zeros(n, n);
         let mut rhs = DMatrix::<C64>::zeros(n, 2);
         for k in 0..n {
-            let gr = self.law.conductance(self.supply - lin.r[k], self.pressure_scale());
+            let gr = self
+                .law
+                .conductance(self.supply - lin.r[k], self.pressure_scale());
             let d = C64::from(lin.g_dev[k] - gr) - jw * c;
             for j in 0..n {
                 m[(k, j)] = -d * jm[(k, j)];
@@ -108,7 +112,7 @@ impl MultirecessModel {
     pub(crate) fn static_stiffness_and_ports(
         &self,
         s: &MultirecessSolution,
-    ) -> Result<([[f64; 2]; 2], Vec<[f64; 2]>), GeometryError> {
+    ) -> Result<(Matrix2, Vec<[f64; 2]>), GeometryError> {
         let (z, dp) = self.impedance_and_ports(s, 0.0, 0.0);
         let dports = (0..dp.nrows())
             .map(|k| [dp[(k, 0)].re, dp[(k, 1)].re])
@@ -141,7 +145,13 @@ impl MultirecessModel {
         let w = frequency_rad_s * u.time_s;
         let w_eval = if w > 0.0 { w } else { ZERO_FREQUENCY };
         let z = self.impedance(s, w, self.compliance);
-        let zd = self.impedance(s, w_eval, self.compliance);
+        // The damping from the same impedance at a positive frequency; at zero frequency
+        // from the impedance at `w_eval` (one more N x N solve).
+        let zd = if w > 0.0 {
+            z
+        } else {
+            self.impedance(s, w_eval, self.compliance)
+        };
         let ks = u.force_n / u.length_m;
         let bs = ks * u.time_s;
         let mut out = Coefficients {

@@ -51,15 +51,13 @@ pub(crate) const CLOSURE_TOL: f64 = 1e-9;
 /// settled states (above: provisional, one land solve each).
 const SETTLED_STEPS_BELOW: f64 = 1e-3;
 
-/// Newton step (units of C) of a settled state below which a load equilibrium is accepted
-/// although its relative residual is above the tolerance: the residual of settled states has
-/// a noise floor of a few 1e-9 (the settled land solves' round-off, observed 1e-9 to 5e-9 at
-/// the orifice benchmark point), close to the default tolerance 1e-9, where the iteration
-/// otherwise wanders within 1e-9 C until a lucky state (observed up to 25 iterations).
-const SETTLED_POSITION: f64 = 1e-9;
-/// Largest relative residual at which [`SETTLED_POSITION`] applies (well inside Newton's
-/// quadratic convergence, well above the noise floor).
-const NOISE_FLOOR_BELOW: f64 = 1e-7;
+/// Largest relative residual, in multiples of the Newton tolerance, at which a settled
+/// state is accepted when its Newton step would change the force by less than the
+/// tolerance: the residual of settled states has a noise floor of a few 1e-9 (the settled
+/// land solves' round-off, observed 1e-9 to 5e-9 at the orifice benchmark point), at the
+/// default tolerance 1e-9, where the iteration otherwise wanders by such steps until a
+/// lucky state (observed up to 25 iterations).
+const NOISE_FLOOR_BELOW: f64 = 10.0;
 
 /// The static solution at one journal position (physical units unless said otherwise).
 #[derive(Debug, Clone)]
@@ -352,7 +350,10 @@ impl MultirecessModel {
                 }
                 jac[(c, c)] += 2.0 * u[c].abs();
             }
-            let step = jac.lu().solve(&f).ok_or_else(|| singular("orifice closure"))?;
+            let step = jac
+                .lu()
+                .solve(&f)
+                .ok_or_else(|| singular("orifice closure"))?;
             let mut t = 1.0;
             let mut accepted = false;
             for _ in 0..40 {
@@ -434,7 +435,9 @@ impl MultirecessModel {
     ) -> Result<MultirecessSolution, GeometryError> {
         let start = Start {
             warm: near.lin.active.as_deref(),
-            ports: Some(&near.lin.ports).filter(|p| !p.is_empty()).map(|p| p.as_slice()),
+            ports: Some(&near.lin.ports)
+                .filter(|p| !p.is_empty())
+                .map(|p| p.as_slice()),
         };
         self.at_position_with(x, y, start, true)
     }
@@ -710,7 +713,13 @@ impl MultirecessModel {
             let c = self.op.clearance_m;
             let dx = (k[1][1] * res[0] - k[0][1] * res[1]) / det / c;
             let dy = (k[0][0] * res[1] - k[1][0] * res[0]) / det / c;
-            if !s.lin.provisional && rel <= NOISE_FLOOR_BELOW && dx.hypot(dy) <= SETTLED_POSITION {
+            // The step that changes the force by the tolerance (units of C).
+            let knorm = k.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+            let settled_step = opts.tolerance * load_n.abs() / (knorm * c);
+            if !s.lin.provisional
+                && rel <= NOISE_FLOOR_BELOW * opts.tolerance
+                && dx.hypot(dy) <= settled_step
+            {
                 // The position is settled to the force residual's noise floor.
                 (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
                 return Ok(s);

@@ -108,7 +108,12 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     if let Some(k) = ro.bulk_modulus_pa {
         ranges::BULK_MODULUS_PA.check("operating.bulk-modulus-pa", k)?;
     }
-    if s.raw.sweep.speed_rpm.as_ref().is_some_and(|v| v.contains(&0.0)) {
+    if s.raw
+        .sweep
+        .speed_rpm
+        .as_ref()
+        .is_some_and(|v| v.contains(&0.0))
+    {
         return Err(rule(
             "sweep.speed-rpm",
             "0 (the journal at rest) cannot share a speed axis with running speeds yet: a row's coefficients are dimensionless (B = b C Omega / W, 0 at rest) and the physical ones of a journal at rest have no column over a speed axis; tabulate the journal at rest in a table of its own (operating.speed-rpm = 0, over sweep.eccentricity)",
@@ -260,7 +265,8 @@ fn recesses(r: &RawRecesses, n: usize, supply_off: bool) -> Result<(), ConfigErr
         ));
     }
     let full_length_allowed = supply_off && r.length_fraction == 1.0;
-    if !(r.length_fraction > 0.0 && r.length_fraction < 1.0) && !full_length_allowed {
+    let with_land = r.length_fraction > 0.0 && r.length_fraction < 1.0;
+    if !(with_land || full_length_allowed) {
         return Err(rule(
             "bearing.recesses.length-fraction",
             format!(

@@ -285,7 +285,7 @@ fn along_load(
         if let Some(((a, _), (b, _))) = bracket {
             let (lo, hi) = (a.min(b), a.max(b));
             let next = th + step;
-            if !(next > lo && next < hi) || !step.is_finite() {
+            if !(next > lo && next < hi && step.is_finite()) {
                 step = 0.5 * (lo + hi) - th;
             }
         }
