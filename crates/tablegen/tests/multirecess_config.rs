@@ -179,7 +179,17 @@ fn bad_input_names_the_key_and_the_rule() {
                 1,
             ),
             "operating.supply-pressure-pa",
-            "not available in tables yet",
+            "needs a running journal",
+        ),
+        (
+            "a speed axis through 0",
+            edited("speed-rpm = 3000.0\n", "").replacen(
+                "eccentricity = [0.2]",
+                "load-n = [1000.0]\nspeed-rpm = [0.0, 3000.0]",
+                1,
+            ),
+            "sweep.speed-rpm",
+            "at rest",
         ),
         (
             "centred journal",

@@ -51,6 +51,14 @@ pub(crate) const CLOSURE_TOL: f64 = 1e-9;
 /// settled states (above: provisional, one land solve each).
 const SETTLED_STEPS_BELOW: f64 = 1e-3;
 
+/// Largest relative residual, in multiples of the Newton tolerance, at which a settled
+/// state is accepted when its Newton step would change the force by less than the
+/// tolerance: the residual of settled states has a noise floor of a few 1e-9 (the settled
+/// land solves' round-off, observed 1e-9 to 5e-9 at the orifice benchmark point), at the
+/// default tolerance 1e-9, where the iteration otherwise wanders by such steps until a
+/// lucky state (observed up to 25 iterations).
+const NOISE_FLOOR_BELOW: f64 = 10.0;
+
 /// The static solution at one journal position (physical units unless said otherwise).
 #[derive(Debug, Clone)]
 pub struct MultirecessSolution {
@@ -95,6 +103,9 @@ pub(crate) struct Linearization {
     pub g_dev: Vec<f64>,
     pub r: Vec<f64>,
     pub active: Option<Vec<bool>>,
+    /// The port pressures that close the recesses (solver units; empty at rest): a start
+    /// for the closure of a nearby position.
+    pub ports: Vec<f64>,
     /// An intermediate state of a load equilibrium's Newton iteration: one land solve (one
     /// active-set step) and the closure exact for that set, its cavitation set not checked
     /// ([`MultirecessModel::equilibrium`] settles the last iterate).
@@ -149,18 +160,32 @@ impl MultirecessModel {
     /// Device conductances: the restrictor's own (capillary), its tangent at the centred
     /// drop `(1 - beta) P_s` (orifice).
     pub(crate) fn device(&self) -> Vec<f64> {
-        let drop = (1.0 - self.centred_ratio) * self.supply;
         let g = match self.law {
             Law::Linear { g } => g,
-            Law::Sqrt { .. } => self.law.conductance(drop, self.supply),
+            Law::Sqrt { .. } => self
+                .law
+                .conductance(self.reference_drop(), self.pressure_scale()),
         };
         vec![g; self.recess.len()]
     }
 
+    /// The restrictor drop the device is the tangent at: the centred drop `(1 - beta) P_s`;
+    /// with the supply off, or a supply below 1e-3 of the solver's pressure unit (the scale
+    /// of the hydrodynamic recess pressures of a running journal), a back-flow drop of one
+    /// pressure unit.
+    fn reference_drop(&self) -> f64 {
+        let centred = (1.0 - self.centred_ratio) * self.supply;
+        if centred >= 1e-3 {
+            centred
+        } else {
+            -1.0
+        }
+    }
+
     /// Starting port pressure: the device's tangent line through the restrictor's flow at the
-    /// centred recess pressure, `beta P_s + Q_R((1 - beta) P_s) / g` (`P_s` for capillaries).
+    /// reference drop `d`, `P_s - d + Q_R(d) / g` (`P_s` for capillaries).
     fn first_port_pressure(&self, g: f64) -> f64 {
-        let drop = (1.0 - self.centred_ratio) * self.supply;
+        let drop = self.reference_drop();
         match self.law {
             Law::Linear { .. } => self.supply,
             Law::Sqrt { .. } => self.supply - drop + self.law.flow(drop) / g,
@@ -225,7 +250,9 @@ impl MultirecessModel {
         Ok(p.iter().map(|pk| pk - 1.0).sum::<f64>() / n as f64)
     }
 
-    /// Dense Newton for the port pressures with `r(P) = r0 + J (P - P0)`.
+    /// The port pressures that balance every recess with `r(P) = r0 + J (P - P0)`: dense
+    /// Newton in `P` for a capillary (linear: one step), in the signed square roots of the
+    /// drops for an orifice ([`MultirecessModel::close_orifice`]).
     fn close(
         &self,
         r0: &[f64],
@@ -233,6 +260,9 @@ impl MultirecessModel {
         j: &DMatrix<f64>,
         g: &[f64],
     ) -> Result<Vec<f64>, GeometryError> {
+        if let Law::Sqrt { k } = self.law {
+            return self.close_orifice(k, r0, p0, j, g);
+        }
         let n = g.len();
         let mut p = DVector::from_column_slice(p0);
         let p0v = DVector::from_column_slice(p0);
@@ -245,7 +275,7 @@ impl MultirecessModel {
             for k in 0..n {
                 let dp = self.supply - r[k];
                 res[k] = g[k] * (p[k] - r[k]) - self.law.flow(dp);
-                let c = self.law.conductance(dp, self.supply);
+                let c = self.law.conductance(dp, self.pressure_scale());
                 for c2 in 0..n {
                     let id = if k == c2 { 1.0 } else { 0.0 };
                     jac[(k, c2)] = g[k] * (id - j[(k, c2)]) + c * j[(k, c2)];
@@ -263,6 +293,122 @@ impl MultirecessModel {
             iterations: 60,
         })
     }
+}
+
+impl MultirecessModel {
+    /// The orifice closure in the unknowns `u_k = sign(d_k) sqrt(|d_k|)`, `d_k = P_s - r_k`
+    /// the restrictor drops. In the drop the orifice's flow `k sign(d) sqrt(|d|)` has an
+    /// infinite derivative at `d = 0`, where a recess passes from inflow to back flow (its
+    /// pressure at the supply pressure: the loaded recess of an eccentric running journal,
+    /// or a recess at ambient with the supply off): a Newton iteration in the port pressures
+    /// oscillates across it and fails (observed at eps 0.75 and 0.94 in tables). In `u` the
+    /// flow is `k u`, linear, and the recess pressure `P_s - u |u|` is C1; the device
+    /// balance `g (P - r) = k u` gives the ports explicitly, `P(u) = P_s - u |u| + k u / g`,
+    /// and the residual is the land's affine recess pressure at those ports less `r(u)`:
+    ///
+    /// ```text
+    /// F(u) = r0 + J (P(u) - P0) - (P_s - u |u|),
+    /// dF/du = J diag(k / g - 2 |u|) + diag(2 |u|)
+    /// ```
+    ///
+    /// (for one recess `(1 - J) 2 |u| + J k / g > 0` with `0 < J < 1`: no singular point at
+    /// `u = 0`). Newton with step halving on `|F|`.
+    fn close_orifice(
+        &self,
+        k: f64,
+        r0: &[f64],
+        p0: &[f64],
+        j: &DMatrix<f64>,
+        g: &[f64],
+    ) -> Result<Vec<f64>, GeometryError> {
+        let n = g.len();
+        let ps = self.supply;
+        let p0v = DVector::from_column_slice(p0);
+        let r0v = DVector::from_column_slice(r0);
+        let ports = |u: &DVector<f64>| {
+            DVector::from_iterator(n, (0..n).map(|i| ps - u[i] * u[i].abs() + k * u[i] / g[i]))
+        };
+        let residual = |u: &DVector<f64>| {
+            let r = &r0v + j * (ports(u) - &p0v);
+            DVector::from_iterator(n, (0..n).map(|i| r[i] - (ps - u[i] * u[i].abs())))
+        };
+        let scale = ps.abs().max(p0v.amax()).max(r0v.amax()).max(1e-300);
+        // Start at the drops of the land solve's own recess pressures.
+        let mut u = DVector::from_iterator(n, r0.iter().map(|r| signed_sqrt(ps - r)));
+        let mut f = residual(&u);
+        const MAX_ITERATIONS: usize = 100;
+        for _ in 0..MAX_ITERATIONS {
+            let norm = f.amax();
+            if norm <= 1e-14 * scale {
+                return Ok(ports(&u).iter().copied().collect());
+            }
+            let mut jac = DMatrix::zeros(n, n);
+            for c in 0..n {
+                let dp_du = k / g[c] - 2.0 * u[c].abs();
+                for r in 0..n {
+                    jac[(r, c)] = j[(r, c)] * dp_du;
+                }
+                jac[(c, c)] += 2.0 * u[c].abs();
+            }
+            let step = jac
+                .lu()
+                .solve(&f)
+                .ok_or_else(|| singular("orifice closure"))?;
+            let mut t = 1.0;
+            let mut accepted = false;
+            for _ in 0..40 {
+                let trial = &u - &step * t;
+                let ft = residual(&trial);
+                if ft.amax() < norm {
+                    (u, f) = (trial, ft);
+                    accepted = true;
+                    break;
+                }
+                t *= 0.5;
+            }
+            if !accepted {
+                // No decrease along the Newton direction: the round-off floor of the
+                // residual (the deep-film operator's, ~1e-10 relative) has been reached.
+                if norm <= 1e-10 * scale {
+                    return Ok(ports(&u).iter().copied().collect());
+                }
+                return Err(GeometryError::NotConverged {
+                    target: "orifice recess closure".into(),
+                    residual: norm / scale,
+                    iterations: MAX_ITERATIONS,
+                });
+            }
+        }
+        Err(GeometryError::NotConverged {
+            target: "orifice recess closure".into(),
+            residual: f.amax() / scale,
+            iterations: MAX_ITERATIONS,
+        })
+    }
+}
+
+/// Where a closure starts: a cavitation set and port pressures (solver units) of a nearby
+/// state.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Start<'a> {
+    pub warm: Option<&'a [bool]>,
+    pub ports: Option<&'a [f64]>,
+}
+
+/// Ports `P + dP/dx dx + dP/dy dy` (`dports[k] = [dP_k/dx, dP_k/dy]`); empty if `ports` is.
+fn predicted(ports: &[f64], dports: &[[f64; 2]], dx: f64, dy: f64) -> Vec<f64> {
+    if ports.len() != dports.len() {
+        return Vec::new();
+    }
+    ports
+        .iter()
+        .zip(dports)
+        .map(|(p, d)| p + d[0] * dx + d[1] * dy)
+        .collect()
+}
+
+fn signed_sqrt(d: f64) -> f64 {
+    d.signum() * d.abs().sqrt()
 }
 
 fn singular(what: &str) -> GeometryError {
@@ -287,7 +433,13 @@ impl MultirecessModel {
         y: f64,
         near: &MultirecessSolution,
     ) -> Result<MultirecessSolution, GeometryError> {
-        self.at_position_warm(x, y, near.lin.active.as_deref())
+        let start = Start {
+            warm: near.lin.active.as_deref(),
+            ports: Some(&near.lin.ports)
+                .filter(|p| !p.is_empty())
+                .map(|p| p.as_slice()),
+        };
+        self.at_position_with(x, y, start, true)
     }
 
     /// [`MultirecessModel::at_position`] with a cavitation set to start from.
@@ -297,7 +449,7 @@ impl MultirecessModel {
         y: f64,
         warm: Option<&[bool]>,
     ) -> Result<MultirecessSolution, GeometryError> {
-        self.at_position_with(x, y, warm, true)
+        self.at_position_with(x, y, Start { warm, ports: None }, true)
     }
 
     /// [`MultirecessModel::at_position_warm`]; without `settle` a running journal's closure
@@ -307,7 +459,7 @@ impl MultirecessModel {
         &self,
         x: f64,
         y: f64,
-        warm: Option<&[bool]>,
+        start: Start,
         settle: bool,
     ) -> Result<MultirecessSolution, GeometryError> {
         if !(x.hypot(y) < 1.0) {
@@ -317,7 +469,7 @@ impl MultirecessModel {
             });
         }
         let (lin, tally) = if self.running() {
-            self.running_closure(x, y, warm, settle)?
+            self.running_closure(x, y, start, settle)?
         } else {
             self.rest_closure(x, y)?
         };
@@ -328,11 +480,15 @@ impl MultirecessModel {
         &self,
         x: f64,
         y: f64,
-        warm: Option<&[bool]>,
+        start: Start,
         settle: bool,
     ) -> Result<(Linearization, Tally), GeometryError> {
         let g = self.device();
-        let mut p = vec![self.first_port_pressure(g[0]); g.len()];
+        let warm = start.warm;
+        let mut p = match start.ports {
+            Some(p) if p.len() == g.len() => p.to_vec(),
+            _ => vec![self.first_port_pressure(g[0]); g.len()],
+        };
         let mut tally = Tally::default();
         let cold_start = warm.is_none();
         let mut warm: Option<Vec<bool>> = warm.map(|w| w.to_vec());
@@ -406,6 +562,7 @@ impl MultirecessModel {
             g_dev: g,
             r,
             active: Some(ls.sol.active_set().to_vec()),
+            ports: next.to_vec(),
             provisional,
         })
     }
@@ -442,6 +599,7 @@ impl MultirecessModel {
             g_dev: g,
             r,
             active: None,
+            ports: Vec::new(),
             provisional: false,
         };
         Ok((lin, tally))
@@ -536,7 +694,11 @@ impl MultirecessModel {
                 if s.lin.provisional {
                     // Converged on a provisional state: settle its set and closure here
                     // and test again.
-                    s = self.at_position_warm(s.x, s.y, s.lin.active.as_deref())?;
+                    let start = Start {
+                        warm: s.lin.active.as_deref(),
+                        ports: Some(&s.lin.ports),
+                    };
+                    s = self.at_position_with(s.x, s.y, start, true)?;
                     continue;
                 }
                 (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
@@ -546,17 +708,36 @@ impl MultirecessModel {
             // between settled states, so that the answer does not depend on where the
             // provisional path happened to stop.
             let settle = rel <= SETTLED_STEPS_BELOW;
-            let k = self.static_stiffness(&s)?;
+            let (k, dports) = self.static_stiffness_and_ports(&s)?;
             let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
             let c = self.op.clearance_m;
             let dx = (k[1][1] * res[0] - k[0][1] * res[1]) / det / c;
             let dy = (k[0][0] * res[1] - k[1][0] * res[0]) / det / c;
+            // The step that changes the force by the tolerance (units of C).
+            let knorm = k.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+            let settled_step = opts.tolerance * load_n.abs() / (knorm * c);
+            if !s.lin.provisional
+                && rel <= NOISE_FLOOR_BELOW * opts.tolerance
+                && dx.hypot(dy) <= settled_step
+            {
+                // The position is settled to the force residual's noise floor.
+                (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
+                return Ok(s);
+            }
             let mut t = 1.0;
             let mut next = None;
             for _ in 0..=opts.max_halvings {
                 let (nx, ny) = (s.x + t * dx, s.y + t * dy);
                 if nx.hypot(ny) <= opts.max_eccentricity {
-                    next = Some(self.at_position_with(nx, ny, s.lin.active.as_deref(), settle)?);
+                    // The closure starts from the ports predicted by the linearized
+                    // closure (exact to second order in the step): near the solution one
+                    // land solve closes it.
+                    let ports = predicted(&s.lin.ports, &dports, t * dx, t * dy);
+                    let start = Start {
+                        warm: s.lin.active.as_deref(),
+                        ports: Some(&ports).filter(|p| !p.is_empty()).map(|p| p.as_slice()),
+                    };
+                    next = Some(self.at_position_with(nx, ny, start, settle)?);
                     break;
                 }
                 t *= 0.5;

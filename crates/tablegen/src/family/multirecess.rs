@@ -46,6 +46,9 @@ use bearing_geometry::stability::{lund_stability, Stability};
 use bearing_geometry::{Dimensionless, GeometryError, NewtonOptions};
 use std::f64::consts::PI;
 
+/// Root attribute of a table with the supply off (a supply pressure of 0).
+const SUPPLY_OFF: &str = "rows with supply_pressure 0 (or operating.supply-pressure-pa = 0): the supply off, the supply line at ambient pressure and the restrictors in place. A recess the converging film pressurizes returns oil to the line through its restrictor: recess_flow_<k>_m3_per_s < 0; a recess the film would draw below ambient sits at ambient (the cavitation pressure) to the deep-film model's resolution (about 3e-4 mu Omega (R/C)^2 for a 60 deg recess) and its restrictor flow is that pressure's back flow (Swift-Stieber conserves no flow at ambient pressure: the lands draw from such a recess as from a groove at ambient). supply_flow_m3_per_s and flow_in are the net flow from the supply (<= 0: returned), pumping_power_w = 0";
+
 /// Attitude step (rad) at which the search for the attitude of a prescribed eccentricity
 /// stops.
 const ATTITUDE_TOL: f64 = 1e-10;
@@ -137,6 +140,9 @@ impl Family for Multirecess {
         if let Some(p) = &self.pockets {
             a.push(("active_pockets".to_string(), active::attribute(p)));
         }
+        if self.supplies().contains(&0.0) {
+            a.push(("supply_off".into(), SUPPLY_OFF.into()));
+        }
         if self.at_rest {
             a.push((
                 "at_rest".into(),
@@ -206,7 +212,9 @@ impl PointSolver for MultirecessSolver<'_> {
             }
             Target::Eccentricity(e) => along_load(model, e, self.ctx.newton)?,
         };
-        recesses_pressurized(&sol, *ps)?;
+        if *ps > 0.0 {
+            recesses_pressurized(&sol, *ps)?;
+        }
         let mut row = if omega > 0.0 {
             let mut row = running_row(self.family, model, &sol, &point.frequency_ratio)?;
             if let Some(p) = &self.family.pockets {
@@ -223,8 +231,16 @@ impl PointSolver for MultirecessSolver<'_> {
     }
 }
 
-/// The journal at eccentricity `e` with the film force along -x (the load along +x): Newton
-/// on the attitude with the static stiffness (recesses re-balanced).
+/// The journal at eccentricity `e` with the film force along -x (the load along +x): a
+/// safeguarded Newton iteration on the attitude for `F_y = 0`.
+///
+/// The Newton slope `dF_y/dtheta` comes from the static stiffness (recesses re-balanced),
+/// which holds the rupture boundary fixed (Lund). Where the boundary moves fast with the
+/// attitude (eps >= 0.9 with the load between recesses) that slope can have the wrong sign:
+/// observed at eps 0.94, the iteration then cycled through three attitudes and failed. So
+/// the slope is checked against the secant of the last two iterates (the secant is used
+/// where their signs differ), and once two iterates bracket the root every step stays
+/// inside the bracket (bisection otherwise): the iteration cannot cycle.
 fn along_load(
     model: &MultirecessModel,
     e: f64,
@@ -233,6 +249,9 @@ fn along_load(
     let c = model.operating().clearance_m;
     let mut th = 0.0f64;
     let mut s = model.at_eccentricity(e, th)?;
+    // The last iterate and the bracket (attitudes of opposite F_y), with their F_y.
+    let mut prev: Option<(f64, f64)> = None;
+    let mut bracket: Option<((f64, f64), (f64, f64))> = None;
     for _ in 0..newton.max_iterations {
         let f = s.force_n;
         if f[1].abs() <= newton.tolerance * f[0].hypot(f[1]) {
@@ -241,13 +260,39 @@ fn along_load(
             }
             break;
         }
+        if let Some((tp, fp)) = prev {
+            if fp.signum() != f[1].signum() {
+                bracket = Some(((tp, fp), (th, f[1])));
+            } else if let Some((a, b)) = bracket {
+                // Replace the end of the bracket on the same side as this iterate.
+                bracket = Some(if a.1.signum() == f[1].signum() {
+                    ((th, f[1]), b)
+                } else {
+                    (a, (th, f[1]))
+                });
+            }
+        }
         let k = model.coefficients(&s, 0.0)?.stiffness_n_per_m;
         // dF_y/dtheta = -(k_yx dx/dtheta + k_yy dy/dtheta) C, (x, y) = e (cos, sin).
-        let dfy = -(k[1][0] * (-e * th.sin()) + k[1][1] * (e * th.cos())) * c;
-        let step = (-f[1] / dfy).clamp(-0.5, 0.5);
+        let mut slope = -(k[1][0] * (-e * th.sin()) + k[1][1] * (e * th.cos())) * c;
+        if let Some((tp, fp)) = prev {
+            let secant = (f[1] - fp) / (th - tp);
+            if secant.is_finite() && secant != 0.0 && secant.signum() != slope.signum() {
+                slope = secant;
+            }
+        }
+        let mut step = (-f[1] / slope).clamp(-0.5, 0.5);
+        if let Some(((a, _), (b, _))) = bracket {
+            let (lo, hi) = (a.min(b), a.max(b));
+            let next = th + step;
+            if !(next > lo && next < hi && step.is_finite()) {
+                step = 0.5 * (lo + hi) - th;
+            }
+        }
         if !step.is_finite() {
             break;
         }
+        prev = Some((th, f[1]));
         th += step;
         s = model.at_position_near(e * th.cos(), e * th.sin(), &s)?;
         // The force of a nearly centred journal is a small difference of large recess
@@ -486,7 +531,8 @@ fn recess_extras(family: &Multirecess, sol: &MultirecessSolution, ps: f64) -> Ve
             "pumping_power_w".into(),
             "W",
             "pumping power P_s Q".into(),
-            ps * q,
+            // 0 with the supply off (not the -0 of 0 times a returned flow).
+            if ps > 0.0 { ps * q } else { 0.0 },
         )
         .in_csv(),
     );
