@@ -48,7 +48,7 @@
 //!   so one symbolic Cholesky analysis serves every active set and every perturbation solve.
 
 use crate::error::ReynoldsError;
-use crate::grid::{Field, Grid, Nodes};
+use crate::grid::{Field, Grid, Nodes, RadialMap};
 use faer::sparse::linalg::solvers::SymbolicLlt;
 use faer::sparse::SymbolicSparseColMat;
 use faer::Side;
@@ -112,6 +112,12 @@ pub(crate) struct Pattern {
     /// The four faces of each unknown: (face, neighbour node), in E, W, N, S order.
     pub faces: Vec<[(Face, usize); 4]>,
     pub symbolic: SymbolicLlt<usize>,
+    /// A polar (sector) domain: the radial map of its rows (see [`Reynolds::polar`]).
+    pub radial: Option<RadialMap>,
+    /// Source widths of the rows: `int rho^2 dzbar` over each row's control volume for a
+    /// polar domain (the Couette and squeeze weight `r^2`), `None` for a journal film, whose
+    /// source widths are the control-volume widths `dz_j`.
+    pub source_dz: Option<Vec<f64>>,
 }
 
 /// A Reynolds solver for one grid: the pattern and its symbolic analysis, plus the axial
@@ -171,7 +177,11 @@ fn brackets(n: usize, map: &[usize], wrap: bool) -> Vec<(usize, usize)> {
 }
 
 impl Coarse {
-    fn build(grid: &Grid, axial_coeff: f64) -> Result<Option<Coarse>, ReynoldsError> {
+    fn build(
+        grid: &Grid,
+        axial_coeff: f64,
+        radial: Option<RadialMap>,
+    ) -> Result<Option<Coarse>, ReynoldsError> {
         let (ct, cz) = (grid.nt() >= COARSEN_T, grid.nz() >= COARSEN_Z);
         if !ct && !cz {
             return Ok(None);
@@ -192,7 +202,7 @@ impl Coarse {
             bracket_z: brackets(grid.nz(), &map_z, false),
             map_t,
             map_z,
-            solver: Reynolds::new(g, axial_coeff)?,
+            solver: Reynolds::build(g, axial_coeff, radial)?,
         }))
     }
 
@@ -250,6 +260,31 @@ impl Reynolds {
     /// Analyse the grid: number the unknowns, build the 5-point pattern and its symbolic
     /// Cholesky factorization. `axial_coeff` is `a = (D/L)^2`.
     pub fn new(grid: Grid, axial_coeff: f64) -> Result<Reynolds, ReynoldsError> {
+        Reynolds::build(grid, axial_coeff, None)
+    }
+
+    /// A solver for a polar (sector) domain: the rows of `grid` are radii through `map`
+    /// (`zbar` in [-1, 1] is `s = ln(r / R)` mapped linearly, [`RadialMap`]). In `(theta, s)`
+    /// the polar Reynolds equation multiplied by `r^2` is the Cartesian operator of the
+    /// journal film with `a = (2 / (s_outer - s_inner))^2` and sources weighted by
+    /// `rho^2 = (r / R)^2` (`crate::polar` has the derivation), so the whole solver (static,
+    /// cavitation, perturbations) applies unchanged; only the Couette source widths differ.
+    /// The squeeze term of [`crate::StaticSolution::perturb`] is not weighted: use
+    /// [`crate::polar::perturb`] for polar films.
+    pub fn polar(grid: Grid, map: RadialMap) -> Result<Reynolds, ReynoldsError> {
+        if grid.is_half() || grid.is_periodic() {
+            return Err(ReynoldsError::Grid(
+                "a polar domain is a sector pad: neither a half nor a periodic grid".into(),
+            ));
+        }
+        Reynolds::build(grid, map.axial_coeff(), Some(map))
+    }
+
+    fn build(
+        grid: Grid,
+        axial_coeff: f64,
+        radial: Option<RadialMap>,
+    ) -> Result<Reynolds, ReynoldsError> {
         if !(axial_coeff > 0.0) || !axial_coeff.is_finite() {
             return Err(ReynoldsError::Grid(format!(
                 "axial coefficient (D/L)^2 must be positive and finite, got {axial_coeff}"
@@ -306,7 +341,8 @@ impl Reynolds {
         let sym = SymbolicSparseColMat::new_checked(n, n, col_ptr.clone(), None, row_idx.clone());
         let symbolic = SymbolicLlt::try_new(sym.as_ref(), Side::Lower)
             .map_err(|e| ReynoldsError::Factorization(format!("symbolic analysis: {e:?}")))?;
-        let coarse = Coarse::build(&grid, axial_coeff)?.map(Arc::new);
+        let coarse = Coarse::build(&grid, axial_coeff, radial)?.map(Arc::new);
+        let source_dz = radial.map(|r| r.row_weights_zbar(&grid, 2));
         Ok(Reynolds {
             coarse,
             pattern: Arc::new(Pattern {
@@ -319,6 +355,8 @@ impl Reynolds {
                 entries,
                 faces,
                 symbolic,
+                radial,
+                source_dz,
             }),
         })
     }
@@ -348,6 +386,8 @@ impl Reynolds {
                 entries: p.entries.clone(),
                 faces: p.faces.clone(),
                 symbolic: p.symbolic.clone(),
+                radial: p.radial,
+                source_dz: p.source_dz.clone(),
             }),
         }
     }
@@ -360,6 +400,11 @@ impl Reynolds {
     /// The axial coefficient `a = (D/L)^2`.
     pub fn axial_coeff(&self) -> f64 {
         self.pattern.axial_coeff
+    }
+
+    /// The radial map of a polar domain ([`Reynolds::polar`]), `None` for a journal film.
+    pub fn radial_map(&self) -> Option<RadialMap> {
+        self.pattern.radial
     }
 
     /// Number of unknowns (interior nodes).
@@ -422,8 +467,12 @@ impl Pattern {
         }
     }
 
-    /// Couette source of each unknown: `-6 dz_j (h_e - h_w)`.
+    /// Couette source of each unknown: `-6 dz_j (h_e - h_w)` (`dz_j` the source width of
+    /// the row: [`Pattern::source_dz`] on a polar domain).
     pub fn couette(&self, h: &Field) -> Vec<f64> {
+        if let Some(w) = &self.source_dz {
+            return self.couette_weighted(h, w);
+        }
         let g = &self.grid;
         self.faces
             .iter()
@@ -435,6 +484,22 @@ impl Pattern {
                     _ => unreachable!("east and west faces are circumferential"),
                 };
                 -6.0 * g.dz(j) * (he - hw)
+            })
+            .collect()
+    }
+
+    /// Couette source with per-row source widths `w` (a polar domain).
+    fn couette_weighted(&self, h: &Field, w: &[f64]) -> Vec<f64> {
+        let nt = self.grid.nt();
+        self.faces
+            .iter()
+            .zip(&self.node)
+            .map(|(fs, &m)| {
+                let (he, hw) = match (fs[0].0, fs[1].0) {
+                    (Face::T(e), Face::T(w)) => (h.face_t[e], h.face_t[w]),
+                    _ => unreachable!("east and west faces are circumferential"),
+                };
+                -6.0 * w[m / nt] * (he - hw)
             })
             .collect()
     }

@@ -504,6 +504,79 @@ fn half_widths(x: &[f64], k: usize) -> f64 {
     hi - lo
 }
 
+/// The radial coordinate of a polar (sector) domain: its rows `zbar in [-1, 1]` are the
+/// logarithmic radii `s = ln(r / R) = s_mid + w zbar`, `s_mid = (s_inner + s_outer)/2`,
+/// `w = (s_outer - s_inner)/2`, with `R` the reference radius of the dimensionless
+/// variables (radii here are `rho = r / R`). See `crate::polar` for the equation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RadialMap {
+    inner: f64,
+    outer: f64,
+}
+
+impl RadialMap {
+    /// Map for radii `inner < outer` (in units of the reference radius, both positive).
+    pub fn new(inner: f64, outer: f64) -> Result<RadialMap, ReynoldsError> {
+        if !(inner > 0.0) || !(outer > inner) || !outer.is_finite() {
+            return Err(ReynoldsError::Grid(format!(
+                "polar domain: radii must satisfy 0 < inner < outer, got {inner} and {outer}"
+            )));
+        }
+        Ok(RadialMap { inner, outer })
+    }
+    /// Inner radius `rho_inner`.
+    pub fn inner(&self) -> f64 {
+        self.inner
+    }
+    /// Outer radius `rho_outer`.
+    pub fn outer(&self) -> f64 {
+        self.outer
+    }
+    /// `w = ln(outer / inner) / 2`, so that `ds = w dzbar`.
+    pub fn half_width(&self) -> f64 {
+        0.5 * (self.outer / self.inner).ln()
+    }
+    /// The axial coefficient of the `(theta, zbar)` operator, `a = 1 / w^2`.
+    pub fn axial_coeff(&self) -> f64 {
+        let w = self.half_width();
+        1.0 / (w * w)
+    }
+    /// Radius `rho` at `zbar`.
+    pub fn radius(&self, zbar: f64) -> f64 {
+        (self.inner * self.outer).sqrt() * (self.half_width() * zbar).exp()
+    }
+    /// `zbar` of radius `rho`.
+    pub fn zbar(&self, rho: f64) -> f64 {
+        (rho / (self.inner * self.outer).sqrt()).ln() / self.half_width()
+    }
+    /// Per row `j` of `grid`, `int rho^k ds` over the row's control volume, exactly:
+    /// `(rho_hi^k - rho_lo^k) / k` (`ln(rho_hi / rho_lo)` for `k = 0`). With `k = 2` it is
+    /// the area `int rho drho` per unit angle; `k = 3` and `k = 4` weigh moments and the
+    /// friction torque.
+    pub fn row_weights(&self, grid: &Grid, k: i32) -> Vec<f64> {
+        let z = grid.z();
+        let n = z.len();
+        (0..n)
+            .map(|j| {
+                let lo = if j > 0 { 0.5 * (z[j - 1] + z[j]) } else { z[0] };
+                let hi = if j + 1 < n { 0.5 * (z[j] + z[j + 1]) } else { z[n - 1] };
+                let (a, b) = (self.radius(lo), self.radius(hi));
+                if k == 0 {
+                    (b / a).ln()
+                } else {
+                    (b.powi(k) - a.powi(k)) / k as f64
+                }
+            })
+            .collect()
+    }
+    /// The same per unit `zbar` (`int rho^k dzbar = (int rho^k ds) / w`): the source widths
+    /// of the assembly for `k = 2`.
+    pub fn row_weights_zbar(&self, grid: &Grid, k: i32) -> Vec<f64> {
+        let w = self.half_width();
+        self.row_weights(grid, k).into_iter().map(|v| v / w).collect()
+    }
+}
+
 /// A scalar field (film thickness or one of its derivatives) sampled at the nodes and at the
 /// face midpoints of a [`Grid`].
 ///
