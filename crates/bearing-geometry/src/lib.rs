@@ -39,6 +39,7 @@ pub mod newton;
 pub mod physical;
 pub mod reduced;
 pub mod stability;
+pub mod thrust;
 pub mod tilting_pad;
 
 pub use actuation::{ActiveLubrication, Gains, Mode, OrificeSite, ValveLine};

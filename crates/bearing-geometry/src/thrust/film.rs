@@ -1,0 +1,229 @@
+//! One pad's grid and film in the pad's own coordinates.
+//!
+//! Dimensionless with the outer radius `R` and the reference film `C`
+//! ([`ThrustBearing::film_scale_m`]): the pad spans `theta in [0, beta]` from its leading
+//! edge (the collar turns towards increasing theta) and `rho = r / R in [rho_1, 1]`. The pivot
+//! (or, for a fixed pad, the reference point) is at `(theta_p, rho_p)`; in the pad's
+//! Cartesian frame at the pivot a point is at
+//! `X = rho sin(theta - theta_p)` (along the rotation) and `Y = rho cos(theta - theta_p) - rho_p`
+//! (outwards). The film is
+//!
+//! ```text
+//! h = h_p + profile(theta) - pitch X + roll Y
+//! ```
+//!
+//! (`h_p` the film at the pivot, `pitch > 0` opens the leading edge, `roll > 0` the outer
+//! radius; both in units of `C / R`); `profile` is the taper or the step of a fixed pad.
+//! Its generalized coordinates `q = (h_p, pitch, roll)` have the mode shapes
+//! `dh/dq = (1, -X, Y)`; the film pressure's generalized forces `Q_i = int p (dh/dq_i) dA`
+//! are the load on the collar and the pad's moments about the pivot.
+//!
+//! # The step
+//!
+//! The grid puts a node on the taper's end or the step (two uniform segments meeting there).
+//! On a step the circumferential faces then lie on one side of the jump each, and the
+//! scheme's piecewise-linear flux is exact for the 1-D step; the radial faces of the step
+//! column's control volume span both films side by side, so their conductance is the
+//! width-weighted mean of `h^3` (not `h^3` of a sampled `h`), and a mode's conductance
+//! derivative is that of the mean (`3 mean(h^2 dh)`).
+
+use super::bearing::{Support, ThrustBearing};
+use crate::error::GeometryError;
+use reynolds_core::grid::{Field, Grid, Nodes, RadialMap};
+
+/// The generalized coordinates of a pad: film at the pivot, pitch and roll.
+pub const PAD_DOFS: usize = 3;
+
+/// State of one pad (dimensionless, module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PadState {
+    pub h_pivot: f64,
+    pub pitch: f64,
+    pub roll: f64,
+}
+
+/// The pad's grid and geometry.
+#[derive(Debug, Clone)]
+pub struct PadGeometry {
+    pub grid: Grid,
+    pub map: RadialMap,
+    pub beta: f64,
+    pub theta_p: f64,
+    pub rho_p: f64,
+    /// Column of the taper end or step, if any.
+    pub feature_column: Option<usize>,
+    /// Taper depth or step height (units of `C`) and where it ends (rad).
+    profile: Profile,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Profile {
+    Flat,
+    Taper { depth: f64, end: f64 },
+    Step { height: f64, at: f64 },
+}
+
+impl PadGeometry {
+    /// The pad of `bearing` on `nt` x `nr` nodes (circumferential x radial).
+    pub fn new(bearing: &ThrustBearing, nt: usize, nr: usize) -> Result<PadGeometry, GeometryError> {
+        let beta = bearing.arc_rad;
+        let rho1 = bearing.inner_m / bearing.outer_m;
+        let map = RadialMap::new(rho1, 1.0)?;
+        let c = bearing.film_scale_m();
+        let (theta_nodes, feature_column) = match bearing.feature_fraction() {
+            Some(f) => {
+                let (v, k) = two_segments(beta, f, nt)?;
+                (v, Some(k))
+            }
+            None => (Nodes::uniform(0.0, beta, nt)?, None),
+        };
+        let grid = Grid::pad(theta_nodes, Nodes::uniform(-1.0, 1.0, nr)?)?;
+        let (theta_p, rho_p, profile) = match bearing.support {
+            Support::Tilting {
+                radial,
+                circumferential,
+                ..
+            } => (
+                circumferential * beta,
+                rho1 + radial * (1.0 - rho1),
+                Profile::Flat,
+            ),
+            Support::TaperLand {
+                taper_m,
+                land_fraction,
+            } => (
+                beta,
+                map.radius(0.0),
+                Profile::Taper {
+                    depth: taper_m / c,
+                    end: (1.0 - land_fraction) * beta,
+                },
+            ),
+            Support::Step {
+                step_m,
+                step_fraction,
+            } => (
+                beta,
+                map.radius(0.0),
+                Profile::Step {
+                    height: step_m / c,
+                    at: step_fraction * beta,
+                },
+            ),
+        };
+        Ok(PadGeometry {
+            grid,
+            map,
+            beta,
+            theta_p,
+            rho_p,
+            feature_column,
+            profile,
+        })
+    }
+
+    /// `(X, Y)` of a point in the pivot's frame.
+    pub fn xy(&self, theta: f64, rho: f64) -> (f64, f64) {
+        let (s, c) = (theta - self.theta_p).sin_cos();
+        (rho * s, rho * c - self.rho_p)
+    }
+
+    /// The profile just west (`east = false`) or east of `theta`.
+    fn profile(&self, theta: f64, east: bool) -> f64 {
+        match self.profile {
+            Profile::Flat => 0.0,
+            Profile::Taper { depth, end } => {
+                if theta < end {
+                    depth * (1.0 - theta / end)
+                } else {
+                    0.0
+                }
+            }
+            Profile::Step { height, at } => {
+                let on = (theta - at).abs() < 1e-12 * self.beta;
+                if theta < at || (on && !east) {
+                    height
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+
+    fn h_at(&self, st: &PadState, theta: f64, z: f64, east: bool) -> f64 {
+        let (x, y) = self.xy(theta, self.map.radius(z));
+        st.h_pivot + self.profile(theta, east) - st.pitch * x + st.roll * y
+    }
+
+    /// Mode shape `dh/dq_k` at a point.
+    fn mode_at(&self, k: usize, theta: f64, z: f64) -> f64 {
+        let (x, y) = self.xy(theta, self.map.radius(z));
+        [1.0, -x, y][k]
+    }
+
+    /// Film thickness of state `st` (with the step column's conductances, module docs).
+    pub fn film(&self, st: &PadState) -> Field {
+        let mut f = self.grid.sample(&|t, z| self.h_at(st, t, z, true));
+        if let (Some(i), Profile::Step { .. }) = (self.feature_column, self.profile) {
+            let g = &self.grid;
+            let (ww, we) = self.half_widths(i);
+            let t = g.theta()[i];
+            for j in 0..g.nz() {
+                let (hw, he) = (self.h_at(st, t, g.z()[j], false), self.h_at(st, t, g.z()[j], true));
+                // Node: the harmonic mean (the Couette shear 1/h of the two halves).
+                f.node[g.idx(i, j)] = (ww + we) / (ww / hw + we / he);
+            }
+            for j in 0..g.nz() - 1 {
+                let z = g.z_face(j);
+                let (hw, he) = (self.h_at(st, t, z, false), self.h_at(st, t, z, true));
+                f.face_z[i + j * g.nt()] =
+                    ((ww * hw.powi(3) + we * he.powi(3)) / (ww + we)).cbrt();
+            }
+        }
+        f
+    }
+
+    /// Mode shape `k` (0: film at the pivot, 1: pitch, 2: roll) as a film derivative, with
+    /// the step column's conductance derivative (module docs) for film `h` of state `st`.
+    pub fn mode(&self, k: usize, st: &PadState, h: &Field) -> Field {
+        let mut f = self.grid.sample(&|t, z| self.mode_at(k, t, z));
+        if let (Some(i), Profile::Step { .. }) = (self.feature_column, self.profile) {
+            let g = &self.grid;
+            let (ww, we) = self.half_widths(i);
+            let t = g.theta()[i];
+            for j in 0..g.nz() - 1 {
+                let z = g.z_face(j);
+                let (hw, he) = (self.h_at(st, t, z, false), self.h_at(st, t, z, true));
+                let d = self.mode_at(k, t, z);
+                let hf = h.face_z[i + j * g.nt()];
+                f.face_z[i + j * g.nt()] =
+                    d * ((ww * hw * hw + we * he * he) / (ww + we)) / (hf * hf);
+            }
+        }
+        f
+    }
+
+    fn half_widths(&self, i: usize) -> (f64, f64) {
+        let t = self.grid.theta();
+        (0.5 * (t[i] - t[i - 1]), 0.5 * (t[i + 1] - t[i]))
+    }
+}
+
+/// `n` nodes over `[0, beta]` in two uniform segments meeting at `f beta`, the counts
+/// proportional to the lengths (at least two cells each). Returns the nodes and the index
+/// of the node at `f beta`.
+fn two_segments(beta: f64, f: f64, n: usize) -> Result<(Nodes, usize), GeometryError> {
+    let cells = n.max(5) - 1;
+    let k = ((f * cells as f64).round() as usize).clamp(2, cells - 2);
+    let at = f * beta;
+    let v: Vec<f64> = (0..=cells)
+        .map(|i| {
+            if i <= k {
+                at * i as f64 / k as f64
+            } else {
+                at + (beta - at) * (i - k) as f64 / (cells - k) as f64
+            }
+        })
+        .collect();
+    Ok((Nodes::from_vec(v)?, k))
+}

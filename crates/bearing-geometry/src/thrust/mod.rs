@@ -1,0 +1,23 @@
+//! Thrust bearings: N identical sector pads around a collar (thesis 3.3.4, 4.1.4).
+//!
+//! - [`bearing`]: the geometry and support (tilting pads on point or line pivots, taper-land
+//!   and Rayleigh-step fixed pads), validated;
+//! - [`film`]: one pad's grid and film in its own polar coordinates, the step's
+//!   conductances, the pad's generalized coordinates (film at the pivot, pitch, roll);
+//! - [`model`]: the polar Reynolds solve of a pad ([`reynolds_core::polar`]) and the
+//!   bearing's values (load, films, pressure, friction, flows);
+//! - [`equilibrium`]: a prescribed film or the collar position and pad tilts for a load, and
+//!   the axial coefficients with the pad tilts condensed.
+//!
+//! Not modelled yet: collar misalignment and the tilt coefficients, pivot stiffness, pockets,
+//! deep recesses and jacking (docs/thrust.md).
+
+pub mod bearing;
+pub mod equilibrium;
+pub mod film;
+pub mod model;
+
+pub use bearing::{PivotKind, Support, ThrustBearing};
+pub use equilibrium::ThrustPoint;
+pub use film::{PadGeometry, PadState};
+pub use model::{Operating, Outputs, PadMatrices, PadSolve, ThrustModel};
