@@ -192,14 +192,7 @@ fn central_pivot_carries_no_load_offset_pivot_does() {
         .unwrap();
     for pitch in [0.05, 0.2, 0.5, 1.0] {
         let ps = m
-            .solve_pad(
-                &bearing_geometry::thrust::PadState {
-                    h_pivot: 1.0,
-                    pitch,
-                    roll: 0.0,
-                },
-                None,
-            )
+            .solve_pad(&bearing_geometry::thrust::PadState::aligned(1.0, pitch, 0.0), None)
             .unwrap();
         assert!(ps.q[0] > 0.0 && ps.q[1] < 0.0, "pitch {pitch}: {:?}", ps.q);
     }
@@ -263,4 +256,87 @@ fn bad_geometry_is_refused() {
     };
     let e = ThrustBearing::new(4, 0.5, 0.05, 0.1, piv).unwrap_err();
     assert!(e.to_string().contains("inside the pad"), "{e}");
+}
+
+/// The collar's tilt coefficients (pads condensed, excitation ratio 1e-6: the static
+/// condensation to O(1e-12)) equal central differences of the nonlinear force and moments of
+/// a misaligned collar with every pad re-equilibrated (tilt step 1e-4 of h/R; tolerance
+/// 1e-3 of the direct tilt stiffness, as for kzz), for a point-pivot tilting bearing and a
+/// fixed step bearing.
+#[test]
+fn tilt_coefficients_are_derivatives_of_the_misaligned_collar() {
+    let nw = NewtonOptions::default();
+    for b in [tilting(0.6, PivotKind::Point), step_bearing()] {
+        let m = ThrustModel::new(b, 25, 21, Cavitation::SwiftStieber).unwrap();
+        let h = 30e-6;
+        let d = 1e-4 * h / b.outer_m;
+        let p = m.at_film(h, &op(), 1e-6, &nw).unwrap();
+        let k = p.collar.k;
+        for (axis, (px, py)) in [(1usize, (d, 0.0)), (2, (0.0, d))] {
+            let plus = m.misaligned(h, px, py, &op(), &nw).unwrap();
+            let minus = m.misaligned(h, -px, -py, &op(), &nw).unwrap();
+            let scale = k[axis][axis].abs();
+            for i in 0..3 {
+                let fd = -(plus[i] - minus[i]) / (2.0 * d);
+                // Rows of different units: compare the moment rows with the direct tilt
+                // stiffness, the force row with it divided by the outer radius.
+                let s = if i == 0 { scale / b.outer_m } else { scale };
+                eprintln!("{:?} k[{i}][{axis}] = {:.6e}, fd {fd:.6e}", b.support, k[i][axis]);
+                assert!((k[i][axis] - fd).abs() < 1e-3 * s, "k[{i}][{axis}] {} vs {fd}", k[i][axis]);
+            }
+        }
+        assert!(k[1][1] > 0.0 && k[2][2] > 0.0);
+        // An axial displacement and the aligned tilts do not couple (equally spaced pads).
+        assert!(k[0][1].abs() < 1e-9 * k[1][1] / b.outer_m && k[1][0].abs() < 1e-9 * k[1][1]);
+    }
+}
+
+/// The per-pad condensation equals the dense algebra: the impedance over the collar and
+/// every pad's free coordinates assembled as one matrix and condensed by one Schur
+/// complement (round-off, 1e-9), at the synchronous frequency.
+#[test]
+fn per_pad_condensation_equals_the_dense_schur_complement() {
+    use nalgebra::{Complex, DMatrix};
+    let nw = NewtonOptions::default();
+    let b = tilting(0.6, PivotKind::Point);
+    let m = ThrustModel::new(b, 25, 21, Cavitation::SwiftStieber).unwrap();
+    let p = m.at_film(30e-6, &op(), 1.0, &nw).unwrap();
+    let n = b.pads;
+    let dim = 3 + 2 * n;
+    let zl = |i: usize, j: usize| Complex::new(p.matrices.k[i][j], p.matrices.b[i][j]);
+    let mut z = DMatrix::<Complex<f64>>::zeros(dim, dim);
+    for k in 0..n {
+        let (s, c) = (2.0 * std::f64::consts::PI * k as f64 / n as f64).sin_cos();
+        // Mode amplitudes of the global coordinates (z, phi_x, phi_y, pads' pitch/roll).
+        let mut t = DMatrix::<f64>::zeros(5, dim);
+        t[(0, 0)] = 1.0;
+        t[(1, 3 + 2 * k)] = 1.0;
+        t[(2, 4 + 2 * k)] = 1.0;
+        t[(3, 1)] = s;
+        t[(3, 2)] = -c;
+        t[(4, 1)] = c;
+        t[(4, 2)] = s;
+        let tc = t.map(|v| Complex::new(v, 0.0));
+        let zk = DMatrix::from_fn(5, 5, zl);
+        z += tc.transpose() * zk * &tc;
+    }
+    let zcc = z.view((0, 0), (3, 3)).clone_owned();
+    let zcp = z.view((0, 3), (3, 2 * n)).clone_owned();
+    let zpc = z.view((3, 0), (2 * n, 3)).clone_owned();
+    let zpp = z.view((3, 3), (2 * n, 2 * n)).clone_owned();
+    let red = zcc - zcp * zpp.lu().solve(&zpc).unwrap();
+    let f = m.force_unit(&op());
+    let (r, cc) = (b.outer_m, m.c());
+    let uq = [f, f * r, f * r];
+    let uc = [cc, cc / r, cc / r];
+    for i in 0..3 {
+        for j in 0..3 {
+            let s = uq[i] / uc[j];
+            let (kd, cd) = (red[(i, j)].re * s, red[(i, j)].im * s / op().speed_rad_s);
+            let (kk, ck) = (p.collar.k[i][j], p.collar.c[i][j]);
+            let (sk, sc) = (p.collar.k[1][1].abs() / r, p.collar.c[1][1].abs() / r);
+            assert!((kd - kk).abs() < 1e-9 * sk.max(kk.abs()), "k[{i}][{j}] {kk} vs {kd}");
+            assert!((cd - ck).abs() < 1e-9 * sc.max(ck.abs()), "c[{i}][{j}] {ck} vs {cd}");
+        }
+    }
 }

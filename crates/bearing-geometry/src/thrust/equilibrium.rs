@@ -16,30 +16,39 @@
 //! negative pitch, where the film carries no load; the iteration reports that
 //! ([`GeometryError::NotConverged`] naming the pivot) rather than a load.
 //!
-//! # Axial coefficients
-//!
-//! With `Z = K + j nu B` over the pad's coordinates (`nu` the excitation over the running
-//! speed, no pad inertia) and `f` the free pad coordinates (pitch, roll of a point pivot;
-//! none for a fixed pad), `Z_zz,red = Z_zz - Z_zf Z_ff^-1 Z_fz`; `kzz = N Re Z_red F/C`,
-//! `czz = N Im Z_red / nu F/(C omega)` with `F = mu omega R^4 / C^2` the force unit.
+//! The coefficients at the solved point are in [`super::coefficients`].
 
 use super::bearing::{PivotKind, Support};
-use super::film::PadState;
+use super::coefficients::CollarCoefficients;
+use super::film::{PadState, MODES, PAD_DOFS};
 use super::model::{Operating, Outputs, PadMatrices, PadSolve, ThrustModel};
 use crate::error::GeometryError;
 use crate::newton::NewtonOptions;
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::{DMatrix, DVector};
 
 /// A solved operating point.
 #[derive(Debug, Clone)]
 pub struct ThrustPoint {
     pub outputs: Outputs,
     pub pad: PadSolve,
+    /// The pad's matrices over every film mode.
     pub matrices: PadMatrices,
-    /// Axial stiffness (N/m) and damping (N s/m) at the frequency ratio asked for, pad
-    /// coordinates condensed.
+    /// The collar's 3 x 3 coefficients (axial, two tilts) at the frequency ratio asked for,
+    /// pad coordinates condensed; `kzz_n_per_m`, `czz_n_s_per_m` are their first entries.
+    pub collar: CollarCoefficients,
     pub kzz_n_per_m: f64,
     pub czz_n_s_per_m: f64,
+    pub iterations: usize,
+    pub factorizations: usize,
+}
+
+/// One pad in equilibrium (its moments about the pivot zero, and its load the target's
+/// share where a load is prescribed).
+#[derive(Debug, Clone)]
+pub struct PadEquilibrium {
+    pub pad: PadSolve,
+    /// The matrices of the pad coordinates' modes (columns 0..3).
+    pub matrices: PadMatrices,
     pub iterations: usize,
     pub factorizations: usize,
 }
@@ -74,7 +83,8 @@ impl ThrustModel {
                 "film thickness must be positive, got {film_m} m"
             )));
         }
-        self.equilibrium(film_m / self.c(), None, op, frequency_ratio, newton)
+        let eq = self.equilibrium(film_m / self.c(), None, [0.0, 0.0], op, newton)?;
+        self.point(eq, op, frequency_ratio)
     }
 
     /// The point that carries `load_n` (N).
@@ -91,7 +101,62 @@ impl ThrustModel {
             )));
         }
         let w = load_n / (self.bearing.pads as f64 * self.force_unit(op));
-        self.equilibrium(1.0, Some(w), op, frequency_ratio, newton)
+        let eq = self.equilibrium(1.0, Some(w), [0.0, 0.0], op, newton)?;
+        self.point(eq, op, frequency_ratio)
+    }
+
+    /// The point's outputs and coefficients from a pad in equilibrium under the aligned
+    /// collar (the responses to the collar-tilt modes added on the same factorization).
+    fn point(
+        &self,
+        eq: PadEquilibrium,
+        op: &Operating,
+        frequency_ratio: f64,
+    ) -> Result<ThrustPoint, GeometryError> {
+        let matrices = self.matrices(&eq.pad, MODES)?;
+        let collar = self.collar_coefficients(&matrices, frequency_ratio, op)?;
+        Ok(ThrustPoint {
+            outputs: self.outputs(&eq.pad, op),
+            kzz_n_per_m: collar.k[0][0],
+            czz_n_s_per_m: collar.c[0][0],
+            collar,
+            pad: eq.pad,
+            matrices,
+            iterations: eq.iterations,
+            factorizations: eq.factorizations,
+        })
+    }
+
+    /// The collar's force and moments `[F_z (N), M_x, M_y (N m)]` (`M = int p (y, -x) dA`,
+    /// conjugate to the tilts `phi_x`, `phi_y`) with the collar at the pivot film `film_m`
+    /// and tilted by `phi_x`, `phi_y` (rad), every pad in its own equilibrium (a fixed pad:
+    /// as it is). The pad whose leading edge is at `2 pi k / N` is pad `k`.
+    pub fn misaligned(
+        &self,
+        film_m: f64,
+        phi_x: f64,
+        phi_y: f64,
+        op: &Operating,
+        newton: &NewtonOptions,
+    ) -> Result<[f64; 3], GeometryError> {
+        let n = self.bearing.pads;
+        let r = self.bearing.outer_m;
+        let scale = r / self.c();
+        let (fu, mu) = (self.force_unit(op), self.force_unit(op) * r);
+        let mut out = [0.0; 3];
+        for k in 0..n {
+            let (s, c) = (2.0 * std::f64::consts::PI * k as f64 / n as f64).sin_cos();
+            let collar = [
+                (phi_x * s - phi_y * c) * scale,
+                (phi_x * c + phi_y * s) * scale,
+            ];
+            let eq = self.equilibrium(film_m / self.c(), None, collar, op, newton)?;
+            let q = eq.pad.q;
+            out[0] += q[0] * fu;
+            out[1] += (s * q[3] + c * q[4]) * mu;
+            out[2] += (-c * q[3] + s * q[4]) * mu;
+        }
+        Ok(out)
     }
 
     /// The starting pitch: leading-edge film twice the trailing one at the pivot film `h`.
@@ -114,11 +179,7 @@ impl ThrustModel {
     /// and the pad carries no load (a centrally pivoted flat pad). Returns the
     /// factorizations it took.
     fn check_pivot(&self, h: f64, target: Option<f64>, op: &Operating) -> Result<usize, GeometryError> {
-        let st = PadState {
-            h_pivot: h,
-            pitch: 1e-3 * h / self.pitch_lever(),
-            roll: 0.0,
-        };
+        let st = PadState::aligned(h, 1e-3 * h / self.pitch_lever(), 0.0);
         let ps = self.solve_pad(&st, None)?;
         if ps.q[1] > 0.0 {
             return Ok(ps.sol.factorizations);
@@ -158,19 +219,22 @@ impl ThrustModel {
         r
     }
 
-    fn equilibrium(
+    /// One pad in equilibrium from the pivot film `h0` (dimensionless; the start where a
+    /// pad load `target` is prescribed) under the collar-tilt components `collar`.
+    pub fn equilibrium(
         &self,
         h0: f64,
         target: Option<f64>,
+        collar: [f64; 2],
         op: &Operating,
-        nu: f64,
         newton: &NewtonOptions,
-    ) -> Result<ThrustPoint, GeometryError> {
+    ) -> Result<PadEquilibrium, GeometryError> {
         let free = self.free_dofs();
         let mut st = PadState {
             h_pivot: h0,
             pitch: self.start_pitch(h0),
             roll: 0.0,
+            collar,
         };
         let mut factorizations = 0;
         if !free.is_empty() {
@@ -178,7 +242,7 @@ impl ThrustModel {
         }
         let mut ps = self.solve_pad(&st, None)?;
         factorizations += ps.sol.factorizations;
-        let mut mats = self.matrices(&ps)?;
+        let mut mats = self.matrices(&ps, PAD_DOFS)?;
         let mut res = self.residual(&ps, target);
         let norm = |r: &[f64]| r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
         let mut iterations = 0;
@@ -253,48 +317,13 @@ impl ThrustModel {
             if !accepted || (!free.is_empty() && !(st.pitch > 0.0)) {
                 return Err(fail(&res, iterations));
             }
-            mats = self.matrices(&ps)?;
+            mats = self.matrices(&ps, PAD_DOFS)?;
         }
-        let (kzz, czz) = self.axial(&mats, &free, nu, op)?;
-        Ok(ThrustPoint {
-            outputs: self.outputs(&ps, op),
+        Ok(PadEquilibrium {
             pad: ps,
             matrices: mats,
-            kzz_n_per_m: kzz,
-            czz_n_s_per_m: czz,
             iterations,
             factorizations,
         })
-    }
-
-    /// Axial coefficients with the free pad coordinates condensed (module docs).
-    pub fn axial(
-        &self,
-        m: &PadMatrices,
-        free: &[usize],
-        nu: f64,
-        op: &Operating,
-    ) -> Result<(f64, f64), GeometryError> {
-        if !(nu > 0.0) {
-            return Err(GeometryError::Invalid(format!(
-                "frequency ratio must be positive, got {nu}"
-            )));
-        }
-        let z = |i: usize, j: usize| Complex::new(m.k[i][j], nu * m.b[i][j]);
-        let mut red = z(0, 0);
-        if !free.is_empty() {
-            let n = free.len();
-            let zff = DMatrix::from_fn(n, n, |a, b| z(free[a], free[b]));
-            let zfz = DVector::from_fn(n, |a, _| z(free[a], 0));
-            let zzf = DMatrix::from_fn(1, n, |_, b| z(0, free[b]));
-            let x = zff.lu().solve(&zfz).ok_or_else(|| {
-                GeometryError::Invalid("the pad's tilt impedance is singular".into())
-            })?;
-            red -= (zzf * x)[(0, 0)];
-        }
-        let n = self.bearing.pads as f64;
-        let f = self.force_unit(op);
-        let c = self.c();
-        Ok((n * red.re * f / c, n * red.im / nu * f / (c * op.speed_rad_s)))
     }
 }

@@ -9,14 +9,20 @@
 //! (outwards). The film is
 //!
 //! ```text
-//! h = h_p + profile(theta) - pitch X + roll Y
+//! h = h_p + profile(theta) - pitch X + roll Y + a rho cos(theta) + b rho sin(theta)
 //! ```
 //!
-//! (`h_p` the film at the pivot, `pitch > 0` opens the leading edge, `roll > 0` the outer
-//! radius; both in units of `C / R`); `profile` is the taper or the step of a fixed pad.
-//! Its generalized coordinates `q = (h_p, pitch, roll)` have the mode shapes
-//! `dh/dq = (1, -X, Y)`; the film pressure's generalized forces `Q_i = int p (dh/dq_i) dA`
-//! are the load on the collar and the pad's moments about the pivot.
+//! (`h_p` the film at the pivot set by the collar's axial position, `pitch > 0` opens the
+//! leading edge, `roll > 0` the outer radius; `a`, `b` the collar's tilt seen in the pad's
+//! angle; tilts in units of `C / R`); `profile` is the taper or the step of a fixed pad.
+//! The five film modes `q = (h_p, pitch, roll, a, b)` have the shapes
+//! `dh/dq = (1, -X, Y, rho cos theta, rho sin theta)`; the film pressure's generalized forces
+//! `Q_i = int p (dh/dq_i) dA` are the load on the collar, the pad's moments about the pivot
+//! and the collar moments in the pad's frame.
+//!
+//! A collar tilted by `phi_x`, `phi_y` (about the bearing's x and y axes, right-handed, the
+//! film increasing by `phi_x y - phi_y x`) gives the pad whose leading edge is at the angle
+//! `psi` the components `a = phi_x sin psi - phi_y cos psi`, `b = phi_x cos psi + phi_y sin psi`.
 //!
 //! # The step
 //!
@@ -33,6 +39,8 @@ use reynolds_core::grid::{Field, Grid, Nodes, RadialMap};
 
 /// The generalized coordinates of a pad: film at the pivot, pitch and roll.
 pub const PAD_DOFS: usize = 3;
+/// The film modes: the pad's coordinates and the two collar-tilt components.
+pub const MODES: usize = 5;
 
 /// State of one pad (dimensionless, module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +48,20 @@ pub struct PadState {
     pub h_pivot: f64,
     pub pitch: f64,
     pub roll: f64,
+    /// Collar tilt components `a`, `b` (module docs); zero for an aligned collar.
+    pub collar: [f64; 2],
+}
+
+impl PadState {
+    /// A pad under an aligned collar.
+    pub fn aligned(h_pivot: f64, pitch: f64, roll: f64) -> PadState {
+        PadState {
+            h_pivot,
+            pitch,
+            roll,
+            collar: [0.0, 0.0],
+        }
+    }
 }
 
 /// The pad's grid and geometry.
@@ -151,14 +173,20 @@ impl PadGeometry {
     }
 
     fn h_at(&self, st: &PadState, theta: f64, z: f64, east: bool) -> f64 {
-        let (x, y) = self.xy(theta, self.map.radius(z));
-        st.h_pivot + self.profile(theta, east) - st.pitch * x + st.roll * y
+        let rho = self.map.radius(z);
+        let (x, y) = self.xy(theta, rho);
+        let (sn, cs) = theta.sin_cos();
+        st.h_pivot + self.profile(theta, east) - st.pitch * x
+            + st.roll * y
+            + rho * (st.collar[0] * cs + st.collar[1] * sn)
     }
 
     /// Mode shape `dh/dq_k` at a point.
     fn mode_at(&self, k: usize, theta: f64, z: f64) -> f64 {
-        let (x, y) = self.xy(theta, self.map.radius(z));
-        [1.0, -x, y][k]
+        let rho = self.map.radius(z);
+        let (x, y) = self.xy(theta, rho);
+        let (sn, cs) = theta.sin_cos();
+        [1.0, -x, y, rho * cs, rho * sn][k]
     }
 
     /// Film thickness of state `st` (with the step column's conductances, module docs).
@@ -183,7 +211,8 @@ impl PadGeometry {
         f
     }
 
-    /// Mode shape `k` (0: film at the pivot, 1: pitch, 2: roll) as a film derivative, with
+    /// Mode shape `k` (0: film at the pivot, 1: pitch, 2: roll, 3 and 4: the collar tilt
+    /// components) as a film derivative, with
     /// the step column's conductance derivative (module docs) for film `h` of state `st`.
     pub fn mode(&self, k: usize, st: &PadState, h: &Field) -> Field {
         let mut f = self.grid.sample(&|t, z| self.mode_at(k, t, z));

@@ -6,18 +6,22 @@
 //!   conductances, the pad's generalized coordinates (film at the pivot, pitch, roll);
 //! - [`model`]: the polar Reynolds solve of a pad ([`reynolds_core::polar`]) and the
 //!   bearing's values (load, films, pressure, friction, flows);
-//! - [`equilibrium`]: a prescribed film or the collar position and pad tilts for a load, and
-//!   the axial coefficients with the pad tilts condensed.
+//! - [`equilibrium`]: a prescribed film or the collar position and pad tilts for a load, a
+//!   misaligned collar with every pad re-equilibrated;
+//! - [`coefficients`]: the collar's 3 x 3 coefficients (axial, two tilts), pad coordinates
+//!   condensed exactly per excitation frequency.
 //!
-//! Not modelled yet: collar misalignment and the tilt coefficients, pivot stiffness, pockets,
-//! deep recesses and jacking (docs/thrust.md).
+//! Not modelled yet: pivot stiffness, pad inertia, pockets, deep recesses and jacking
+//! (docs/thrust.md).
 
 pub mod bearing;
+pub mod coefficients;
 pub mod equilibrium;
 pub mod film;
 pub mod model;
 
 pub use bearing::{PivotKind, Support, ThrustBearing};
-pub use equilibrium::ThrustPoint;
+pub use coefficients::CollarCoefficients;
+pub use equilibrium::{PadEquilibrium, ThrustPoint};
 pub use film::{PadGeometry, PadState};
 pub use model::{Operating, Outputs, PadMatrices, PadSolve, ThrustModel};

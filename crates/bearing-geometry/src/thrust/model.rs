@@ -5,7 +5,7 @@
 //! invariance per pad is then exact by construction; the tests check the pad itself).
 
 use super::bearing::ThrustBearing;
-use super::film::{PadGeometry, PadState, PAD_DOFS};
+use super::film::{PadGeometry, PadState, MODES};
 use crate::error::GeometryError;
 use reynolds_core::{polar, Cavitation, Edges, Reynolds, StaticSolution};
 
@@ -42,15 +42,17 @@ impl Operating {
 pub struct PadSolve {
     pub state: PadState,
     pub sol: StaticSolution,
-    /// `Q_i = int p (dh/dq_i) dA` (dimensionless, per pad): load, pitch and roll moments.
-    pub q: [f64; PAD_DOFS],
+    /// `Q_i = int p (dh/dq_i) dA` (dimensionless, per pad) over the film modes: load, pitch
+    /// and roll moments about the pivot, collar moments in the pad's frame.
+    pub q: [f64; MODES],
 }
 
-/// Per pad, dimensionless: `K_ij = -dQ_i/dq_j`, `B_ij = -dQ_i/dq'_j` (`q' = dq/dtau`).
+/// Per pad, dimensionless, over the film modes: `K_ij = -dQ_i/dq_j`, `B_ij = -dQ_i/dq'_j`
+/// (`q' = dq/dtau`); columns beyond the modes asked for are NaN.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PadMatrices {
-    pub k: [[f64; PAD_DOFS]; PAD_DOFS],
-    pub b: [[f64; PAD_DOFS]; PAD_DOFS],
+    pub k: [[f64; MODES]; MODES],
+    pub b: [[f64; MODES]; MODES],
 }
 
 /// The film model of a thrust bearing on a given grid.
@@ -114,33 +116,36 @@ impl ThrustModel {
     }
 
     /// `int f (dh/dq_i) dA` for a pressure-like field `f`.
-    fn generalized(&self, f: &[f64]) -> [f64; PAD_DOFS] {
+    fn generalized(&self, f: &[f64]) -> [f64; MODES] {
         let (g, map) = (&self.pad.grid, &self.pad.map);
         let x = |t: f64, r: f64| self.pad.xy(t, r);
         [
             polar::weighted(g, map, f, &|_, _| 1.0),
             polar::weighted(g, map, f, &|t, r| -x(t, r).0),
             polar::weighted(g, map, f, &|t, r| x(t, r).1),
+            polar::weighted(g, map, f, &|t, r| r * t.cos()),
+            polar::weighted(g, map, f, &|t, r| r * t.sin()),
         ]
     }
 
-    /// The pad's stiffness and damping over its three coordinates, from the perturbation
-    /// solves on the converged factorization.
-    pub fn matrices(&self, ps: &PadSolve) -> Result<PadMatrices, GeometryError> {
+    /// The pad's stiffness and damping over the film modes, from the perturbation solves
+    /// on the converged factorization: the responses to the first `n` modes (columns), the
+    /// forces of all modes (rows).
+    pub fn matrices(&self, ps: &PadSolve, n: usize) -> Result<PadMatrices, GeometryError> {
         let h = ps.sol.film();
-        let modes: Vec<_> = (0..PAD_DOFS)
+        let modes: Vec<_> = (0..n.min(MODES))
             .map(|k| self.pad.mode(k, &ps.state, h))
             .collect();
         let refs: Vec<&_> = modes.iter().collect();
         let resp = polar::perturb(&ps.sol, &self.pad.map, &refs)?;
         let mut m = PadMatrices {
-            k: [[0.0; PAD_DOFS]; PAD_DOFS],
-            b: [[0.0; PAD_DOFS]; PAD_DOFS],
+            k: [[f64::NAN; MODES]; MODES],
+            b: [[f64::NAN; MODES]; MODES],
         };
         for (j, r) in resp.iter().enumerate() {
             let qk = self.generalized(&r.displacement);
             let qb = self.generalized(&r.velocity);
-            for i in 0..PAD_DOFS {
+            for i in 0..MODES {
                 m.k[i][j] = -qk[i];
                 m.b[i][j] = -qb[i];
             }
