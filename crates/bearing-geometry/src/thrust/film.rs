@@ -76,6 +76,12 @@ pub struct PadGeometry {
     pub feature_column: Option<usize>,
     /// Taper depth or step height (units of `C`) and where it ends (rad).
     profile: Profile,
+    /// The profile and the mode shapes sampled on the grid (the film is linear in the
+    /// modes, so a state's film is their combination).
+    profile_field: Field,
+    modes: Vec<Field>,
+    /// Per mode, `(dh/dq_k)_node dtheta_i int rho^2 ds` per node: `Q_k = sum p w_k`.
+    weights: Vec<Vec<f64>>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -133,7 +139,7 @@ impl PadGeometry {
                 },
             ),
         };
-        Ok(PadGeometry {
+        let mut pad = PadGeometry {
             grid,
             map,
             beta,
@@ -141,7 +147,40 @@ impl PadGeometry {
             rho_p,
             feature_column,
             profile,
-        })
+            profile_field: Field {
+                node: Vec::new(),
+                face_t: Vec::new(),
+                face_z: Vec::new(),
+            },
+            modes: Vec::new(),
+            weights: Vec::new(),
+        };
+        pad.profile_field = pad.grid.sample(&|t, _| pad.profile(t, true));
+        pad.modes = (0..MODES)
+            .map(|k| pad.grid.sample(&|t, z| pad.mode_at(k, t, z)))
+            .collect();
+        let w2 = pad.map.row_weights(&pad.grid, 2);
+        let g = &pad.grid;
+        pad.weights = pad
+            .modes
+            .iter()
+            .map(|m| {
+                (0..g.len())
+                    .map(|n| m.node[n] * g.dtheta(n % g.nt()) * w2[n / g.nt()])
+                    .collect()
+            })
+            .collect();
+        Ok(pad)
+    }
+
+    /// `Q_k = int f (dh/dq_k) dA` for every film mode (the quadrature of
+    /// [`reynolds_core::polar::weighted`]).
+    pub fn generalized(&self, f: &[f64]) -> [f64; MODES] {
+        let mut q = [0.0; MODES];
+        for (qk, w) in q.iter_mut().zip(&self.weights) {
+            *qk = f.iter().zip(w).map(|(a, b)| a * b).sum();
+        }
+        q
     }
 
     /// `(X, Y)` of a point in the pivot's frame.
@@ -191,7 +230,23 @@ impl PadGeometry {
 
     /// Film thickness of state `st` (with the step column's conductances, module docs).
     pub fn film(&self, st: &PadState) -> Field {
-        let mut f = self.grid.sample(&|t, z| self.h_at(st, t, z, true));
+        let c = [st.h_pivot, st.pitch, st.roll, st.collar[0], st.collar[1]];
+        let comb = |get: &dyn Fn(&Field) -> &Vec<f64>| -> Vec<f64> {
+            let mut v = get(&self.profile_field).clone();
+            for (ck, m) in c.iter().zip(&self.modes) {
+                if *ck != 0.0 {
+                    for (a, b) in v.iter_mut().zip(get(m)) {
+                        *a += ck * b;
+                    }
+                }
+            }
+            v
+        };
+        let mut f = Field {
+            node: comb(&|f| &f.node),
+            face_t: comb(&|f| &f.face_t),
+            face_z: comb(&|f| &f.face_z),
+        };
         if let (Some(i), Profile::Step { .. }) = (self.feature_column, self.profile) {
             let g = &self.grid;
             let (ww, we) = self.half_widths(i);
@@ -215,7 +270,7 @@ impl PadGeometry {
     /// components) as a film derivative, with
     /// the step column's conductance derivative (module docs) for film `h` of state `st`.
     pub fn mode(&self, k: usize, st: &PadState, h: &Field) -> Field {
-        let mut f = self.grid.sample(&|t, z| self.mode_at(k, t, z));
+        let mut f = self.modes[k].clone();
         if let (Some(i), Profile::Step { .. }) = (self.feature_column, self.profile) {
             let g = &self.grid;
             let (ww, we) = self.half_widths(i);

@@ -115,17 +115,9 @@ impl ThrustModel {
         Ok(PadSolve { state: *st, sol, q })
     }
 
-    /// `int f (dh/dq_i) dA` for a pressure-like field `f`.
+    /// `int f (dh/dq_i) dA` for a pressure-like field `f`, every film mode.
     fn generalized(&self, f: &[f64]) -> [f64; MODES] {
-        let (g, map) = (&self.pad.grid, &self.pad.map);
-        let x = |t: f64, r: f64| self.pad.xy(t, r);
-        [
-            polar::weighted(g, map, f, &|_, _| 1.0),
-            polar::weighted(g, map, f, &|t, r| -x(t, r).0),
-            polar::weighted(g, map, f, &|t, r| x(t, r).1),
-            polar::weighted(g, map, f, &|t, r| r * t.cos()),
-            polar::weighted(g, map, f, &|t, r| r * t.sin()),
-        ]
+        self.pad.generalized(f)
     }
 
     /// The pad's stiffness and damping over the film modes, from the perturbation solves
