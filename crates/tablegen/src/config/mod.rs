@@ -31,6 +31,7 @@ pub mod journal;
 pub mod multirecess;
 pub mod operating;
 pub mod ranges;
+pub mod thrust;
 pub mod tilting;
 
 pub use crate::actuation::{GainAxes, GainSet};

@@ -1,0 +1,268 @@
+//! The `[bearing]` table of a thrust bearing (`type = "thrust-pad"`, issue 13), validated
+//! into [`ThrustBearing`]:
+//!
+//! ```toml
+//! [bearing]
+//! type = "thrust-pad"
+//! pads = { count = 8, arc-deg = 36.0, inner-radius-m = 0.06, outer-radius-m = 0.12 }
+//! support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }
+//! # or { type = "taper-land", taper-m = 20e-6, land-fraction = 0.2 }
+//! # or { type = "step", step-m = 15e-6, step-fraction = 0.7 }
+//! ```
+//!
+//! Fractions are of the pad's radial width from the inner radius and of its arc from the
+//! leading edge. `pockets` are not modelled yet and are refused by name.
+//!
+//! Not yet registered in [`super::FAMILIES`] (the type stays in [`super::PLANNED`]): the
+//! table builder writes the journal columns of every family and `[operating]` takes the
+//! bearing length from `length-to-diameter`, so a thrust table needs the family to declare
+//! its own columns first (docs/thrust.md, "Tables").
+
+use super::{rule, ConfigError};
+use crate::number::num;
+use bearing_geometry::thrust::{PivotKind, Support, ThrustBearing};
+use serde::Deserialize;
+
+/// Most pads.
+pub const MAX_PADS: i64 = 36;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawThrust {
+    #[serde(rename = "type")]
+    _kind: String,
+    pads: RawPads,
+    support: RawSupport,
+    pockets: Option<toml::Value>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawPads {
+    count: i64,
+    arc_deg: f64,
+    inner_radius_m: f64,
+    outer_radius_m: f64,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+enum RawPivot {
+    Point,
+    Line,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case", deny_unknown_fields)]
+enum RawSupport {
+    #[serde(rename_all = "kebab-case")]
+    Tilting {
+        pivot_radial: f64,
+        pivot_circumferential: f64,
+        pivot: RawPivot,
+    },
+    #[serde(rename_all = "kebab-case")]
+    TaperLand { taper_m: f64, land_fraction: f64 },
+    #[serde(rename_all = "kebab-case")]
+    Step { step_m: f64, step_fraction: f64 },
+}
+
+/// The thrust bearing of a `[bearing]` table; every rule names its key.
+pub fn bearing(table: &toml::Table) -> Result<ThrustBearing, ConfigError> {
+    let raw: RawThrust = toml::Value::Table(table.clone())
+        .try_into()
+        .map_err(|e: toml::de::Error| ConfigError::Parse(format!("[bearing]: {}", e.message())))?;
+    if raw.pockets.is_some() {
+        return Err(rule(
+            "bearing.pockets",
+            "pockets and recesses on thrust pads are not implemented yet",
+        ));
+    }
+    let p = &raw.pads;
+    if !(1..=MAX_PADS).contains(&p.count) {
+        return Err(rule(
+            "bearing.pads.count",
+            format!("must be in [1, {MAX_PADS}], got {}", p.count),
+        ));
+    }
+    let positive = |key: &str, v: f64| {
+        if v > 0.0 && v.is_finite() {
+            Ok(())
+        } else {
+            Err(rule(key, format!("must be positive and finite, got {}", num(v))))
+        }
+    };
+    positive("bearing.pads.arc-deg", p.arc_deg)?;
+    if p.arc_deg * p.count as f64 > 360.0 {
+        return Err(rule(
+            "bearing.pads.arc-deg",
+            format!(
+                "{} pads of {} deg do not fit in 360 deg",
+                p.count,
+                num(p.arc_deg)
+            ),
+        ));
+    }
+    positive("bearing.pads.inner-radius-m", p.inner_radius_m)?;
+    positive("bearing.pads.outer-radius-m", p.outer_radius_m)?;
+    if !(p.outer_radius_m > p.inner_radius_m) {
+        return Err(rule(
+            "bearing.pads.outer-radius-m",
+            format!(
+                "must exceed inner-radius-m ({} m), got {} m",
+                num(p.inner_radius_m),
+                num(p.outer_radius_m)
+            ),
+        ));
+    }
+    let open_fraction = |key: &str, v: f64| {
+        if v > 0.0 && v < 1.0 {
+            Ok(())
+        } else {
+            Err(rule(key, format!("must be in (0, 1) (inside the pad), got {}", num(v))))
+        }
+    };
+    let support = match raw.support {
+        RawSupport::Tilting {
+            pivot_radial,
+            pivot_circumferential,
+            pivot,
+        } => {
+            open_fraction("bearing.support.pivot-radial", pivot_radial)?;
+            open_fraction("bearing.support.pivot-circumferential", pivot_circumferential)?;
+            Support::Tilting {
+                radial: pivot_radial,
+                circumferential: pivot_circumferential,
+                pivot: match pivot {
+                    RawPivot::Point => PivotKind::Point,
+                    RawPivot::Line => PivotKind::Line,
+                },
+            }
+        }
+        RawSupport::TaperLand {
+            taper_m,
+            land_fraction,
+        } => {
+            positive("bearing.support.taper-m", taper_m)?;
+            if !(0.0..1.0).contains(&land_fraction) {
+                return Err(rule(
+                    "bearing.support.land-fraction",
+                    format!("must be in [0, 1), got {}", num(land_fraction)),
+                ));
+            }
+            Support::TaperLand {
+                taper_m,
+                land_fraction,
+            }
+        }
+        RawSupport::Step {
+            step_m,
+            step_fraction,
+        } => {
+            positive("bearing.support.step-m", step_m)?;
+            open_fraction("bearing.support.step-fraction", step_fraction)?;
+            Support::Step {
+                step_m,
+                step_fraction,
+            }
+        }
+    };
+    ThrustBearing::new(
+        p.count as usize,
+        p.arc_deg.to_radians(),
+        p.inner_radius_m,
+        p.outer_radius_m,
+        support,
+    )
+    .map_err(|e| rule("bearing", e.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<ThrustBearing, ConfigError> {
+        let t: toml::Table = toml::from_str(text).unwrap();
+        bearing(t["bearing"].as_table().unwrap())
+    }
+
+    const TILTING: &str = r#"
+[bearing]
+type = "thrust-pad"
+pads = { count = 8, arc-deg = 36.0, inner-radius-m = 0.06, outer-radius-m = 0.12 }
+support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }
+"#;
+
+    #[test]
+    fn reads_each_support() {
+        let b = parse(TILTING).unwrap();
+        assert_eq!(b.pads, 8);
+        assert!((b.arc_rad - 36f64.to_radians()).abs() < 1e-15);
+        assert_eq!(
+            b.support,
+            Support::Tilting {
+                radial: 0.5,
+                circumferential: 0.6,
+                pivot: PivotKind::Point
+            }
+        );
+        let taper = TILTING.replace(
+            r#"{ type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }"#,
+            r#"{ type = "taper-land", taper-m = 2e-5, land-fraction = 0.2 }"#,
+        );
+        assert_eq!(
+            parse(&taper).unwrap().support,
+            Support::TaperLand {
+                taper_m: 2e-5,
+                land_fraction: 0.2
+            }
+        );
+        let step = TILTING.replace(
+            r#"{ type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }"#,
+            r#"{ type = "step", step-m = 1.5e-5, step-fraction = 0.7 }"#,
+        );
+        assert_eq!(
+            parse(&step).unwrap().support,
+            Support::Step {
+                step_m: 1.5e-5,
+                step_fraction: 0.7
+            }
+        );
+    }
+
+    /// Bad input names its key and the rule (the CLI maps these to exit 2).
+    #[test]
+    fn bad_input_names_the_key() {
+        let cases = [
+            ("pivot-radial = 0.5", "pivot-radial = 1.2", "bearing.support.pivot-radial"),
+            (
+                "pivot-circumferential = 0.6",
+                "pivot-circumferential = 0.0",
+                "bearing.support.pivot-circumferential",
+            ),
+            ("outer-radius-m = 0.12", "outer-radius-m = 0.05", "bearing.pads.outer-radius-m"),
+            ("inner-radius-m = 0.06", "inner-radius-m = -0.06", "bearing.pads.inner-radius-m"),
+            ("count = 8", "count = 0", "bearing.pads.count"),
+            ("arc-deg = 36.0", "arc-deg = 50.0", "bearing.pads.arc-deg"),
+        ];
+        for (from, to, key) in cases {
+            let text = TILTING.replace(from, to);
+            match parse(&text) {
+                Err(ConfigError::Rule { key: k, rule }) => {
+                    assert_eq!(k, key, "{to}: {rule}")
+                }
+                other => panic!("{to}: {other:?}"),
+            }
+        }
+        let unknown = TILTING.replace("pivot = \"point\"", "pivot = \"point\", stiffness = 1.0");
+        let e = parse(&unknown).unwrap_err();
+        assert!(e.to_string().contains("stiffness"), "{e}");
+        let pockets = format!("{TILTING}pockets = []\n");
+        match parse(&pockets) {
+            Err(ConfigError::Rule { key, .. }) => assert_eq!(key, "bearing.pockets"),
+            other => panic!("{other:?}"),
+        }
+        let pivot = TILTING.replace("\"point\"", "\"ball\"");
+        assert!(parse(&pivot).is_err());
+    }
+}
