@@ -235,6 +235,7 @@ mod tests {
             }
             errs.push(worst);
         }
+        eprintln!("polar operator truncation errors (n = 21, 41, 81): {errs:?}");
         for w in errs.windows(2) {
             let order = (w[0] / w[1]).log2();
             assert!(order > 1.8 && order < 2.3, "order {order} ({errs:?})");
