@@ -24,18 +24,22 @@
 //! film increasing by `phi_x y - phi_y x`) gives the pad whose leading edge is at the angle
 //! `psi` the components `a = phi_x sin psi - phi_y cos psi`, `b = phi_x cos psi + phi_y sin psi`.
 //!
-//! # The step
+//! # Steps and pocket edges
 //!
-//! The grid puts a node on the taper's end or the step (two uniform segments meeting there).
-//! On a step the circumferential faces then lie on one side of the jump each, and the
-//! scheme's piecewise-linear flux is exact for the 1-D step; the radial faces of the step
-//! column's control volume span both films side by side, so their conductance is the
-//! width-weighted mean of `h^3` (not `h^3` of a sampled `h`), and a mode's conductance
-//! derivative is that of the mean (`3 mean(h^2 dh)`).
+//! The grid puts a node on the taper's end, the step and every pocket's circumferential edge,
+//! and a control-volume face on every pocket's radial edge ([`super::pocket`]). The
+//! circumferential faces then lie on one side of every jump, so the scheme's flux is exact
+//! across a step of a 1-D film; a radial face of a column on a circumferential jump spans
+//! both films side by side (the width-weighted mean of `h^3`), a radial face on a radial edge
+//! joins two half-gaps in series (the harmonic mean of `h^3`), and a face with both combines
+//! them (each half-column in series, the halves side by side). A mode's conductance
+//! derivative is that of the same mean, and a node on a jump takes the width-weighted
+//! harmonic mean of its two films (the Couette shear `1/h` of its halves).
 
 use super::bearing::{Support, ThrustBearing};
+use super::pocket::{check_pockets, nodes_through, nodes_with_faces, Pocket};
 use crate::error::GeometryError;
-use reynolds_core::grid::{Field, Grid, Nodes, RadialMap};
+use reynolds_core::grid::{Field, Grid, RadialMap};
 
 /// The generalized coordinates of a pad: film at the pivot, pitch and roll.
 pub const PAD_DOFS: usize = 3;
@@ -72,10 +76,15 @@ pub struct PadGeometry {
     pub beta: f64,
     pub theta_p: f64,
     pub rho_p: f64,
-    /// Column of the taper end or step, if any.
-    pub feature_column: Option<usize>,
     /// Taper depth or step height (units of `C`) and where it ends (rad).
     profile: Profile,
+    /// Pockets: `theta` range (rad), `zbar` range, depth (units of `C`).
+    pockets: Vec<([f64; 2], [f64; 2], f64)>,
+    /// Nodes on a circumferential jump: node, west and east profile, half widths.
+    jump_nodes: Vec<(usize, f64, f64, f64, f64)>,
+    /// Radial faces next to a jump: face index, profile west-below, west-above, east-below,
+    /// east-above, half widths.
+    jump_faces: Vec<(usize, [f64; 4], f64, f64)>,
     /// The profile and the mode shapes sampled on the grid (the film is linear in the
     /// modes, so a state's film is their combination).
     profile_field: Field,
@@ -92,20 +101,31 @@ enum Profile {
 }
 
 impl PadGeometry {
-    /// The pad of `bearing` on `nt` x `nr` nodes (circumferential x radial).
-    pub fn new(bearing: &ThrustBearing, nt: usize, nr: usize) -> Result<PadGeometry, GeometryError> {
+    /// The pad of `bearing` with `pockets` on about `nt` x `nr` nodes (circumferential x
+    /// radial; more where edges need their own nodes).
+    pub fn new(
+        bearing: &ThrustBearing,
+        pockets: &[Pocket],
+        nt: usize,
+        nr: usize,
+    ) -> Result<PadGeometry, GeometryError> {
+        check_pockets(pockets)?;
         let beta = bearing.arc_rad;
         let rho1 = bearing.inner_m / bearing.outer_m;
         let map = RadialMap::new(rho1, 1.0)?;
         let c = bearing.film_scale_m();
-        let (theta_nodes, feature_column) = match bearing.feature_fraction() {
-            Some(f) => {
-                let (v, k) = two_segments(beta, f, nt)?;
-                (v, Some(k))
-            }
-            None => (Nodes::uniform(0.0, beta, nt)?, None),
-        };
-        let grid = Grid::pad(theta_nodes, Nodes::uniform(-1.0, 1.0, nr)?)?;
+        let zbar = |f: f64| map.zbar(rho1 + f * (1.0 - rho1));
+        let mut breaks: Vec<f64> = bearing.feature_fraction().into_iter().collect();
+        let mut edges = Vec::new();
+        for p in pockets {
+            breaks.extend(p.circumferential);
+            edges.extend(p.radial.map(zbar));
+        }
+        let breaks: Vec<f64> = breaks.iter().map(|f| f * beta).collect();
+        let grid = Grid::pad(
+            nodes_through(0.0, beta, nt, &breaks)?,
+            nodes_with_faces(nr, &edges)?,
+        )?;
         let (theta_p, rho_p, profile) = match bearing.support {
             Support::Tilting {
                 radial,
@@ -145,8 +165,19 @@ impl PadGeometry {
             beta,
             theta_p,
             rho_p,
-            feature_column,
             profile,
+            pockets: pockets
+                .iter()
+                .map(|p| {
+                    (
+                        p.circumferential.map(|f| f * beta),
+                        p.radial.map(zbar),
+                        p.depth_m / c,
+                    )
+                })
+                .collect(),
+            jump_nodes: Vec::new(),
+            jump_faces: Vec::new(),
             profile_field: Field {
                 node: Vec::new(),
                 face_t: Vec::new(),
@@ -155,7 +186,8 @@ impl PadGeometry {
             modes: Vec::new(),
             weights: Vec::new(),
         };
-        pad.profile_field = pad.grid.sample(&|t, _| pad.profile(t, true));
+        pad.profile_field = pad.grid.sample(&|t, z| pad.profile_side(t, z, 0.0, 0.0));
+        pad.find_jumps();
         pad.modes = (0..MODES)
             .map(|k| pad.grid.sample(&|t, z| pad.mode_at(k, t, z)))
             .collect();
@@ -189,35 +221,70 @@ impl PadGeometry {
         (rho * s, rho * c - self.rho_p)
     }
 
-    /// The profile just west (`east = false`) or east of `theta`.
-    fn profile(&self, theta: f64, east: bool) -> f64 {
-        match self.profile {
+    /// The profile (taper or step and pockets, units of `C`) at `(theta, zbar)` displaced by
+    /// `st` and `sz` (-1, 0 or 1) times a vanishing offset: the one-sided values at a jump.
+    fn profile_side(&self, theta: f64, z: f64, st: f64, sz: f64) -> f64 {
+        let t = theta + st * 1e-9 * self.beta;
+        let zz = z + sz * 1e-9;
+        let base = match self.profile {
             Profile::Flat => 0.0,
             Profile::Taper { depth, end } => {
-                if theta < end {
-                    depth * (1.0 - theta / end)
+                if t < end {
+                    depth * (1.0 - t / end)
                 } else {
                     0.0
                 }
             }
             Profile::Step { height, at } => {
-                let on = (theta - at).abs() < 1e-12 * self.beta;
-                if theta < at || (on && !east) {
+                if t < at {
                     height
                 } else {
                     0.0
                 }
             }
-        }
+        };
+        base + self
+            .pockets
+            .iter()
+            .filter(|(th, zr, _)| t > th[0] && t < th[1] && zz > zr[0] && zz < zr[1])
+            .map(|p| p.2)
+            .sum::<f64>()
     }
 
-    fn h_at(&self, st: &PadState, theta: f64, z: f64, east: bool) -> f64 {
-        let rho = self.map.radius(z);
-        let (x, y) = self.xy(theta, rho);
-        let (sn, cs) = theta.sin_cos();
-        st.h_pivot + self.profile(theta, east) - st.pitch * x
-            + st.roll * y
-            + rho * (st.collar[0] * cs + st.collar[1] * sn)
+    /// The nodes and radial faces next to a jump of the profile (module docs).
+    fn find_jumps(&mut self) {
+        let g = &self.grid;
+        let (nt, nz) = (g.nt(), g.nz());
+        let mut nodes = Vec::new();
+        let mut faces = Vec::new();
+        for i in 1..nt - 1 {
+            let t = g.theta()[i];
+            let (ww, we) = (0.5 * (t - g.theta()[i - 1]), 0.5 * (g.theta()[i + 1] - t));
+            for j in 0..nz {
+                let z = g.z()[j];
+                let (pw, pe) = (
+                    self.profile_side(t, z, -1.0, 0.0),
+                    self.profile_side(t, z, 1.0, 0.0),
+                );
+                if pw != pe {
+                    nodes.push((g.idx(i, j), pw, pe, ww, we));
+                }
+            }
+            for j in 0..nz - 1 {
+                let z = g.z_face(j);
+                let p = [
+                    self.profile_side(t, z, -1.0, -1.0),
+                    self.profile_side(t, z, -1.0, 1.0),
+                    self.profile_side(t, z, 1.0, -1.0),
+                    self.profile_side(t, z, 1.0, 1.0),
+                ];
+                if p.iter().any(|&v| v != p[0]) {
+                    faces.push((i + j * nt, p, ww, we));
+                }
+            }
+        }
+        self.jump_nodes = nodes;
+        self.jump_faces = faces;
     }
 
     /// Mode shape `dh/dq_k` at a point.
@@ -247,67 +314,47 @@ impl PadGeometry {
             face_t: comb(&|f| &f.face_t),
             face_z: comb(&|f| &f.face_z),
         };
-        if let (Some(i), Profile::Step { .. }) = (self.feature_column, self.profile) {
-            let g = &self.grid;
-            let (ww, we) = self.half_widths(i);
-            let t = g.theta()[i];
-            for j in 0..g.nz() {
-                let (hw, he) = (self.h_at(st, t, g.z()[j], false), self.h_at(st, t, g.z()[j], true));
-                // Node: the harmonic mean (the Couette shear 1/h of the two halves).
-                f.node[g.idx(i, j)] = (ww + we) / (ww / hw + we / he);
-            }
-            for j in 0..g.nz() - 1 {
-                let z = g.z_face(j);
-                let (hw, he) = (self.h_at(st, t, z, false), self.h_at(st, t, z, true));
-                f.face_z[i + j * g.nt()] =
-                    ((ww * hw.powi(3) + we * he.powi(3)) / (ww + we)).cbrt();
-            }
+        for &(m, pw, pe, ww, we) in &self.jump_nodes {
+            let cont = f.node[m] - self.profile_field.node[m];
+            f.node[m] = (ww + we) / (ww / (cont + pw) + we / (cont + pe));
+        }
+        for &(k, p, ww, we) in &self.jump_faces {
+            let cont = f.face_z[k] - self.profile_field.face_z[k];
+            f.face_z[k] = effective_cube(cont, p, ww, we).0.cbrt();
         }
         f
     }
 
     /// Mode shape `k` (0: film at the pivot, 1: pitch, 2: roll, 3 and 4: the collar tilt
-    /// components) as a film derivative, with
-    /// the step column's conductance derivative (module docs) for film `h` of state `st`.
+    /// components) as a film derivative, with the jump faces' conductance derivatives
+    /// (module docs) for film `h` of state `st`.
     pub fn mode(&self, k: usize, st: &PadState, h: &Field) -> Field {
         let mut f = self.modes[k].clone();
-        if let (Some(i), Profile::Step { .. }) = (self.feature_column, self.profile) {
-            let g = &self.grid;
-            let (ww, we) = self.half_widths(i);
-            let t = g.theta()[i];
-            for j in 0..g.nz() - 1 {
-                let z = g.z_face(j);
-                let (hw, he) = (self.h_at(st, t, z, false), self.h_at(st, t, z, true));
-                let d = self.mode_at(k, t, z);
-                let hf = h.face_z[i + j * g.nt()];
-                f.face_z[i + j * g.nt()] =
-                    d * ((ww * hw * hw + we * he * he) / (ww + we)) / (hf * hf);
-            }
+        for &(kf, p, ww, we) in &self.jump_faces {
+            let hf = h.face_z[kf];
+            let c = [st.h_pivot, st.pitch, st.roll, st.collar[0], st.collar[1]];
+            let cont: f64 = c.iter().zip(&self.modes).map(|(a, m)| a * m.face_z[kf]).sum();
+            let (_, d) = effective_cube(cont, p, ww, we);
+            f.face_z[kf] *= d / (3.0 * hf * hf);
         }
         f
     }
-
-    fn half_widths(&self, i: usize) -> (f64, f64) {
-        let t = self.grid.theta();
-        (0.5 * (t[i] - t[i - 1]), 0.5 * (t[i + 1] - t[i]))
-    }
 }
 
-/// `n` nodes over `[0, beta]` in two uniform segments meeting at `f beta`, the counts
-/// proportional to the lengths (at least two cells each). Returns the nodes and the index
-/// of the node at `f beta`.
-fn two_segments(beta: f64, f: f64, n: usize) -> Result<(Nodes, usize), GeometryError> {
-    let cells = n.max(5) - 1;
-    let k = ((f * cells as f64).round() as usize).clamp(2, cells - 2);
-    let at = f * beta;
-    let v: Vec<f64> = (0..=cells)
-        .map(|i| {
-            if i <= k {
-                at * i as f64 / k as f64
-            } else {
-                at + (beta - at) * (i - k) as f64 / (cells - k) as f64
-            }
-        })
-        .collect();
-    Ok((Nodes::from_vec(v)?, k))
+/// Effective `h^3` of a radial face next to a jump (module docs) for the continuous film
+/// `cont` and the four one-sided profiles (west-below, west-above, east-below, east-above),
+/// and its derivative per unit change of `cont`.
+fn effective_cube(cont: f64, p: [f64; 4], ww: f64, we: f64) -> (f64, f64) {
+    let half = |below: f64, above: f64| {
+        let (hb, ha) = (cont + below, cont + above);
+        let (a, b) = (hb.powi(3), ha.powi(3));
+        let harm = 2.0 * a * b / (a + b);
+        let d = 2.0 * (b * b * 3.0 * hb * hb + a * a * 3.0 * ha * ha) / ((a + b) * (a + b));
+        (harm, d)
+    };
+    let (w, e) = (half(p[0], p[1]), half(p[2], p[3]));
+    (
+        (ww * w.0 + we * e.0) / (ww + we),
+        (ww * w.1 + we * e.1) / (ww + we),
+    )
 }

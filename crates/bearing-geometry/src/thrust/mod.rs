@@ -19,9 +19,11 @@ pub mod coefficients;
 pub mod equilibrium;
 pub mod film;
 pub mod model;
+pub mod pocket;
 
 pub use bearing::{PivotKind, Support, ThrustBearing};
 pub use coefficients::CollarCoefficients;
 pub use equilibrium::{PadEquilibrium, ThrustPoint};
 pub use film::{PadGeometry, PadState};
 pub use model::{Operating, Outputs, PadMatrices, PadSolve, ThrustModel};
+pub use pocket::Pocket;

@@ -6,6 +6,7 @@
 
 use super::bearing::ThrustBearing;
 use super::film::{PadGeometry, PadState, MODES};
+use super::pocket::Pocket;
 use crate::error::GeometryError;
 use reynolds_core::{polar, Cavitation, Edges, Reynolds, StaticSolution};
 
@@ -72,7 +73,19 @@ impl ThrustModel {
         nr: usize,
         cavitation: Cavitation,
     ) -> Result<ThrustModel, GeometryError> {
-        let pad = PadGeometry::new(&bearing, nt, nr)?;
+        ThrustModel::with_pockets(bearing, &[], nt, nr, cavitation)
+    }
+
+    /// The same with `pockets` on every pad (about `nt` x `nr` nodes: the pockets' edges add
+    /// their own, [`super::pocket`]).
+    pub fn with_pockets(
+        bearing: ThrustBearing,
+        pockets: &[Pocket],
+        nt: usize,
+        nr: usize,
+        cavitation: Cavitation,
+    ) -> Result<ThrustModel, GeometryError> {
+        let pad = PadGeometry::new(&bearing, pockets, nt, nr)?;
         let solver = Reynolds::polar(pad.grid.clone(), pad.map)?;
         Ok(ThrustModel {
             bearing,
