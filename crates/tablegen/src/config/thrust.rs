@@ -11,7 +11,9 @@
 //! ```
 //!
 //! Fractions are of the pad's radial width from the inner radius and of its arc from the
-//! leading edge. `pockets` are not modelled yet and are refused by name.
+//! leading edge. `pockets = [{ radial = [a, b], circumferential = [c, d], depth-m }]` (the
+//! same on every pad, strictly inside it, not overlapping); a pocket's `supply-pressure-pa`
+//! and `restrictor` (jacking) are not modelled yet and are refused by name.
 //!
 //! Not yet registered in [`super::FAMILIES`] (the type stays in [`super::PLANNED`]): the
 //! table builder writes the journal columns of every family and `[operating]` takes the
@@ -20,7 +22,7 @@
 
 use super::{rule, ConfigError};
 use crate::number::num;
-use bearing_geometry::thrust::{PivotKind, Support, ThrustBearing};
+use bearing_geometry::thrust::{PivotKind, Pocket, Support, ThrustBearing};
 use serde::Deserialize;
 
 /// Most pads.
@@ -33,7 +35,25 @@ struct RawThrust {
     _kind: String,
     pads: RawPads,
     support: RawSupport,
-    pockets: Option<toml::Value>,
+    #[serde(default)]
+    pockets: Vec<RawPocket>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawPocket {
+    radial: [f64; 2],
+    circumferential: [f64; 2],
+    depth_m: f64,
+    supply_pressure_pa: Option<f64>,
+    restrictor: Option<toml::Value>,
+}
+
+/// A validated thrust `[bearing]`: the pads and their pockets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThrustConfig {
+    pub bearing: ThrustBearing,
+    pub pockets: Vec<Pocket>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -68,15 +88,51 @@ enum RawSupport {
 }
 
 /// The thrust bearing of a `[bearing]` table; every rule names its key.
-pub fn bearing(table: &toml::Table) -> Result<ThrustBearing, ConfigError> {
+pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
     let raw: RawThrust = toml::Value::Table(table.clone())
         .try_into()
         .map_err(|e: toml::de::Error| ConfigError::Parse(format!("[bearing]: {}", e.message())))?;
-    if raw.pockets.is_some() {
-        return Err(rule(
-            "bearing.pockets",
-            "pockets and recesses on thrust pads are not implemented yet",
-        ));
+    let mut pockets = Vec::new();
+    for (k, p) in raw.pockets.iter().enumerate() {
+        let key = |s: &str| format!("bearing.pockets[{k}].{s}");
+        if p.supply_pressure_pa.is_some() || p.restrictor.is_some() {
+            let which = if p.supply_pressure_pa.is_some() {
+                "supply-pressure-pa"
+            } else {
+                "restrictor"
+            };
+            return Err(rule(
+                &key(which),
+                "fed pockets (jacking, hybrid operation) are not implemented yet",
+            ));
+        }
+        for (name, [a, b]) in [("radial", p.radial), ("circumferential", p.circumferential)] {
+            if !(a > 0.0 && b < 1.0 && b > a) {
+                return Err(rule(
+                    &key(name),
+                    format!(
+                        "[{}, {}] must satisfy 0 < a < b < 1 (inside the pad)",
+                        num(a),
+                        num(b)
+                    ),
+                ));
+            }
+        }
+        if !(p.depth_m > 0.0) || !p.depth_m.is_finite() {
+            return Err(rule(
+                &key("depth-m"),
+                format!("must be positive and finite, got {}", num(p.depth_m)),
+            ));
+        }
+        let pocket = Pocket::new(p.radial, p.circumferential, p.depth_m)
+            .map_err(|e| rule(&key("radial"), e.to_string()))?;
+        if let Some(j) = pockets.iter().position(|q: &Pocket| q.overlaps(&pocket)) {
+            return Err(rule(
+                "bearing.pockets",
+                format!("pockets {j} and {k} overlap"),
+            ));
+        }
+        pockets.push(pocket);
     }
     let p = &raw.pads;
     if !(1..=MAX_PADS).contains(&p.count) {
@@ -167,14 +223,15 @@ pub fn bearing(table: &toml::Table) -> Result<ThrustBearing, ConfigError> {
             }
         }
     };
-    ThrustBearing::new(
+    let bearing = ThrustBearing::new(
         p.count as usize,
         p.arc_deg.to_radians(),
         p.inner_radius_m,
         p.outer_radius_m,
         support,
     )
-    .map_err(|e| rule("bearing", e.to_string()))
+    .map_err(|e| rule("bearing", e.to_string()))?;
+    Ok(ThrustConfig { bearing, pockets })
 }
 
 #[cfg(test)]
@@ -182,6 +239,10 @@ mod tests {
     use super::*;
 
     fn parse(text: &str) -> Result<ThrustBearing, ConfigError> {
+        parse_all(text).map(|c| c.bearing)
+    }
+
+    fn parse_all(text: &str) -> Result<ThrustConfig, ConfigError> {
         let t: toml::Table = toml::from_str(text).unwrap();
         bearing(t["bearing"].as_table().unwrap())
     }
@@ -257,10 +318,38 @@ support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, p
         let unknown = TILTING.replace("pivot = \"point\"", "pivot = \"point\", stiffness = 1.0");
         let e = parse(&unknown).unwrap_err();
         assert!(e.to_string().contains("stiffness"), "{e}");
-        let pockets = format!("{TILTING}pockets = []\n");
-        match parse(&pockets) {
-            Err(ConfigError::Rule { key, .. }) => assert_eq!(key, "bearing.pockets"),
-            other => panic!("{other:?}"),
+        let pocket = |p: &str| format!("{TILTING}pockets = [{p}]\n");
+        let ok = parse_all(&pocket(
+            "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4 }",
+        ))
+        .unwrap();
+        assert_eq!(ok.pockets.len(), 1);
+        for (p, key) in [
+            (
+                "{ radial = [0.2, 1.1], circumferential = [0.4, 0.8], depth-m = 2e-4 }",
+                "bearing.pockets[0].radial",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.8, 0.4], depth-m = 2e-4 }",
+                "bearing.pockets[0].circumferential",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 0.0 }",
+                "bearing.pockets[0].depth-m",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4, supply-pressure-pa = 1e6 }",
+                "bearing.pockets[0].supply-pressure-pa",
+            ),
+            (
+                "{ radial = [0.2, 0.5], circumferential = [0.4, 0.8], depth-m = 2e-4 }, { radial = [0.4, 0.8], circumferential = [0.5, 0.9], depth-m = 2e-4 }",
+                "bearing.pockets",
+            ),
+        ] {
+            match parse_all(&pocket(p)) {
+                Err(ConfigError::Rule { key: k, .. }) => assert_eq!(k, key, "{p}"),
+                other => panic!("{p}: {other:?}"),
+            }
         }
         let pivot = TILTING.replace("\"point\"", "\"ball\"");
         assert!(parse(&pivot).is_err());
