@@ -25,9 +25,7 @@ fn wide(aspect: f64, support: Support) -> ThrustBearing {
 /// `W h0^2 / (mu U L^2 B)` of one pad at land film `h0`, `U = omega r_m`.
 fn load_number(m: &ThrustModel, h0: f64) -> f64 {
     let o = op();
-    let p = m
-        .at_film(h0, &o, 1.0, &NewtonOptions::default())
-        .unwrap();
+    let p = m.at_film(h0, &o, 1.0, &NewtonOptions::default()).unwrap();
     let b = m.bearing.outer_m - m.bearing.inner_m;
     let rm = 0.5 * (m.bearing.outer_m + m.bearing.inner_m);
     let l = rm * m.bearing.arc_rad;
@@ -62,10 +60,16 @@ fn step_pad_approaches_the_rayleigh_optimum_as_it_widens() {
     }
     let ws: Vec<f64> = deficits.iter().map(|d| (1.0 - d) * limit).collect();
     let extrapolated = ws[2] + (ws[2] - ws[1]) / 3.0;
-    assert!(rel(extrapolated, limit) < 0.01, "extrapolated {extrapolated} vs {limit}");
+    assert!(
+        rel(extrapolated, limit) < 0.01,
+        "extrapolated {extrapolated} vs {limit}"
+    );
     for d in deficits.windows(2) {
         let ratio = d[0] / d[1];
-        assert!(ratio > 3.0 && ratio < 5.0, "deficit ratio {ratio} ({deficits:?})");
+        assert!(
+            ratio > 3.0 && ratio < 5.0,
+            "deficit ratio {ratio} ({deficits:?})"
+        );
     }
 }
 
@@ -92,10 +96,16 @@ fn tapered_pad_approaches_the_plane_slider_as_it_widens() {
     }
     assert!(deficits[1] > 0.0 && deficits[1] < 0.06, "{deficits:?}");
     let ratio = deficits[0] / deficits[1];
-    assert!(ratio > 3.0 && ratio < 5.0, "deficit ratio {ratio} ({deficits:?})");
+    assert!(
+        ratio > 3.0 && ratio < 5.0,
+        "deficit ratio {ratio} ({deficits:?})"
+    );
     let ws: Vec<f64> = deficits.iter().map(|d| (1.0 - d) * limit).collect();
     let extrapolated = ws[1] + (ws[1] - ws[0]) / 3.0;
-    assert!(rel(extrapolated, limit) < 0.01, "extrapolated {extrapolated} vs {limit}");
+    assert!(
+        rel(extrapolated, limit) < 0.01,
+        "extrapolated {extrapolated} vs {limit}"
+    );
 }
 
 fn step_bearing() -> ThrustBearing {
@@ -140,12 +150,19 @@ fn load_equilibrium_round_trip_and_flow_balance() {
     let w = at.outputs.load_n;
     let back = m.for_load(w, &op(), 1.0, &nw).unwrap();
     assert!(rel(back.outputs.load_n, w) < 1e-8);
-    assert!(rel(back.outputs.hpivot_m, 25e-6) < 1e-8, "{}", back.outputs.hpivot_m);
+    assert!(
+        rel(back.outputs.hpivot_m, 25e-6) < 1e-8,
+        "{}",
+        back.outputs.hpivot_m
+    );
     let o = at.outputs;
     let out = o.flow_trailing_m3_per_s + o.flow_inner_m3_per_s + o.flow_outer_m3_per_s;
     assert!(rel(out, o.flow_in_m3_per_s) < 1e-10);
     assert!(o.hmin_m == 25e-6 && o.pmax_pa > 0.0 && o.friction_power_w > 0.0);
-    eprintln!("step bearing at 25 um: {o:?}, kzz {:.4e} czz {:.4e}", at.kzz_n_per_m, at.czz_n_s_per_m);
+    eprintln!(
+        "step bearing at 25 um: {o:?}, kzz {:.4e} czz {:.4e}",
+        at.kzz_n_per_m, at.czz_n_s_per_m
+    );
 }
 
 /// kzz of a fixed pad equals the central finite difference of the nonlinear load over the
@@ -188,11 +205,19 @@ fn tilting(c: f64, pivot: PivotKind) -> ThrustBearing {
 #[test]
 fn central_pivot_carries_no_load_offset_pivot_does() {
     let nw = NewtonOptions::default();
-    let m = ThrustModel::new(tilting(0.5, PivotKind::Line), 31, 31, Cavitation::SwiftStieber)
-        .unwrap();
+    let m = ThrustModel::new(
+        tilting(0.5, PivotKind::Line),
+        31,
+        31,
+        Cavitation::SwiftStieber,
+    )
+    .unwrap();
     for pitch in [0.05, 0.2, 0.5, 1.0] {
         let ps = m
-            .solve_pad(&bearing_geometry::thrust::PadState::aligned(1.0, pitch, 0.0), None)
+            .solve_pad(
+                &bearing_geometry::thrust::PadState::aligned(1.0, pitch, 0.0),
+                None,
+            )
             .unwrap();
         assert!(ps.q[0] > 0.0 && ps.q[1] < 0.0, "pitch {pitch}: {:?}", ps.q);
     }
@@ -234,7 +259,11 @@ fn tilting_pad_kzz_is_the_derivative_of_the_reequilibrated_load() {
         let fd = -(w(h + d) - w(h - d)) / (2.0 * d);
         let p = m.at_film(h, &op(), 1e-6, &nw).unwrap();
         eprintln!("tilting {pivot:?} kzz {:.6e} vs fd {fd:.6e}", p.kzz_n_per_m);
-        assert!(rel(p.kzz_n_per_m, fd) < 1e-3, "{pivot:?}: {} vs {fd}", p.kzz_n_per_m);
+        assert!(
+            rel(p.kzz_n_per_m, fd) < 1e-3,
+            "{pivot:?}: {} vs {fd}",
+            p.kzz_n_per_m
+        );
     }
 }
 
@@ -281,8 +310,15 @@ fn tilt_coefficients_are_derivatives_of_the_misaligned_collar() {
                 // Rows of different units: compare the moment rows with the direct tilt
                 // stiffness, the force row with it divided by the outer radius.
                 let s = if i == 0 { scale / b.outer_m } else { scale };
-                eprintln!("{:?} k[{i}][{axis}] = {:.6e}, fd {fd:.6e}", b.support, k[i][axis]);
-                assert!((k[i][axis] - fd).abs() < 1e-3 * s, "k[{i}][{axis}] {} vs {fd}", k[i][axis]);
+                eprintln!(
+                    "{:?} k[{i}][{axis}] = {:.6e}, fd {fd:.6e}",
+                    b.support, k[i][axis]
+                );
+                assert!(
+                    (k[i][axis] - fd).abs() < 1e-3 * s,
+                    "k[{i}][{axis}] {} vs {fd}",
+                    k[i][axis]
+                );
             }
         }
         assert!(k[1][1] > 0.0 && k[2][2] > 0.0);
@@ -335,8 +371,62 @@ fn per_pad_condensation_equals_the_dense_schur_complement() {
             let (kd, cd) = (red[(i, j)].re * s, red[(i, j)].im * s / op().speed_rad_s);
             let (kk, ck) = (p.collar.k[i][j], p.collar.c[i][j]);
             let (sk, sc) = (p.collar.k[1][1].abs() / r, p.collar.c[1][1].abs() / r);
-            assert!((kd - kk).abs() < 1e-9 * sk.max(kk.abs()), "k[{i}][{j}] {kk} vs {kd}");
-            assert!((cd - ck).abs() < 1e-9 * sc.max(ck.abs()), "c[{i}][{j}] {ck} vs {cd}");
+            assert!(
+                (kd - kk).abs() < 1e-9 * sk.max(kk.abs()),
+                "k[{i}][{j}] {kk} vs {kd}"
+            );
+            assert!(
+                (cd - ck).abs() < 1e-9 * sc.max(ck.abs()),
+                "c[{i}][{j}] {ck} vs {cd}"
+            );
         }
+    }
+}
+
+/// Symmetry invariances of the collar coefficients: with N >= 3 equally spaced identical
+/// pads the tilt block is isotropic (k_xx = k_yy, k_xy = -k_yx, and the same for damping, to
+/// round-off), axial motion and tilts decouple, and the per-pad axial coefficients do not
+/// depend on N (the same pad at the same film).
+#[test]
+fn collar_coefficients_are_isotropic_and_per_pad_invariant() {
+    let nw = NewtonOptions::default();
+    let mut per_pad = Vec::new();
+    for n in [3usize, 5, 8] {
+        let b = ThrustBearing::new(
+            n,
+            36f64.to_radians(),
+            0.06,
+            0.12,
+            Support::Tilting {
+                radial: 0.5,
+                circumferential: 0.6,
+                pivot: PivotKind::Point,
+            },
+        )
+        .unwrap();
+        let m = ThrustModel::new(b, 25, 21, Cavitation::SwiftStieber).unwrap();
+        let p = m.at_film(30e-6, &op(), 1.0, &nw).unwrap();
+        for mat in [p.collar.k, p.collar.c] {
+            let s = mat[1][1].abs();
+            assert!(
+                (mat[1][1] - mat[2][2]).abs() < 1e-10 * s,
+                "{n} pads: {mat:?}"
+            );
+            assert!(
+                (mat[1][2] + mat[2][1]).abs() < 1e-10 * s,
+                "{n} pads: {mat:?}"
+            );
+            let r = b.outer_m;
+            for j in 1..3 {
+                assert!(mat[0][j].abs() < 1e-10 * s / r && mat[j][0].abs() < 1e-10 * s);
+            }
+        }
+        per_pad.push((p.kzz_n_per_m / n as f64, p.czz_n_s_per_m / n as f64));
+    }
+    for w in per_pad.windows(2) {
+        assert!(
+            rel(w[0].0, w[1].0) < 1e-12 && rel(w[0].1, w[1].1) < 1e-12,
+            "{per_pad:?}"
+        );
     }
 }

@@ -39,7 +39,12 @@ fn eight_pad_tilting_point_30x30() {
     eprintln!(
         "8-pad tilting (point) 30x30, 20 kN: median {:.2} ms (min {:.2}, max {:.2}); {} Newton \
          iterations, {} factorizations; kzz {:.4e} N/m czz {:.4e} N s/m",
-        times[10], times[0], times[20], p.iterations, p.factorizations, p.kzz_n_per_m,
+        times[10],
+        times[0],
+        times[20],
+        p.iterations,
+        p.factorizations,
+        p.kzz_n_per_m,
         p.czz_n_s_per_m
     );
     assert!((p.outputs.load_n - 20000.0).abs() < 1e-6 * 20000.0);

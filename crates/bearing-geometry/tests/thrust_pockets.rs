@@ -37,7 +37,10 @@ fn load(b: ThrustBearing, pockets: &[Pocket], n: usize, film: f64) -> f64 {
 #[test]
 fn shallow_pocket_load_converges_at_second_order() {
     let p = [Pocket::new([0.3, 0.7], [0.5, 0.85], 10e-6).unwrap()];
-    let w: Vec<f64> = [21, 41, 81].iter().map(|&n| load(taper(), &p, n, 20e-6)).collect();
+    let w: Vec<f64> = [21, 41, 81]
+        .iter()
+        .map(|&n| load(taper(), &p, n, 20e-6))
+        .collect();
     let order = ((w[0] - w[1]) / (w[1] - w[2])).log2();
     eprintln!("shallow pocket loads {w:?}, observed order {order:.3}");
     assert!(order > 1.7 && order < 2.5, "order {order} ({w:?})");
@@ -54,7 +57,10 @@ fn vanishing_pocket_is_the_plain_pad() {
     let pocket81 = load(taper(), &p, 81, 20e-6);
     let err = (plain81 - plain41).abs() / 3.0;
     eprintln!("plain {plain81}, vanishing pocket {pocket81}, plain error estimate {err:.3e}");
-    assert!((pocket81 - plain81).abs() < err, "{pocket81} vs {plain81} (err {err})");
+    assert!(
+        (pocket81 - plain81).abs() < err,
+        "{pocket81} vs {plain81} (err {err})"
+    );
 }
 
 /// Taper-land pads (taper 30 um over 60 % of the arc) with a deep recess (0.2 mm, about ten
@@ -89,8 +95,8 @@ fn deep_recess_lowers_friction_more_on_short_pads() {
         // Mean pressure 1 MPa over the pads.
         let w = 1e6 * 6.0 * l_over_b * b * b;
         let solve = |p: &[Pocket]| {
-            let m = ThrustModel::with_pockets(bearing, p, 41, 41, Cavitation::SwiftStieber)
-                .unwrap();
+            let m =
+                ThrustModel::with_pockets(bearing, p, 41, 41, Cavitation::SwiftStieber).unwrap();
             m.for_load(w, &op(), 1.0, &nw).unwrap().outputs
         };
         let (plain, deep) = (solve(&[]), solve(&recess));
@@ -106,5 +112,8 @@ fn deep_recess_lowers_friction_more_on_short_pads() {
         );
         reductions.push(red);
     }
-    assert!(reductions[0] > 0.0 && reductions[1] > reductions[0], "{reductions:?}");
+    assert!(
+        reductions[0] > 0.0 && reductions[1] > reductions[0],
+        "{reductions:?}"
+    );
 }

@@ -559,7 +559,11 @@ impl RadialMap {
         (0..n)
             .map(|j| {
                 let lo = if j > 0 { 0.5 * (z[j - 1] + z[j]) } else { z[0] };
-                let hi = if j + 1 < n { 0.5 * (z[j] + z[j + 1]) } else { z[n - 1] };
+                let hi = if j + 1 < n {
+                    0.5 * (z[j] + z[j + 1])
+                } else {
+                    z[n - 1]
+                };
                 let (a, b) = (self.radius(lo), self.radius(hi));
                 if k == 0 {
                     (b / a).ln()
@@ -573,7 +577,10 @@ impl RadialMap {
     /// of the assembly for `k = 2`.
     pub fn row_weights_zbar(&self, grid: &Grid, k: i32) -> Vec<f64> {
         let w = self.half_width();
-        self.row_weights(grid, k).into_iter().map(|v| v / w).collect()
+        self.row_weights(grid, k)
+            .into_iter()
+            .map(|v| v / w)
+            .collect()
     }
 }
 

@@ -138,8 +138,8 @@ pub fn radial_flows(grid: &Grid, map: &RadialMap, h: &Field, p: &[f64]) -> [f64;
             }
             let hf = h.face_z[i + jf * nt];
             let dz = (z[ji] - z[je]).abs();
-            let pressure = hf * hf * hf * grid.dtheta(i) * (pi - p[grid.idx(i, je)])
-                / (12.0 * w * dz);
+            let pressure =
+                hf * hf * hf * grid.dtheta(i) * (pi - p[grid.idx(i, je)]) / (12.0 * w * dz);
             let couette = 0.5 * w2[je] * (h.face_t[i - 1 + je * nft] - h.face_t[i + je * nft]);
             q += pressure + couette;
         }
@@ -253,7 +253,11 @@ mod tests {
         let total: f64 = w.iter().sum();
         let want = (1.0 - 0.16) / 2.0 / map.half_width();
         assert!((total - want).abs() < 1e-14 * want, "{total} vs {want}");
-        assert!(Reynolds::new(grid, 1.0).unwrap().pattern.source_dz.is_none());
+        assert!(Reynolds::new(grid, 1.0)
+            .unwrap()
+            .pattern
+            .source_dz
+            .is_none());
         assert!((map.radius(-1.0) - 0.4).abs() < 1e-15 && (map.radius(1.0) - 1.0).abs() < 1e-15);
         assert!((map.zbar(map.radius(0.3)) - 0.3).abs() < 1e-14);
     }

@@ -109,7 +109,10 @@ fn wide_step_pad_is_the_rayleigh_step() {
             ps * (beta - t) / (beta - ts)
         };
         let got = sol.p[g.idx(i, jm)];
-        assert!((got - want).abs() < 1e-5 * ps, "node {i}: {got:.8e} vs {want:.8e}");
+        assert!(
+            (got - want).abs() < 1e-5 * ps,
+            "node {i}: {got:.8e} vs {want:.8e}"
+        );
     }
 }
 
@@ -156,7 +159,10 @@ fn squeeze_response_is_the_annulus_closed_form() {
     for j in 1..g.nz() - 1 {
         let got = resp[0].velocity[g.idx(im, j)];
         let want = exact(map.radius(g.z()[j]));
-        assert!((got - want).abs() < 1e-3 * peak, "row {j}: {got:.6e} vs {want:.6e}");
+        assert!(
+            (got - want).abs() < 1e-3 * peak,
+            "row {j}: {got:.6e} vs {want:.6e}"
+        );
         // A uniform film derivative gives no displacement response (no Couette change and
         // no static pressure).
         assert!(resp[0].displacement[g.idx(im, j)].abs() < 1e-12);

@@ -70,7 +70,8 @@ impl ThrustBearing {
                 circumferential,
                 ..
             } => {
-                if !(radial > 0.0 && radial < 1.0) || !(circumferential > 0.0 && circumferential < 1.0)
+                if !(radial > 0.0 && radial < 1.0)
+                    || !(circumferential > 0.0 && circumferential < 1.0)
                 {
                     return bad(format!(
                         "pivot must lie inside the pad: radial {radial} and circumferential \
@@ -86,7 +87,9 @@ impl ThrustBearing {
                     return bad(format!("taper depth must be positive, got {taper_m} m"));
                 }
                 if !(land_fraction >= 0.0 && land_fraction < 1.0) {
-                    return bad(format!("land fraction must be in [0, 1), got {land_fraction}"));
+                    return bad(format!(
+                        "land fraction must be in [0, 1), got {land_fraction}"
+                    ));
                 }
             }
             Support::Step {
@@ -97,7 +100,9 @@ impl ThrustBearing {
                     return bad(format!("step height must be positive, got {step_m} m"));
                 }
                 if !(step_fraction > 0.0 && step_fraction < 1.0) {
-                    return bad(format!("step fraction must be in (0, 1), got {step_fraction}"));
+                    return bad(format!(
+                        "step fraction must be in (0, 1), got {step_fraction}"
+                    ));
                 }
             }
         }

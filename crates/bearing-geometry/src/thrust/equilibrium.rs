@@ -178,7 +178,12 @@ impl ThrustModel {
     /// the pivot there (`Q_pitch <= 0`), no converging tilt has zero moment about the pivot
     /// and the pad carries no load (a centrally pivoted flat pad). Returns the
     /// factorizations it took.
-    fn check_pivot(&self, h: f64, target: Option<f64>, op: &Operating) -> Result<usize, GeometryError> {
+    fn check_pivot(
+        &self,
+        h: f64,
+        target: Option<f64>,
+        op: &Operating,
+    ) -> Result<usize, GeometryError> {
         let st = PadState::aligned(h, 1e-3 * h / self.pitch_lever(), 0.0);
         let ps = self.solve_pad(&st, None)?;
         if ps.q[1] > 0.0 {
@@ -195,7 +200,9 @@ impl ThrustModel {
                 "{} N: the pads pivoted at {circ:.3} of the arc carry no load (at a nearly \
                  parallel film the centre of pressure already lies downstream of the pivot, \
                  so no converging tilt has zero moment about it)",
-                target.map_or(f64::NAN, |w| w * self.bearing.pads as f64 * self.force_unit(op))
+                target.map_or(f64::NAN, |w| w
+                    * self.bearing.pads as f64
+                    * self.force_unit(op))
             ),
             residual: ps.q[1] / ps.q[0],
             iterations: 0,
@@ -251,11 +258,15 @@ impl ThrustModel {
                 circumferential, ..
             } => format!(
                 "{} N on pads pivoted at {circumferential:.3} of the arc",
-                target.map_or(f64::NAN, |w| w * self.bearing.pads as f64 * self.force_unit(op))
+                target.map_or(f64::NAN, |w| w
+                    * self.bearing.pads as f64
+                    * self.force_unit(op))
             ),
             _ => format!(
                 "{} N",
-                target.map_or(f64::NAN, |w| w * self.bearing.pads as f64 * self.force_unit(op))
+                target.map_or(f64::NAN, |w| w
+                    * self.bearing.pads as f64
+                    * self.force_unit(op))
             ),
         };
         let fail = |res: &[f64], iterations: usize| GeometryError::NotConverged {
@@ -269,7 +280,11 @@ impl ThrustModel {
             }
             iterations += 1;
             // Unknowns: [ln h_p if target] + free tilts.
-            let cols: Vec<usize> = target.iter().map(|_| 0).chain(free.iter().copied()).collect();
+            let cols: Vec<usize> = target
+                .iter()
+                .map(|_| 0)
+                .chain(free.iter().copied())
+                .collect();
             let n = cols.len();
             let q0 = ps.q[0];
             let mut jac = DMatrix::<f64>::zeros(n, n);

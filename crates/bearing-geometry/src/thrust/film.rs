@@ -333,7 +333,11 @@ impl PadGeometry {
         for &(kf, p, ww, we) in &self.jump_faces {
             let hf = h.face_z[kf];
             let c = [st.h_pivot, st.pitch, st.roll, st.collar[0], st.collar[1]];
-            let cont: f64 = c.iter().zip(&self.modes).map(|(a, m)| a * m.face_z[kf]).sum();
+            let cont: f64 = c
+                .iter()
+                .zip(&self.modes)
+                .map(|(a, m)| a * m.face_z[kf])
+                .sum();
             let (_, d) = effective_cube(cont, p, ww, we);
             f.face_z[kf] *= d / (3.0 * hf * hf);
         }

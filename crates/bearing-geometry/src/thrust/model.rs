@@ -113,9 +113,20 @@ impl ThrustModel {
     }
 
     /// Solve one pad in state `st` (warm-started from an active set).
-    pub fn solve_pad(&self, st: &PadState, warm: Option<&[bool]>) -> Result<PadSolve, GeometryError> {
+    pub fn solve_pad(
+        &self,
+        st: &PadState,
+        warm: Option<&[bool]>,
+    ) -> Result<PadSolve, GeometryError> {
         let h = self.pad.film(st);
-        if let Some(m) = h.node.iter().chain(&h.face_t).chain(&h.face_z).copied().reduce(f64::min) {
+        if let Some(m) = h
+            .node
+            .iter()
+            .chain(&h.face_t)
+            .chain(&h.face_z)
+            .copied()
+            .reduce(f64::min)
+        {
             if !(m > 0.0) {
                 return Err(GeometryError::Invalid(format!(
                     "the collar touches the pad (film {:.3e} m)",
@@ -123,7 +134,9 @@ impl ThrustModel {
                 )));
             }
         }
-        let sol = self.solver.solve(&h, self.cavitation, &Edges::ambient(), warm)?;
+        let sol = self
+            .solver
+            .solve(&h, self.cavitation, &Edges::ambient(), warm)?;
         let q = self.generalized(&sol.p);
         Ok(PadSolve { state: *st, sol, q })
     }
@@ -168,11 +181,7 @@ impl ThrustModel {
         let r = self.bearing.outer_m;
         let w = op.speed_rad_s;
         let flow_unit = w * r * r * c;
-        let torque = polar::friction_torque(g, map, h, p)
-            * op.viscosity_pa_s
-            * w
-            * r.powi(4)
-            / c;
+        let torque = polar::friction_torque(g, map, h, p) * op.viscosity_pa_s * w * r.powi(4) / c;
         let [qi, qo] = polar::radial_flows(g, map, h, p);
         let hmin = h.node.iter().copied().fold(f64::INFINITY, f64::min);
         Outputs {

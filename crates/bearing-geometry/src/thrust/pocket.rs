@@ -24,7 +24,11 @@ pub struct Pocket {
 
 impl Pocket {
     /// Checked: strictly inside the pad, non-empty, positive depth.
-    pub fn new(radial: [f64; 2], circumferential: [f64; 2], depth_m: f64) -> Result<Pocket, GeometryError> {
+    pub fn new(
+        radial: [f64; 2],
+        circumferential: [f64; 2],
+        depth_m: f64,
+    ) -> Result<Pocket, GeometryError> {
         for (what, [lo, hi]) in [("radial", radial), ("circumferential", circumferential)] {
             if !(lo > 0.0 && hi < 1.0 && hi > lo) {
                 return Err(GeometryError::Invalid(format!(
@@ -56,7 +60,9 @@ pub fn check_pockets(pockets: &[Pocket]) -> Result<(), GeometryError> {
     for (i, p) in pockets.iter().enumerate() {
         for (j, q) in pockets.iter().enumerate().skip(i + 1) {
             if p.overlaps(q) {
-                return Err(GeometryError::Invalid(format!("pockets {i} and {j} overlap")));
+                return Err(GeometryError::Invalid(format!(
+                    "pockets {i} and {j} overlap"
+                )));
             }
         }
     }
@@ -87,7 +93,11 @@ pub fn nodes_through(a: f64, b: f64, n: usize, breaks: &[f64]) -> Result<Nodes, 
 /// every edge in `faces` (strictly inside): the two nodes at `edge -+ delta`, `delta` half the
 /// base spacing (less where edges are close), the gaps between filled uniformly.
 pub fn nodes_with_faces(n: usize, faces: &[f64]) -> Result<Nodes, GeometryError> {
-    let mut e: Vec<f64> = faces.iter().copied().filter(|&x| x > -1.0 && x < 1.0).collect();
+    let mut e: Vec<f64> = faces
+        .iter()
+        .copied()
+        .filter(|&x| x > -1.0 && x < 1.0)
+        .collect();
     e.sort_by(f64::total_cmp);
     e.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
     if e.is_empty() {

@@ -145,7 +145,10 @@ pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
         if v > 0.0 && v.is_finite() {
             Ok(())
         } else {
-            Err(rule(key, format!("must be positive and finite, got {}", num(v))))
+            Err(rule(
+                key,
+                format!("must be positive and finite, got {}", num(v)),
+            ))
         }
     };
     positive("bearing.pads.arc-deg", p.arc_deg)?;
@@ -175,7 +178,10 @@ pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
         if v > 0.0 && v < 1.0 {
             Ok(())
         } else {
-            Err(rule(key, format!("must be in (0, 1) (inside the pad), got {}", num(v))))
+            Err(rule(
+                key,
+                format!("must be in (0, 1) (inside the pad), got {}", num(v)),
+            ))
         }
     };
     let support = match raw.support {
@@ -185,7 +191,10 @@ pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
             pivot,
         } => {
             open_fraction("bearing.support.pivot-radial", pivot_radial)?;
-            open_fraction("bearing.support.pivot-circumferential", pivot_circumferential)?;
+            open_fraction(
+                "bearing.support.pivot-circumferential",
+                pivot_circumferential,
+            )?;
             Support::Tilting {
                 radial: pivot_radial,
                 circumferential: pivot_circumferential,
@@ -295,14 +304,26 @@ support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, p
     #[test]
     fn bad_input_names_the_key() {
         let cases = [
-            ("pivot-radial = 0.5", "pivot-radial = 1.2", "bearing.support.pivot-radial"),
+            (
+                "pivot-radial = 0.5",
+                "pivot-radial = 1.2",
+                "bearing.support.pivot-radial",
+            ),
             (
                 "pivot-circumferential = 0.6",
                 "pivot-circumferential = 0.0",
                 "bearing.support.pivot-circumferential",
             ),
-            ("outer-radius-m = 0.12", "outer-radius-m = 0.05", "bearing.pads.outer-radius-m"),
-            ("inner-radius-m = 0.06", "inner-radius-m = -0.06", "bearing.pads.inner-radius-m"),
+            (
+                "outer-radius-m = 0.12",
+                "outer-radius-m = 0.05",
+                "bearing.pads.outer-radius-m",
+            ),
+            (
+                "inner-radius-m = 0.06",
+                "inner-radius-m = -0.06",
+                "bearing.pads.inner-radius-m",
+            ),
             ("count = 8", "count = 0", "bearing.pads.count"),
             ("arc-deg = 36.0", "arc-deg = 50.0", "bearing.pads.arc-deg"),
         ];
