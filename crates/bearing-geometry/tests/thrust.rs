@@ -417,8 +417,8 @@ fn collar_coefficients_are_isotropic_and_per_pad_invariant() {
                 "{n} pads: {mat:?}"
             );
             let r = b.outer_m;
-            for j in 1..3 {
-                assert!(mat[0][j].abs() < 1e-10 * s / r && mat[j][0].abs() < 1e-10 * s);
+            for (j, row) in mat.iter().enumerate().skip(1) {
+                assert!(mat[0][j].abs() < 1e-10 * s / r && row[0].abs() < 1e-10 * s);
             }
         }
         per_pad.push((p.kzz_n_per_m / n as f64, p.czz_n_s_per_m / n as f64));

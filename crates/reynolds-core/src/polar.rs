@@ -162,8 +162,8 @@ pub fn perturb(
         .iter()
         .map(|d| {
             let mut f = (*d).clone();
-            for j in 0..grid.nz() {
-                let s = w2[j] / grid.dz(j);
+            for (j, wj) in w2.iter().enumerate() {
+                let s = wj / grid.dz(j);
                 for i in 0..grid.nt() {
                     f.node[grid.idx(i, j)] *= s;
                 }

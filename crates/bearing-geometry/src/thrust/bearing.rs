@@ -70,9 +70,8 @@ impl ThrustBearing {
                 circumferential,
                 ..
             } => {
-                if !(radial > 0.0 && radial < 1.0)
-                    || !(circumferential > 0.0 && circumferential < 1.0)
-                {
+                let inside = |v: f64| v > 0.0 && v < 1.0;
+                if !(inside(radial) && inside(circumferential)) {
                     return bad(format!(
                         "pivot must lie inside the pad: radial {radial} and circumferential \
                          {circumferential} must be in (0, 1)"
@@ -86,7 +85,7 @@ impl ThrustBearing {
                 if !(taper_m > 0.0) || !taper_m.is_finite() {
                     return bad(format!("taper depth must be positive, got {taper_m} m"));
                 }
-                if !(land_fraction >= 0.0 && land_fraction < 1.0) {
+                if !(0.0..1.0).contains(&land_fraction) {
                     return bad(format!(
                         "land fraction must be in [0, 1), got {land_fraction}"
                     ));
