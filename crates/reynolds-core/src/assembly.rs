@@ -115,8 +115,9 @@ pub(crate) struct Pattern {
     /// A polar (sector) domain: the radial map of its rows (see [`Reynolds::polar`]).
     pub radial: Option<RadialMap>,
     /// Source widths of the rows: `int rho^2 dzbar` over each row's control volume for a
-    /// polar domain (the Couette and squeeze weight `r^2`), `None` for a journal film, whose
-    /// source widths are the control-volume widths `dz_j`.
+    /// polar domain (the Couette weight `r^2`; `crate::polar::perturb` applies the same
+    /// weight to the squeeze term), `None` for a journal film, whose source widths are the
+    /// control-volume widths `dz_j`.
     pub source_dz: Option<Vec<f64>>,
 }
 

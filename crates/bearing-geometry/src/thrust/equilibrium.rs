@@ -13,8 +13,12 @@
 //!
 //! A centrally pivoted flat pad has no solution: its pressure's centre lies downstream of
 //! the pad's middle for every converging tilt, so the pitch moment vanishes only at zero or
-//! negative pitch, where the film carries no load; the iteration reports that
-//! ([`GeometryError::NotConverged`] naming the pivot) rather than a load.
+//! negative pitch, where the film carries no load (the iterates tilt back towards parallel
+//! and thin the film without end). When the iteration fails on tilting pads, a scan from a
+//! nearly parallel film up to a film ratio of 11 ([`ThrustModel::scan_pitch`]) either
+//! brackets a stable tilt to start again from (pads with pockets can have the pitch moment
+//! change sign more than once) or shows the moment closing the pad at every tilt, and the
+//! error then says the pads carry no load ([`GeometryError::NotConverged`] naming the pivot).
 //!
 //! The coefficients at the solved point are in [`super::coefficients`].
 
@@ -171,23 +175,44 @@ impl ThrustModel {
         h / (2.0 * xt - xl)
     }
 
-    /// Whether a tilting pad can carry load: at a nearly parallel film (film ratio
-    /// `1 + 1e-3` across the pad) the centre of pressure lies at its most upstream position
-    /// (it moves downstream as the tilt grows, from the middle of a flat pad at zero tilt
-    /// towards the trailing edge, as on the plane slider); if it already lies downstream of
-    /// the pivot there (`Q_pitch <= 0`), no converging tilt has zero moment about the pivot
-    /// and the pad carries no load (a centrally pivoted flat pad). Returns the
-    /// factorizations it took.
-    fn check_pivot(
+    /// A starting pitch for tilting pads whose first iteration failed: the pitch moment
+    /// about the pivot at the pivot film `h` over film ratios `1 + K` across the pad at its
+    /// outer radius (leading over trailing edge), `K = 1e-3 .. 10`; the first change from a moment that opens the pad (`Q_pitch > 0`) to
+    /// one that closes it brackets a stable tilt, and the start is its geometric middle. With
+    /// the moment closing at every ratio (the centre of pressure downstream of the pivot: a
+    /// centrally pivoted flat pad) no converging tilt has zero moment and the pads carry no
+    /// load: that is the error. Returns the start and the factorizations taken.
+    fn scan_pitch(
         &self,
         h: f64,
+        collar: [f64; 2],
         target: Option<f64>,
         op: &Operating,
-    ) -> Result<usize, GeometryError> {
-        let st = PadState::aligned(h, 1e-3 * h / self.pitch_lever(), 0.0);
-        let ps = self.solve_pad(&st, None)?;
-        if ps.q[1] > 0.0 {
-            return Ok(ps.sol.factorizations);
+    ) -> Result<(f64, usize), GeometryError> {
+        const RATIOS: [f64; 9] = [1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0, 3.0, 10.0];
+        let p = &self.pad;
+        // At the outer radius, where the tilt moves the film most.
+        let (xl, xt) = (p.xy(0.0, 1.0).0, p.xy(p.beta, 1.0).0);
+        let mut factorizations = 0;
+        let mut last: Option<(f64, f64)> = None;
+        let mut warm: Option<Vec<bool>> = None;
+        let mut worst = f64::NEG_INFINITY;
+        for k in RATIOS {
+            // (h - pitch xl) / (h - pitch xt) = 1 + k
+            let pitch = k * h / ((1.0 + k) * xt - xl);
+            let mut st = PadState::aligned(h, pitch, 0.0);
+            st.collar = collar;
+            let ps = self.solve_pad(&st, warm.as_deref())?;
+            factorizations += ps.sol.factorizations;
+            let m = ps.q[1] / ps.q[0].max(1e-300);
+            worst = worst.max(m);
+            if let Some((p0, m0)) = last {
+                if m0 > 0.0 && m <= 0.0 {
+                    return Ok(((p0 * pitch).sqrt(), factorizations));
+                }
+            }
+            last = Some((pitch, m));
+            warm = Some(ps.sol.active_set().to_vec());
         }
         let circ = match self.bearing.support {
             Support::Tilting {
@@ -195,24 +220,22 @@ impl ThrustModel {
             } => circumferential,
             _ => f64::NAN,
         };
+        let load = target.map_or(f64::NAN, |w| {
+            w * self.bearing.pads as f64 * self.force_unit(op)
+        });
+        let why = if worst <= 0.0 {
+            "carry no load (the centre of pressure lies downstream of the pivot at every film \
+             ratio from 1.001 to 11 across the pad, so no converging tilt has zero moment about \
+             it)"
+        } else {
+            "found no stable tilt (the pitch moment about the pivot does not change from \
+             opening to closing between film ratios 1.001 and 11 across the pad)"
+        };
         Err(GeometryError::NotConverged {
-            target: format!(
-                "{} N: the pads pivoted at {circ:.3} of the arc carry no load (at a nearly \
-                 parallel film the centre of pressure already lies downstream of the pivot, \
-                 so no converging tilt has zero moment about it)",
-                target.map_or(f64::NAN, |w| w
-                    * self.bearing.pads as f64
-                    * self.force_unit(op))
-            ),
-            residual: ps.q[1] / ps.q[0],
+            target: format!("{load} N: the pads pivoted at {circ:.3} of the arc {why}"),
+            residual: worst,
             iterations: 0,
         })
-    }
-
-    /// `X_trailing - X_leading` at the pivot radius (units of `R`).
-    fn pitch_lever(&self) -> f64 {
-        let p = &self.pad;
-        p.xy(p.beta, p.rho_p).0 - p.xy(0.0, p.rho_p).0
     }
 
     fn residual(&self, ps: &PadSolve, target: Option<f64>) -> Vec<f64> {
@@ -227,7 +250,10 @@ impl ThrustModel {
     }
 
     /// One pad in equilibrium from the pivot film `h0` (dimensionless; the start where a
-    /// pad load `target` is prescribed) under the collar-tilt components `collar`.
+    /// pad load `target` is prescribed) under the collar-tilt components `collar`. Tilting
+    /// pads start with the leading-edge film twice the trailing one; if that iteration fails,
+    /// once more from the tilt that [`ThrustModel::scan_pitch`] brackets (or its error: the
+    /// pads carry no load).
     pub fn equilibrium(
         &self,
         h0: f64,
@@ -236,17 +262,33 @@ impl ThrustModel {
         op: &Operating,
         newton: &NewtonOptions,
     ) -> Result<PadEquilibrium, GeometryError> {
+        let first = self.newton_from(h0, self.start_pitch(h0), target, collar, op, newton);
+        if first.is_ok() || self.free_dofs().is_empty() {
+            return first;
+        }
+        let (pitch, spent) = self.scan_pitch(h0, collar, target, op)?;
+        let mut eq = self.newton_from(h0, pitch, target, collar, op, newton)?;
+        eq.factorizations += spent;
+        Ok(eq)
+    }
+
+    fn newton_from(
+        &self,
+        h0: f64,
+        pitch0: f64,
+        target: Option<f64>,
+        collar: [f64; 2],
+        op: &Operating,
+        newton: &NewtonOptions,
+    ) -> Result<PadEquilibrium, GeometryError> {
         let free = self.free_dofs();
         let mut st = PadState {
             h_pivot: h0,
-            pitch: self.start_pitch(h0),
+            pitch: pitch0,
             roll: 0.0,
             collar,
         };
         let mut factorizations = 0;
-        if !free.is_empty() {
-            factorizations += self.check_pivot(h0, target, op)?;
-        }
         let mut ps = self.solve_pad(&st, None)?;
         factorizations += ps.sol.factorizations;
         let mut mats = self.matrices(&ps, PAD_DOFS)?;
