@@ -21,6 +21,10 @@ pub struct Extra {
     pub mirror: f64,
     /// Whether the value is also a CSV column (after the coefficients); HDF5 only otherwise.
     pub csv: bool,
+    /// Per table row of the point (row-major over the algebra axes, the frequency fastest)
+    /// for a value that changes along them (a coefficient reduced per excitation frequency);
+    /// empty: `value` for every row.
+    pub per_row: Vec<f64>,
 }
 
 impl Extra {
@@ -33,7 +37,21 @@ impl Extra {
             value,
             mirror: 1.0,
             csv: false,
+            per_row: Vec::new(),
         }
+    }
+
+    /// A value per table row of the point (`values[a]` for row `a`); `value` holds the
+    /// first row's.
+    pub fn rows(name: String, unit: &str, description: String, values: Vec<f64>) -> Extra {
+        let mut e = Extra::new(
+            name,
+            unit,
+            description,
+            values.first().copied().unwrap_or(f64::NAN),
+        );
+        e.per_row = values;
+        e
     }
 
     /// The same value, also written as a CSV column.
@@ -86,6 +104,9 @@ impl PointRow {
         }
         for e in &mut self.extras {
             e.value *= e.mirror;
+            for v in &mut e.per_row {
+                *v *= e.mirror;
+            }
         }
         self
     }
@@ -117,6 +138,9 @@ pub struct PointSpec {
     pub target: Target,
     /// Running speed (rad/s) where the table is physical (`[operating]`): the point's speed.
     pub speed_rad_s: Option<f64>,
+    /// The point's load (N) in a table over speed x load: what a family with its own rows
+    /// ([`crate::family::RowKind::Own`], no journal Sommerfeld number) solves for.
+    pub load_n: Option<f64>,
     /// Index along the family's own equilibrium axes (row-major).
     pub family_index: usize,
     /// Frequency ratios (excitation / running speed) of the point's rows.

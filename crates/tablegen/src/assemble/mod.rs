@@ -10,7 +10,7 @@ pub mod dimensional;
 pub mod finite;
 
 use crate::config::{FrequencyAxis, Plan, PointAxis};
-use crate::family::{Coefficients, PointRow};
+use crate::family::{Coefficients, PointRow, RowKind};
 
 use crate::table::{Axis, Quantity, Table, SATURATED};
 use bearing_geometry::Dimensionless;
@@ -286,7 +286,16 @@ fn extras(r: &Rows) -> Vec<Quantity> {
             name: e.name.clone(),
             unit: e.unit.clone(),
             description: e.description.clone(),
-            values: r.per_point(&|_, p| p.extras.get(k).map(|e| e.value).unwrap_or(f64::NAN)),
+            values: if e.per_row.is_empty() {
+                r.per_point(&|_, p| p.extras.get(k).map(|e| e.value).unwrap_or(f64::NAN))
+            } else {
+                r.per_row(&|_, a, p| {
+                    p.extras
+                        .get(k)
+                        .and_then(|e| e.per_row.get(a).copied())
+                        .unwrap_or(f64::NAN)
+                })
+            },
         })
         .collect()
 }
@@ -326,11 +335,33 @@ fn csv_columns(axes: &[Axis], quantities: &[Quantity], n_point_axes: usize) -> V
 }
 
 fn attributes(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, String)> {
+    let mut a = attributes_common(plan, n_equilibrium_axes);
+    if let Some(op) = &plan.operating {
+        if let (true, Some(n)) = (plan.family.speed_bound(), op.speed_rpm) {
+            a.push((crate::actuation::SPEED_ATTRIBUTE.into(), format!("{n}")));
+        }
+        let values = [
+            op.diameter_m,
+            op.length_m,
+            op.clearance_m,
+            op.viscosity_pa_s,
+        ];
+        for (name, v) in PHYSICAL_ATTRIBUTES.iter().zip(values) {
+            a.push((name.to_string(), format!("{v}")));
+        }
+    }
+    a.extend(plan.family.attributes());
+    a
+}
+
+/// The root attributes of every journal table before the physical bearing's and the
+/// family's.
+fn attributes_common(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, String)> {
     let cavitation = match plan.cavitation {
         Cavitation::Gumbel => "gumbel (half-Sommerfeld)",
         Cavitation::SwiftStieber => "reynolds (Swift-Stieber)",
     };
-    let mut a: Vec<(String, String)> = vec![
+    vec![
         ("config".into(), plan.config_text.clone()),
         (
             EQUILIBRIUM_AXES_ATTRIBUTE.into(),
@@ -360,28 +391,97 @@ fn attributes(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, String)> {
                 plan.grid.circumferential, plan.grid.axial
             ),
         ),
+    ]
+}
+
+/// The CSV columns of a family with its own rows: the axes (the frequency ratio beside a
+/// frequency in hertz), then the family's CSV values.
+fn own_csv_columns(
+    axes: &[Axis],
+    quantities: &[Quantity],
+    first: Option<&PointRow>,
+) -> Vec<String> {
+    let mut columns: Vec<String> = axes.iter().map(|a| a.name.clone()).collect();
+    if quantities.iter().any(|q| q.name == "freq_ratio") {
+        columns.push("freq_ratio".into());
+    }
+    if let Some(first) = first {
+        columns.extend(
+            first
+                .extras
+                .iter()
+                .filter(|e| e.csv)
+                .map(|e| e.name.clone()),
+        );
+    }
+    columns
+}
+
+/// The root attributes of a table of a family with its own rows: no journal frame,
+/// groups or physical bearing (the family states its own).
+fn own_attributes(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, String)> {
+    let keep = [
+        "config",
+        EQUILIBRIUM_AXES_ATTRIBUTE,
+        "tool_version",
+        "bearing_type",
+        "equilibrium_unknowns",
+        "cavitation",
     ];
+    let mut a: Vec<(String, String)> = attributes_common(plan, n_equilibrium_axes)
+        .into_iter()
+        .filter(|(k, _)| keep.contains(&k.as_str()))
+        .collect();
+    a.push((
+        "grid".into(),
+        format!(
+            "{} x {} nodes per pad (circumferential x radial)",
+            plan.grid.circumferential, plan.grid.axial
+        ),
+    ));
     if let Some(op) = &plan.operating {
-        if let (true, Some(n)) = (plan.family.speed_bound(), op.speed_rpm) {
-            a.push((crate::actuation::SPEED_ATTRIBUTE.into(), format!("{n}")));
-        }
-        let values = [
-            op.diameter_m,
-            op.length_m,
-            op.clearance_m,
-            op.viscosity_pa_s,
-        ];
-        for (name, v) in PHYSICAL_ATTRIBUTES.iter().zip(values) {
-            a.push((name.to_string(), format!("{v}")));
-        }
+        a.push(("viscosity_pa_s".into(), format!("{}", op.viscosity_pa_s)));
     }
     a.extend(plan.family.attributes());
     a
 }
 
+/// The table of a family with its own rows ([`RowKind::Own`]).
+fn build_own_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
+    let mut axes = point_axes(plan);
+    for a in axes.iter_mut().filter(|a| a.name == "load_n") {
+        a.description = "static load W carried by the bearing".into();
+    }
+    axes.extend(plan.family.equilibrium_axes());
+    let n_equilibrium_axes = axes.len();
+    axes.extend(crate::actuation::gain_axes(&plan.gains));
+    axes.push(frequency_axis(plan));
+    let r = Rows {
+        rows,
+        nf: plan.n_algebra_points(),
+    };
+    let mut quantities: Vec<Quantity> = frequency_ratios(plan, &r).into_iter().collect();
+    quantities.extend(extras(&r));
+    let first = rows.iter().find_map(|x| x.as_ref().ok());
+    let csv_columns = own_csv_columns(&axes, &quantities, first);
+    let mut table = Table {
+        name: plan.name.clone(),
+        axes,
+        quantities,
+        status: r.status(),
+        csv_columns,
+        attributes: own_attributes(plan, n_equilibrium_axes),
+    };
+    finite::fail_non_finite(&mut table);
+    table
+}
+
 /// The table of a plan from the outcome of each equilibrium point (row-major over the
 /// plan's equilibrium axes; a point's error message becomes the `status` of its rows).
 pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
+    if plan.family.row_kind() == RowKind::Own {
+        return build_own_table(plan, rows);
+    }
     let mut axes = point_axes(plan);
     let n_point_axes = axes.len();
     axes.extend(plan.family.equilibrium_axes());

@@ -103,10 +103,20 @@ pub const FAMILIES: &[(&str, FamilyReader)] = &[
     ("lobed", journal::read_lobed),
     ("tilting-pad", tilting::read),
     ("multirecess", multirecess::read),
+    ("thrust-pad", thrust::read),
 ];
 
+/// The families whose rows are their own ([`crate::family::RowKind::Own`]): their
+/// `[operating]` is read without the journal diameter and clearance, before the family.
+pub const OWN_ROWS: &[&str] = &["thrust-pad"];
+
+/// Whether the config's `bearing.type` is one of [`OWN_ROWS`].
+pub fn own_rows(raw: &RawConfig) -> bool {
+    matches!(raw.bearing.get("type"), Some(toml::Value::String(s)) if OWN_ROWS.contains(&s.as_str()))
+}
+
 /// Bearing types that the design names but that are not built yet.
-pub const PLANNED: &[&str] = &["thrust-pad"];
+pub const PLANNED: &[&str] = &[];
 
 /// The whole file, each section as written.
 #[derive(Debug, Deserialize)]
@@ -214,13 +224,39 @@ impl Plan {
                 (Target::Sommerfeld(op.sommerfeld(n, w)), Some(n))
             }
         };
+        let load_n = match &self.points {
+            PointAxis::SpeedLoad { load_n, .. } => Some(load_n[ip % load_n.len()]),
+            _ => None,
+        };
         PointSpec {
             target,
             speed_rad_s: speed_rpm.map(operating::rad_s),
+            load_n,
             family_index,
             frequency_ratio: self.frequency.ratios(speed_rpm),
         }
     }
+}
+
+/// The discretization-error estimate of a family with its own rows: none (the estimate of
+/// [`crate::accuracy`] is written over the journal columns). Without `solver.accuracy` or
+/// `solver.error-estimate` in the file the table has none; asking for one is an error.
+fn own_rows_refinement(
+    s: &common::RawSolver,
+    refinement: crate::accuracy::Refinement,
+) -> Result<crate::accuracy::Refinement, ConfigError> {
+    let no = "this bearing type has no discretization-error estimate yet";
+    if s.accuracy.is_some() {
+        return Err(rule("solver.accuracy", no));
+    }
+    if s.error_estimate == Some(true) {
+        return Err(rule(
+            "solver.error-estimate",
+            format!("{no}: remove the key or give false"),
+        ));
+    }
+    let _ = refinement;
+    Ok(crate::accuracy::Refinement::Off)
 }
 
 /// Parse and validate a config.
@@ -293,8 +329,11 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         cavitation,
         grid,
         newton,
-        refinement,
+        mut refinement,
     } = common::solver(&raw.solver)?;
+    if family.row_kind() == crate::family::RowKind::Own {
+        refinement = own_rows_refinement(&raw.solver, refinement)?;
+    }
     let name = common::output_name(&raw.output)?;
     let plan = Plan {
         name,

@@ -1,5 +1,8 @@
 //! `[operating]`: the physical bearing (diameter, clearance, viscosity, the length from
-//! L/D), an optional single running speed, and the direction of rotation.
+//! L/D), an optional single running speed, and the direction of rotation. A family with its
+//! own rows ([`crate::family::RowKind::Own`], listed in [`super::OWN_ROWS`]: a thrust
+//! bearing, whose geometry is all in `[bearing]`) reads the lubricant only: its
+//! `diameter-m` and `clearance-m` are refused, and they are NaN in its [`Operating`].
 
 use super::{rule, ConfigError, RawConfig};
 use crate::number::num;
@@ -9,8 +12,9 @@ use serde::Deserialize;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 pub struct RawOperating {
-    pub diameter_m: f64,
-    pub clearance_m: f64,
+    /// Required by the journal families (checked in [`read`]).
+    pub diameter_m: Option<f64>,
+    pub clearance_m: Option<f64>,
     #[serde(default)]
     pub pad_thickness_m: f64,
     pub viscosity_pa_s: f64,
@@ -97,15 +101,35 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
     let Some(o) = &raw.operating else {
         return Ok(None);
     };
-    for (key, v) in [
-        ("operating.diameter-m", o.diameter_m),
-        ("operating.clearance-m", o.clearance_m),
+    let journal = !super::own_rows(raw);
+    let (diameter_m, clearance_m) = match (journal, o.diameter_m, o.clearance_m) {
+        (true, Some(d), Some(c)) => (d, c),
+        (true, None, _) => return Err(missing("diameter-m")),
+        (true, _, None) => return Err(missing("clearance-m")),
+        (false, None, None) => (f64::NAN, f64::NAN),
+        (false, d, _) => {
+            let key = if d.is_some() {
+                "diameter-m"
+            } else {
+                "clearance-m"
+            };
+            return Err(rule(
+                &format!("operating.{key}"),
+                "is not read by this bearing type: its geometry is all in [bearing]",
+            ));
+        }
+    };
+    let journal_keys = [
+        ("operating.diameter-m", diameter_m),
+        ("operating.clearance-m", clearance_m),
+    ];
+    for (key, v) in journal_keys.into_iter().filter(|_| journal).chain([
         ("operating.viscosity-pa-s", o.viscosity_pa_s),
         (
             "operating.speed-rpm",
             o.speed_rpm.filter(|&n| n != 0.0).unwrap_or(1.0),
         ),
-    ] {
+    ]) {
         if !(v > 0.0) || !v.is_finite() {
             return Err(rule(
                 key,
@@ -119,7 +143,7 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
     if !(o.pad_thickness_m >= 0.0) || !o.pad_thickness_m.is_finite() {
         return Err(rule("operating.pad-thickness-m", "must be finite and >= 0"));
     }
-    if !(o.clearance_m < 0.1 * o.diameter_m) {
+    if journal && !(clearance_m < 0.1 * diameter_m) {
         return Err(rule(
             "operating.clearance-m",
             "must be well below the diameter",
@@ -127,14 +151,19 @@ pub fn read(raw: &RawConfig) -> Result<Option<Operating>, ConfigError> {
     }
     let ld = super::common::length_to_diameter(&raw.bearing).unwrap_or(f64::NAN);
     Ok(Some(Operating {
-        diameter_m: o.diameter_m,
-        length_m: ld * o.diameter_m,
-        clearance_m: o.clearance_m,
+        diameter_m,
+        length_m: ld * diameter_m,
+        clearance_m,
         pad_thickness_m: o.pad_thickness_m,
         viscosity_pa_s: o.viscosity_pa_s,
         speed_rpm: o.speed_rpm.filter(|&n| n != 0.0),
         rotation: o.rotation,
     }))
+}
+
+/// A journal bearing's required `[operating]` key that the file does not give.
+fn missing(key: &str) -> ConfigError {
+    ConfigError::Parse(format!("[operating]: missing field `{key}`"))
 }
 
 /// Whether the config gives `operating.speed-rpm = 0` (a journal at rest).

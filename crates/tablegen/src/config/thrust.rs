@@ -15,15 +15,20 @@
 //! same on every pad, strictly inside it, not overlapping); a pocket's `supply-pressure-pa`
 //! and `restrictor` (jacking) are not modelled yet and are refused by name.
 //!
-//! Not yet registered in [`super::FAMILIES`] (the type stays in [`super::PLANNED`]): the
-//! table builder writes the journal columns of every family and `[operating]` takes the
-//! bearing length from `length-to-diameter`, so a thrust table needs the family to declare
-//! its own columns first (docs/thrust.md, "Tables").
+//! The rest of a thrust config ([`read`]): `[operating]` gives the lubricant
+//! (`viscosity-pa-s`; no `diameter-m` or `clearance-m`, the geometry is in `[bearing]`), the
+//! points are `sweep.speed-rpm` (or `operating.speed-rpm`) x `sweep.load-n`, the excitation
+//! `sweep.frequency-ratio` or `sweep.frequency-hz` (positive: the tilts are condensed at a
+//! nonzero frequency), and `solver.grid` is the nodes per pad (circumferential x radial,
+//! `axial` in the key). Rotation y-to-x and pad thickness are refused (not modelled).
 
-use super::{rule, ConfigError};
+use super::{rule, ConfigError, Section};
+use crate::family::thrust::ThrustPads;
+use crate::family::Family;
 use crate::number::num;
 use bearing_geometry::thrust::{PivotKind, Pocket, Support, ThrustBearing};
 use serde::Deserialize;
+use std::sync::Arc;
 
 /// Most pads.
 pub const MAX_PADS: i64 = 36;
@@ -85,6 +90,62 @@ enum RawSupport {
     TaperLand { taper_m: f64, land_fraction: f64 },
     #[serde(rename_all = "kebab-case")]
     Step { step_m: f64, step_fraction: f64 },
+}
+
+/// The thrust family of a config (see the module doc).
+pub fn read(section: &Section) -> Result<Arc<dyn Family>, ConfigError> {
+    let config = bearing(section.bearing)?;
+    let Some(op) = section.operating else {
+        return Err(rule(
+            "operating",
+            "a thrust bearing is physical: give [operating] viscosity-pa-s (and sweep.speed-rpm, sweep.load-n)",
+        ));
+    };
+    let sweep = &section.raw.sweep;
+    for (key, given) in [
+        ("sweep.eccentricity", sweep.eccentricity.is_some()),
+        ("sweep.sommerfeld", sweep.sommerfeld.is_some()),
+    ] {
+        if given {
+            return Err(rule(
+                key,
+                "a thrust table is over sweep.speed-rpm x sweep.load-n (journal axes are not read)",
+            ));
+        }
+    }
+    if sweep.load_n.is_none() {
+        return Err(rule(
+            "sweep.load-n",
+            "a thrust table is over sweep.speed-rpm x sweep.load-n: give the loads (N)",
+        ));
+    }
+    for (key, values) in [
+        ("sweep.frequency-ratio", &sweep.frequency_ratio),
+        ("sweep.frequency-hz", &sweep.frequency_hz),
+    ] {
+        if let Some(v) = values.iter().flatten().find(|&&v| !(v > 0.0)) {
+            return Err(rule(
+                key,
+                format!(
+                    "must be positive for a thrust bearing (the pad tilts are condensed at a nonzero frequency), got {}",
+                    num(*v)
+                ),
+            ));
+        }
+    }
+    if op.rotation != super::Rotation::XToY {
+        return Err(rule(
+            "operating.rotation",
+            "a thrust bearing turns from x towards y (the other direction is the mirrored pad layout, not modelled)",
+        ));
+    }
+    if op.pad_thickness_m != 0.0 {
+        return Err(rule(
+            "operating.pad-thickness-m",
+            "is not read by a thrust bearing",
+        ));
+    }
+    Ok(Arc::new(ThrustPads::new(config, op.viscosity_pa_s)))
 }
 
 /// The thrust bearing of a `[bearing]` table; every rule names its key.

@@ -16,6 +16,7 @@
 
 pub mod journal;
 pub mod multirecess;
+pub mod thrust;
 pub mod tilting;
 
 pub use crate::row::{Coefficients, Extra, PointRow, PointSpec, Target};
@@ -46,6 +47,20 @@ pub struct FilmDomains {
     /// Models the solver keeps for the whole sweep (one per running speed of a
     /// speed-bound bearing, per chamber pressure, ...).
     pub models: usize,
+}
+
+/// What a family's table rows hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RowKind {
+    /// A journal bearing's rows: the Sommerfeld number, eccentricity, the 2 x 2 coefficients
+    /// and Lund's stability ([`PointRow::statics`], [`crate::assemble::columns`]), their
+    /// dimensional counterparts with `[operating]`, and the family's extras.
+    Journal,
+    /// The family's own columns only: its [`Extra`]s (per point, or per row with
+    /// [`Extra::rows`]) after the table's axes, no journal columns or groups; its points
+    /// come as a physical speed and load ([`PointSpec::load_n`]), its `[operating]` is the
+    /// lubricant (no journal diameter or clearance). A thrust bearing.
+    Own,
 }
 
 /// A geometry family, validated from a config (see the module doc).
@@ -90,6 +105,10 @@ pub trait Family: Send + Sync + std::fmt::Debug {
     /// The actuation the family carries (active lubrication on its pads), if any.
     fn active(&self) -> Option<&bearing_geometry::ActiveLubrication> {
         None
+    }
+    /// What its rows hold (default: a journal bearing's columns).
+    fn row_kind(&self) -> RowKind {
+        RowKind::Journal
     }
     /// The film domains its solver will build for a table over `n_speeds` running speeds
     /// (0: not a table over speed).
