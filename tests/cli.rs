@@ -144,6 +144,14 @@ fn bundled_configs() -> Vec<PathBuf> {
     v
 }
 
+/// Whether a bundled config is a thrust bearing's: its table has its own columns, no
+/// journal ones (its layout is pinned in tests/thrust_cli.rs).
+fn is_thrust(config: &Path) -> bool {
+    fs::read_to_string(config)
+        .unwrap_or_default()
+        .contains("type = \"thrust-pad\"")
+}
+
 /// The `.csv` file that a sweep wrote into the otherwise empty `dir`, and its stem.
 fn written_table(dir: &Path) -> (String, PathBuf) {
     let names = file_names(dir);

@@ -104,10 +104,19 @@ fn tilting_table_sweeps_and_reads() {
     let first_number = value(&rows[0], "load_number");
     for (i, r) in rows.iter().enumerate() {
         assert_eq!(r["status"], "ok", "row {i}");
-        for c in ["hmin_m", "hpivot_m", "pmax_pa", "friction_power_w", "flow_in_m3_per_s"] {
+        for c in [
+            "hmin_m",
+            "hpivot_m",
+            "pmax_pa",
+            "friction_power_w",
+            "flow_in_m3_per_s",
+        ] {
             assert!(value(r, c) > 0.0, "row {i}: {c}");
         }
-        assert!(value(r, "hmin_m") < value(r, "hpivot_m"), "row {i}: tilted pad");
+        assert!(
+            value(r, "hmin_m") < value(r, "hpivot_m"),
+            "row {i}: tilted pad"
+        );
         // A tilting pad on a rigid pivot (isoviscous) has one dimensionless solution: its
         // load number does not depend on speed or load.
         let n = value(r, "load_number");
@@ -138,11 +147,18 @@ fn tilting_table_sweeps_and_reads() {
         let info = run(["info".as_ref(), out.join(file).as_os_str()]);
         info.expect_code(0);
         for q in ["kzz_n_per_m", "hpivot_m", "speed_rpm", "load_n"] {
-            assert!(info.stdout.contains(q), "{file}: info lacks {q}\n{}", info.stdout);
+            assert!(
+                info.stdout.contains(q),
+                "{file}: info lacks {q}\n{}",
+                info.stdout
+            );
         }
         assert!(info.stdout.contains("failed points: 0 of 27") || file.ends_with(".csv"));
     }
-    let info = run(["info".as_ref(), out.join("thrust_8pad_tilting.h5").as_os_str()]);
+    let info = run([
+        "info".as_ref(),
+        out.join("thrust_8pad_tilting.h5").as_os_str(),
+    ]);
     for q in ["k_z_z", "k_phix_phiy", "c_phiy_z", "flow_outer_m3_per_s"] {
         assert!(info.stdout.contains(q), "HDF5 full matrices: no {q}");
     }
@@ -172,7 +188,10 @@ fn tilting_table_sweeps_and_reads() {
 
 #[test]
 fn taper_land_coefficients_do_not_depend_on_frequency() {
-    let (r, tmp) = sweep_text(&config("thrust_6pad_taper_land.toml"), "thrust_6pad_taper_land");
+    let (r, tmp) = sweep_text(
+        &config("thrust_6pad_taper_land.toml"),
+        "thrust_6pad_taper_land",
+    );
     r.expect_code(0);
     let (_, rows) = rows(&tmp.path().join("out/thrust_6pad_taper_land.csv"));
     assert_eq!(rows.len(), 8);
@@ -241,6 +260,58 @@ fn bad_input_exits_2_naming_the_key() {
         let (r, tmp) = sweep_text(&text, "bad");
         r.expect_code(2).expect_stderr(&[key]);
         let out = tmp.path().join("out");
-        assert!(!out.exists() || file_names(&out).is_empty(), "{key}: a table was written");
+        assert!(
+            !out.exists() || file_names(&out).is_empty(),
+            "{key}: a table was written"
+        );
+    }
+}
+
+/// The golden thrust tables are reproduced, and the check can fail: `compare` reports kzz of
+/// one row off by 1 %.
+#[test]
+fn golden_thrust_tables_are_reproduced_and_a_perturbation_is_reported() {
+    let golden = repo_root().join("tables/golden");
+    for stem in ["thrust_8pad_tilting", "thrust_6pad_taper_land"] {
+        let (r, tmp) = sweep_text(&config(&format!("{stem}.toml")), stem);
+        r.expect_code(0);
+        let out = tmp.path().join("out");
+        for ext in ["csv", "h5"] {
+            let c = run([
+                "compare".as_ref(),
+                golden.join(format!("{stem}.{ext}")).as_os_str(),
+                out.join(format!("{stem}.{ext}")).as_os_str(),
+            ]);
+            c.expect_code(0);
+            assert!(c.stdout.starts_with("tables match"), "{}", c.stdout);
+        }
+        // kzz of row 1 times 1.01 (the table_id column dropped: it no longer matches).
+        let text = fs::read_to_string(golden.join(format!("{stem}.csv"))).unwrap();
+        let mut lines: Vec<Vec<String>> = text
+            .lines()
+            .map(|l| {
+                let mut f = split_csv_line(l);
+                f.pop();
+                f
+            })
+            .collect();
+        let k = lines[0].iter().position(|h| h == "kzz_n_per_m").unwrap();
+        let kzz = number(&lines[2][k], "kzz");
+        lines[2][k] = format!("{:?}", kzz * 1.01);
+        let perturbed = tmp.path().join("perturbed.csv");
+        let body: Vec<String> = lines.iter().map(|f| f.join(",")).collect();
+        fs::write(&perturbed, body.join("\n") + "\n").unwrap();
+        let c = run([
+            "compare".as_ref(),
+            golden.join(format!("{stem}.csv")).as_os_str(),
+            perturbed.as_os_str(),
+        ]);
+        c.expect_code(1);
+        assert!(
+            c.stdout.contains("1 value differs in kzz_n_per_m")
+                && c.stdout.contains("kzz_n_per_m at row 1"),
+            "{stem}: {}",
+            c.stdout
+        );
     }
 }

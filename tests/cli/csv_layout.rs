@@ -6,7 +6,7 @@ use super::*;
 fn csv_header_is_the_documented_column_list() {
     let mut seen_axes = BTreeSet::new();
     let golden = repo_root().join("tables/golden");
-    for config in bundled_configs() {
+    for config in bundled_configs().into_iter().filter(|c| !is_thrust(c)) {
         let tmp = tempfile::tempdir().unwrap();
         let out = tmp.path().join("out");
         sweep(&config, &out, &[]).expect_code(0);

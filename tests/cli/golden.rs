@@ -138,7 +138,11 @@ fn bundled_configs_reproduce_their_golden_tables() {
             assert!(c.stdout.starts_with("tables match"), "{}", c.stdout);
         }
 
-        // The golden check can fail: kxx of row 3 off by 1 %.
+        // The golden check can fail: kxx of row 3 off by 1 % (thrust tables: kzz, in
+        // tests/thrust_cli.rs).
+        if is_thrust(&config) {
+            continue;
+        }
         let row = 3;
         let perturbed = tmp.path().join("perturbed.csv");
         let s = perturb_csv(&gcsv, &perturbed, row, 1.01);

@@ -34,13 +34,19 @@ fn table_rows_are_the_model_solved_directly() {
     let plan = tablegen::parse(CONFIG).unwrap();
     let model = ThrustModel::new(bundled(), 30, 30, Cavitation::SwiftStieber).unwrap();
     let newton = plan.newton;
-    let (speed, load, nu) = (col(&t, "speed_rpm"), col(&t, "load_n"), col(&t, "freq_ratio"));
+    let (speed, load, nu) = (
+        col(&t, "speed_rpm"),
+        col(&t, "load_n"),
+        col(&t, "freq_ratio"),
+    );
     // Rows 0..27: check the first point of each speed and its three frequencies.
     for row in [0usize, 1, 2, 9, 10, 11, 24, 25, 26] {
         let op = Operating::new(0.03, speed[row] * std::f64::consts::PI / 30.0).unwrap();
         // The sweep solves at the point's first frequency ratio, then reduces at each.
         let p = model.for_load(load[row], &op, 0.5, &newton).unwrap();
-        let c = model.collar_coefficients(&p.matrices, nu[row], &op).unwrap();
+        let c = model
+            .collar_coefficients(&p.matrices, nu[row], &op)
+            .unwrap();
         let o = p.outputs;
         for (name, want) in [
             ("hmin_m", o.hmin_m),
@@ -73,7 +79,11 @@ fn load_number_is_the_stated_group() {
         let want = load[r] / 8.0 * hmin[r] * hmin[r] / (0.03 * u * l * l * w);
         // The group takes the load the film carries, the axis the target: they agree to the
         // load Newton's tolerance (1e-9 on ln W; 1e-8 allowed).
-        assert!((n[r] - want).abs() <= 1e-8 * want, "row {r}: {} vs {want}", n[r]);
+        assert!(
+            (n[r] - want).abs() <= 1e-8 * want,
+            "row {r}: {} vs {want}",
+            n[r]
+        );
     }
     // A finite sector pad carries less than the infinitely wide plane slider of the same
     // film ratio, and far more than nothing: 0 < load number < 0.16 (the wide slider's
@@ -91,7 +101,10 @@ fn fixed_pads_with_a_pocket_make_a_table() {
     let plain = sweep(include_str!("../../../configs/thrust_6pad_taper_land.toml"));
     let pocket = sweep(&text);
     // A deep recess over the taper end at equal load lowers the friction (docs/thrust.md).
-    let (a, b) = (col(&plain, "friction_power_w"), col(&pocket, "friction_power_w"));
+    let (a, b) = (
+        col(&plain, "friction_power_w"),
+        col(&pocket, "friction_power_w"),
+    );
     for r in 0..a.len() {
         assert!(b[r] < a[r], "row {r}: {} with the pocket vs {}", b[r], a[r]);
     }
