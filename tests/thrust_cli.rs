@@ -315,3 +315,29 @@ fn golden_thrust_tables_are_reproduced_and_a_perturbation_is_reported() {
         );
     }
 }
+
+/// Centrally pivoted flat pads carry no load: every point fails with the solver's reason,
+/// the sweep goes on, and the table keeps its columns (NaN values).
+#[test]
+fn central_pivot_fails_every_point_with_the_reason_and_keeps_the_columns() {
+    let text = config("thrust_8pad_tilting.toml").replacen(
+        "pivot-circumferential = 0.6",
+        "pivot-circumferential = 0.5",
+        1,
+    );
+    let (r, tmp) = sweep_text(&text, "central");
+    r.expect_code(0);
+    assert!(
+        r.stdout.contains("27 failed") || r.stdout.contains("9 failed"),
+        "{}",
+        r.stdout
+    );
+    let (header, rows) = rows(&tmp.path().join("out/thrust_8pad_tilting.csv"));
+    for c in THRUST_COLUMNS {
+        assert!(header.iter().any(|h| h == c), "missing column {c}");
+    }
+    for r in &rows {
+        assert!(r["status"].contains("carry no load"), "{}", r["status"]);
+        assert!(value(r, "kzz_n_per_m").is_nan());
+    }
+}

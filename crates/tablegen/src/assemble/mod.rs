@@ -275,9 +275,14 @@ fn dimensional_quantities(plan: &Plan, r: &Rows) -> Vec<Quantity> {
 
 /// HDF5-only values: names from the first computed point.
 fn extras(r: &Rows) -> Vec<Quantity> {
-    let Some(first) = r.rows.iter().find_map(|x| x.as_ref().ok()) else {
-        return Vec::new();
-    };
+    match r.rows.iter().find_map(|x| x.as_ref().ok()) {
+        Some(first) => extras_named(r, first),
+        None => Vec::new(),
+    }
+}
+
+/// HDF5-only values, named from `first`.
+fn extras_named(r: &Rows, first: &PointRow) -> Vec<Quantity> {
     first
         .extras
         .iter()
@@ -461,8 +466,16 @@ fn build_own_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
         nf: plan.n_algebra_points(),
     };
     let mut quantities: Vec<Quantity> = frequency_ratios(plan, &r).into_iter().collect();
-    quantities.extend(extras(&r));
-    let first = rows.iter().find_map(|x| x.as_ref().ok());
+    // Names from the first computed point, or the family's template where none was (every
+    // point failed, or a shard without points): the columns are the same either way.
+    let template = plan.family.row_template();
+    let first = rows
+        .iter()
+        .find_map(|x| x.as_ref().ok())
+        .or(template.as_ref());
+    if let Some(first) = first {
+        quantities.extend(extras_named(&r, first));
+    }
     let csv_columns = own_csv_columns(&axes, &quantities, first);
     let mut table = Table {
         name: plan.name.clone(),

@@ -110,6 +110,11 @@ pub trait Family: Send + Sync + std::fmt::Debug {
     fn row_kind(&self) -> RowKind {
         RowKind::Journal
     }
+    /// A family with its own rows: a row of NaN values holding the names, units and
+    /// descriptions of its columns, for a table (or shard) in which no point was computed.
+    fn row_template(&self) -> Option<PointRow> {
+        None
+    }
     /// The film domains its solver will build for a table over `n_speeds` running speeds
     /// (0: not a table over speed).
     fn film_domains(&self, n_speeds: usize) -> FilmDomains;

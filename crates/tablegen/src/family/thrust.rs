@@ -22,7 +22,9 @@
 use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, RowKind, SolveContext};
 use crate::config::thrust::ThrustConfig;
 use bearing_geometry::stability::Stability;
-use bearing_geometry::thrust::{CollarCoefficients, Operating, Support, ThrustModel, ThrustPoint};
+use bearing_geometry::thrust::{
+    CollarCoefficients, Operating, Outputs, Support, ThrustModel, ThrustPoint,
+};
 use bearing_geometry::{Dimensionless, GeometryError, NewtonOptions};
 
 /// Collar coordinates of the 3 x 3 matrices, in order.
@@ -102,6 +104,29 @@ impl Family for ThrustPads {
         ]
     }
 
+    fn row_template(&self) -> Option<PointRow> {
+        let nan = f64::NAN;
+        let outputs = Outputs {
+            load_n: nan,
+            hmin_m: nan,
+            hpivot_m: nan,
+            pitch_rad: nan,
+            roll_rad: nan,
+            pmax_pa: nan,
+            friction_torque_nm: nan,
+            friction_power_w: nan,
+            flow_in_m3_per_s: nan,
+            flow_trailing_m3_per_s: nan,
+            flow_inner_m3_per_s: nan,
+            flow_outer_m3_per_s: nan,
+        };
+        let coefficients = CollarCoefficients {
+            k: [[nan; 3]; 3],
+            c: [[nan; 3]; 3],
+        };
+        Some(thrust_row(&outputs, (nan, nan), &[coefficients]))
+    }
+
     fn film_domains(&self, _n_speeds: usize) -> FilmDomains {
         // One pad is solved for all (every pad sees the same film under the aligned collar).
         FilmDomains {
@@ -150,7 +175,7 @@ impl PointSolver for ThrustSolver {
             .iter()
             .map(|&nu| self.model.collar_coefficients(&tp.matrices, nu, &op))
             .collect::<Result<Vec<_>, _>>()?;
-        let row = thrust_row(&self.model, &tp, &op, &per_frequency);
+        let row = thrust_row(&tp.outputs, groups(&self.model, &tp, &op), &per_frequency);
         Ok((row, tp.factorizations))
     }
 }
@@ -201,14 +226,10 @@ pub fn groups(model: &ThrustModel, tp: &ThrustPoint, op: &Operating) -> (f64, f6
     (load_number, o.friction_torque_nm / (o.load_n * rm))
 }
 
-fn thrust_row(
-    model: &ThrustModel,
-    tp: &ThrustPoint,
-    op: &Operating,
-    per_frequency: &[CollarCoefficients],
-) -> PointRow {
-    let o = &tp.outputs;
-    let (load_number, friction_coefficient) = groups(model, tp, op);
+/// The row of a point's outputs, its (load number, friction coefficient) and its collar
+/// coefficients per frequency.
+fn thrust_row(o: &Outputs, groups: (f64, f64), per_frequency: &[CollarCoefficients]) -> PointRow {
+    let (load_number, friction_coefficient) = groups;
     let s = |n: &str| n.to_string();
     let point = |name: &str, unit: &str, description: &str, v: f64| {
         Extra::new(s(name), unit, s(description), v)
