@@ -140,7 +140,7 @@ impl Family for ThrustPads {
         ctx: SolveContext<'a>,
     ) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
         let model = ThrustModel::with_pockets(
-            self.config.bearing.clone(),
+            self.config.bearing,
             &self.config.pockets,
             ctx.grid.circumferential,
             ctx.grid.axial,
@@ -347,18 +347,16 @@ fn thrust_row(o: &Outputs, groups: (f64, f64), per_frequency: &[CollarCoefficien
         );
     }
     for (m, damping) in [("k", false), ("c", true)] {
-        for i in 0..3 {
-            for j in 0..3 {
+        for (i, qi) in COORDINATES.iter().enumerate() {
+            for (j, qj) in COORDINATES.iter().enumerate() {
                 let what = if damping { "damping" } else { "stiffness" };
                 extras.push(Extra::rows(
-                    format!("{m}_{}_{}", COORDINATES[i], COORDINATES[j]),
+                    format!("{m}_{qi}_{qj}"),
                     unit(i, j, damping),
                     format!(
-                        "collar {what}: {} along {} per {} along {}",
+                        "collar {what}: {} along {qi} per {} along {qj}",
                         if i == 0 { "force" } else { "moment" },
-                        COORDINATES[i],
                         if j == 0 { "displacement" } else { "tilt" },
-                        COORDINATES[j]
                     ),
                     rows(&|c| if damping { c.c[i][j] } else { c.k[i][j] }),
                 ));
