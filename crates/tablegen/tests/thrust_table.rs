@@ -138,4 +138,13 @@ fn thrust_newton_options_are_the_plan_s() {
     assert_eq!(plan.newton, NewtonOptions::default());
     assert_eq!(plan.bearing_kind, "thrust-pad");
     assert_eq!(plan.family.unknowns(), ["z", "phix", "phiy"]);
+    // The family's row kind and the list [operating] is read by agree.
+    assert_eq!(plan.family.row_kind(), tablegen::family::RowKind::Own);
+    assert!(tablegen::config::OWN_ROWS.contains(&plan.bearing_kind.as_str()));
+    let journal = tablegen::parse(include_str!("../../../configs/plain_ld1.toml")).unwrap();
+    assert_eq!(
+        journal.family.row_kind(),
+        tablegen::family::RowKind::Journal
+    );
+    assert!(!tablegen::config::OWN_ROWS.contains(&journal.bearing_kind.as_str()));
 }
