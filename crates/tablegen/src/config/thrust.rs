@@ -1,0 +1,439 @@
+//! The `[bearing]` table of a thrust bearing (`type = "thrust-pad"`, issue 13), validated
+//! into [`ThrustBearing`]:
+//!
+//! ```toml
+//! [bearing]
+//! type = "thrust-pad"
+//! pads = { count = 8, arc-deg = 36.0, inner-radius-m = 0.06, outer-radius-m = 0.12 }
+//! support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }
+//! # or { type = "taper-land", taper-m = 20e-6, land-fraction = 0.2 }
+//! # or { type = "step", step-m = 15e-6, step-fraction = 0.7 }
+//! ```
+//!
+//! Fractions are of the pad's radial width from the inner radius and of its arc from the
+//! leading edge. `pockets = [{ radial = [a, b], circumferential = [c, d], depth-m }]` (the
+//! same on every pad, strictly inside it, not overlapping); a pocket's `supply-pressure-pa`
+//! and `restrictor` (jacking) are not modelled yet and are refused by name.
+//!
+//! The rest of a thrust config ([`read`]): `[operating]` gives the lubricant
+//! (`viscosity-pa-s`; no `diameter-m` or `clearance-m`, the geometry is in `[bearing]`), the
+//! points are `sweep.speed-rpm` (or `operating.speed-rpm`) x `sweep.load-n`, the excitation
+//! `sweep.frequency-ratio` or `sweep.frequency-hz` (positive: the tilts are condensed at a
+//! nonzero frequency), and `solver.grid` is the nodes per pad (circumferential x radial,
+//! `axial` in the key). Rotation y-to-x and pad thickness are refused (not modelled).
+
+use super::{rule, ConfigError, Section};
+use crate::family::thrust::ThrustPads;
+use crate::family::Family;
+use crate::number::num;
+use bearing_geometry::thrust::{PivotKind, Pocket, Support, ThrustBearing};
+use serde::Deserialize;
+use std::sync::Arc;
+
+/// Most pads.
+pub const MAX_PADS: i64 = 36;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawThrust {
+    #[serde(rename = "type")]
+    _kind: String,
+    pads: RawPads,
+    support: RawSupport,
+    #[serde(default)]
+    pockets: Vec<RawPocket>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawPocket {
+    radial: [f64; 2],
+    circumferential: [f64; 2],
+    depth_m: f64,
+    supply_pressure_pa: Option<f64>,
+    restrictor: Option<toml::Value>,
+}
+
+/// A validated thrust `[bearing]`: the pads and their pockets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThrustConfig {
+    pub bearing: ThrustBearing,
+    pub pockets: Vec<Pocket>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawPads {
+    count: i64,
+    arc_deg: f64,
+    inner_radius_m: f64,
+    outer_radius_m: f64,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+enum RawPivot {
+    Point,
+    Line,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case", deny_unknown_fields)]
+enum RawSupport {
+    #[serde(rename_all = "kebab-case")]
+    Tilting {
+        pivot_radial: f64,
+        pivot_circumferential: f64,
+        pivot: RawPivot,
+    },
+    #[serde(rename_all = "kebab-case")]
+    TaperLand { taper_m: f64, land_fraction: f64 },
+    #[serde(rename_all = "kebab-case")]
+    Step { step_m: f64, step_fraction: f64 },
+}
+
+/// The thrust family of a config (see the module doc).
+pub fn read(section: &Section) -> Result<Arc<dyn Family>, ConfigError> {
+    let config = bearing(section.bearing)?;
+    let Some(op) = section.operating else {
+        return Err(rule(
+            "operating",
+            "a thrust bearing is physical: give [operating] viscosity-pa-s (and sweep.speed-rpm, sweep.load-n)",
+        ));
+    };
+    let sweep = &section.raw.sweep;
+    for (key, given) in [
+        ("sweep.eccentricity", sweep.eccentricity.is_some()),
+        ("sweep.sommerfeld", sweep.sommerfeld.is_some()),
+    ] {
+        if given {
+            return Err(rule(
+                key,
+                "a thrust table is over sweep.speed-rpm x sweep.load-n (journal axes are not read)",
+            ));
+        }
+    }
+    if sweep.load_n.is_none() {
+        return Err(rule(
+            "sweep.load-n",
+            "a thrust table is over sweep.speed-rpm x sweep.load-n: give the loads (N)",
+        ));
+    }
+    for (key, values) in [
+        ("sweep.frequency-ratio", &sweep.frequency_ratio),
+        ("sweep.frequency-hz", &sweep.frequency_hz),
+    ] {
+        if let Some(v) = values.iter().flatten().find(|&&v| !(v > 0.0)) {
+            return Err(rule(
+                key,
+                format!(
+                    "must be positive for a thrust bearing (the pad tilts are condensed at a nonzero frequency), got {}",
+                    num(*v)
+                ),
+            ));
+        }
+    }
+    if op.rotation != super::Rotation::XToY {
+        return Err(rule(
+            "operating.rotation",
+            "a thrust bearing turns from x towards y (the other direction is the mirrored pad layout, not modelled)",
+        ));
+    }
+    if op.pad_thickness_m != 0.0 {
+        return Err(rule(
+            "operating.pad-thickness-m",
+            "is not read by a thrust bearing",
+        ));
+    }
+    Ok(Arc::new(ThrustPads::new(config, op.viscosity_pa_s)))
+}
+
+/// The thrust bearing of a `[bearing]` table; every rule names its key.
+pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
+    let raw: RawThrust = toml::Value::Table(table.clone())
+        .try_into()
+        .map_err(|e: toml::de::Error| ConfigError::Parse(format!("[bearing]: {}", e.message())))?;
+    let mut pockets = Vec::new();
+    for (k, p) in raw.pockets.iter().enumerate() {
+        let key = |s: &str| format!("bearing.pockets[{k}].{s}");
+        if p.supply_pressure_pa.is_some() || p.restrictor.is_some() {
+            let which = if p.supply_pressure_pa.is_some() {
+                "supply-pressure-pa"
+            } else {
+                "restrictor"
+            };
+            return Err(rule(
+                &key(which),
+                "fed pockets (jacking, hybrid operation) are not implemented yet",
+            ));
+        }
+        for (name, [a, b]) in [("radial", p.radial), ("circumferential", p.circumferential)] {
+            if !(a > 0.0 && b < 1.0 && b > a) {
+                return Err(rule(
+                    &key(name),
+                    format!(
+                        "[{}, {}] must satisfy 0 < a < b < 1 (inside the pad)",
+                        num(a),
+                        num(b)
+                    ),
+                ));
+            }
+        }
+        if !(p.depth_m > 0.0) || !p.depth_m.is_finite() {
+            return Err(rule(
+                &key("depth-m"),
+                format!("must be positive and finite, got {}", num(p.depth_m)),
+            ));
+        }
+        let pocket = Pocket::new(p.radial, p.circumferential, p.depth_m)
+            .map_err(|e| rule(&key("radial"), e.to_string()))?;
+        if let Some(j) = pockets.iter().position(|q: &Pocket| q.overlaps(&pocket)) {
+            return Err(rule(
+                "bearing.pockets",
+                format!("pockets {j} and {k} overlap"),
+            ));
+        }
+        pockets.push(pocket);
+    }
+    let p = &raw.pads;
+    if !(1..=MAX_PADS).contains(&p.count) {
+        return Err(rule(
+            "bearing.pads.count",
+            format!("must be in [1, {MAX_PADS}], got {}", p.count),
+        ));
+    }
+    let positive = |key: &str, v: f64| {
+        if v > 0.0 && v.is_finite() {
+            Ok(())
+        } else {
+            Err(rule(
+                key,
+                format!("must be positive and finite, got {}", num(v)),
+            ))
+        }
+    };
+    positive("bearing.pads.arc-deg", p.arc_deg)?;
+    if p.arc_deg * p.count as f64 > 360.0 {
+        return Err(rule(
+            "bearing.pads.arc-deg",
+            format!(
+                "{} pads of {} deg do not fit in 360 deg",
+                p.count,
+                num(p.arc_deg)
+            ),
+        ));
+    }
+    positive("bearing.pads.inner-radius-m", p.inner_radius_m)?;
+    positive("bearing.pads.outer-radius-m", p.outer_radius_m)?;
+    if !(p.outer_radius_m > p.inner_radius_m) {
+        return Err(rule(
+            "bearing.pads.outer-radius-m",
+            format!(
+                "must exceed inner-radius-m ({} m), got {} m",
+                num(p.inner_radius_m),
+                num(p.outer_radius_m)
+            ),
+        ));
+    }
+    let open_fraction = |key: &str, v: f64| {
+        if v > 0.0 && v < 1.0 {
+            Ok(())
+        } else {
+            Err(rule(
+                key,
+                format!("must be in (0, 1) (inside the pad), got {}", num(v)),
+            ))
+        }
+    };
+    let support = match raw.support {
+        RawSupport::Tilting {
+            pivot_radial,
+            pivot_circumferential,
+            pivot,
+        } => {
+            open_fraction("bearing.support.pivot-radial", pivot_radial)?;
+            open_fraction(
+                "bearing.support.pivot-circumferential",
+                pivot_circumferential,
+            )?;
+            Support::Tilting {
+                radial: pivot_radial,
+                circumferential: pivot_circumferential,
+                pivot: match pivot {
+                    RawPivot::Point => PivotKind::Point,
+                    RawPivot::Line => PivotKind::Line,
+                },
+            }
+        }
+        RawSupport::TaperLand {
+            taper_m,
+            land_fraction,
+        } => {
+            positive("bearing.support.taper-m", taper_m)?;
+            if !(0.0..1.0).contains(&land_fraction) {
+                return Err(rule(
+                    "bearing.support.land-fraction",
+                    format!("must be in [0, 1), got {}", num(land_fraction)),
+                ));
+            }
+            Support::TaperLand {
+                taper_m,
+                land_fraction,
+            }
+        }
+        RawSupport::Step {
+            step_m,
+            step_fraction,
+        } => {
+            positive("bearing.support.step-m", step_m)?;
+            open_fraction("bearing.support.step-fraction", step_fraction)?;
+            Support::Step {
+                step_m,
+                step_fraction,
+            }
+        }
+    };
+    let bearing = ThrustBearing::new(
+        p.count as usize,
+        p.arc_deg.to_radians(),
+        p.inner_radius_m,
+        p.outer_radius_m,
+        support,
+    )
+    .map_err(|e| rule("bearing", e.to_string()))?;
+    Ok(ThrustConfig { bearing, pockets })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<ThrustBearing, ConfigError> {
+        parse_all(text).map(|c| c.bearing)
+    }
+
+    fn parse_all(text: &str) -> Result<ThrustConfig, ConfigError> {
+        let t: toml::Table = toml::from_str(text).unwrap();
+        bearing(t["bearing"].as_table().unwrap())
+    }
+
+    const TILTING: &str = r#"
+[bearing]
+type = "thrust-pad"
+pads = { count = 8, arc-deg = 36.0, inner-radius-m = 0.06, outer-radius-m = 0.12 }
+support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }
+"#;
+
+    #[test]
+    fn reads_each_support() {
+        let b = parse(TILTING).unwrap();
+        assert_eq!(b.pads, 8);
+        assert!((b.arc_rad - 36f64.to_radians()).abs() < 1e-15);
+        assert_eq!(
+            b.support,
+            Support::Tilting {
+                radial: 0.5,
+                circumferential: 0.6,
+                pivot: PivotKind::Point
+            }
+        );
+        let taper = TILTING.replace(
+            r#"{ type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }"#,
+            r#"{ type = "taper-land", taper-m = 2e-5, land-fraction = 0.2 }"#,
+        );
+        assert_eq!(
+            parse(&taper).unwrap().support,
+            Support::TaperLand {
+                taper_m: 2e-5,
+                land_fraction: 0.2
+            }
+        );
+        let step = TILTING.replace(
+            r#"{ type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, pivot = "point" }"#,
+            r#"{ type = "step", step-m = 1.5e-5, step-fraction = 0.7 }"#,
+        );
+        assert_eq!(
+            parse(&step).unwrap().support,
+            Support::Step {
+                step_m: 1.5e-5,
+                step_fraction: 0.7
+            }
+        );
+    }
+
+    /// Bad input names its key and the rule (the CLI maps these to exit 2).
+    #[test]
+    fn bad_input_names_the_key() {
+        let cases = [
+            (
+                "pivot-radial = 0.5",
+                "pivot-radial = 1.2",
+                "bearing.support.pivot-radial",
+            ),
+            (
+                "pivot-circumferential = 0.6",
+                "pivot-circumferential = 0.0",
+                "bearing.support.pivot-circumferential",
+            ),
+            (
+                "outer-radius-m = 0.12",
+                "outer-radius-m = 0.05",
+                "bearing.pads.outer-radius-m",
+            ),
+            (
+                "inner-radius-m = 0.06",
+                "inner-radius-m = -0.06",
+                "bearing.pads.inner-radius-m",
+            ),
+            ("count = 8", "count = 0", "bearing.pads.count"),
+            ("arc-deg = 36.0", "arc-deg = 50.0", "bearing.pads.arc-deg"),
+        ];
+        for (from, to, key) in cases {
+            let text = TILTING.replace(from, to);
+            match parse(&text) {
+                Err(ConfigError::Rule { key: k, rule }) => {
+                    assert_eq!(k, key, "{to}: {rule}")
+                }
+                other => panic!("{to}: {other:?}"),
+            }
+        }
+        let unknown = TILTING.replace("pivot = \"point\"", "pivot = \"point\", stiffness = 1.0");
+        let e = parse(&unknown).unwrap_err();
+        assert!(e.to_string().contains("stiffness"), "{e}");
+        let pocket = |p: &str| format!("{TILTING}pockets = [{p}]\n");
+        let ok = parse_all(&pocket(
+            "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4 }",
+        ))
+        .unwrap();
+        assert_eq!(ok.pockets.len(), 1);
+        for (p, key) in [
+            (
+                "{ radial = [0.2, 1.1], circumferential = [0.4, 0.8], depth-m = 2e-4 }",
+                "bearing.pockets[0].radial",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.8, 0.4], depth-m = 2e-4 }",
+                "bearing.pockets[0].circumferential",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 0.0 }",
+                "bearing.pockets[0].depth-m",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4, supply-pressure-pa = 1e6 }",
+                "bearing.pockets[0].supply-pressure-pa",
+            ),
+            (
+                "{ radial = [0.2, 0.5], circumferential = [0.4, 0.8], depth-m = 2e-4 }, { radial = [0.4, 0.8], circumferential = [0.5, 0.9], depth-m = 2e-4 }",
+                "bearing.pockets",
+            ),
+        ] {
+            match parse_all(&pocket(p)) {
+                Err(ConfigError::Rule { key: k, .. }) => assert_eq!(k, key, "{p}"),
+                other => panic!("{p}: {other:?}"),
+            }
+        }
+        let pivot = TILTING.replace("\"point\"", "\"ball\"");
+        assert!(parse(&pivot).is_err());
+    }
+}
