@@ -119,6 +119,10 @@ pub(crate) struct Pattern {
     /// weight to the squeeze term), `None` for a journal film, whose source widths are the
     /// control-volume widths `dz_j`.
     pub source_dz: Option<Vec<f64>>,
+    /// A variable viscosity ([`Reynolds::with_viscosity_ratio`]): the fluidity
+    /// `mu_ref / mu` at the nodes and faces, multiplying every face conductance. `None`: the
+    /// isoviscous film (the default, untouched path).
+    pub fluidity: Option<Field>,
 }
 
 /// A Reynolds solver for one grid: the pattern and its symbolic analysis, plus the axial
@@ -358,6 +362,7 @@ impl Reynolds {
                 symbolic,
                 radial,
                 source_dz,
+                fluidity: None,
             }),
         })
     }
@@ -389,8 +394,112 @@ impl Reynolds {
                 symbolic: p.symbolic.clone(),
                 radial: p.radial,
                 source_dz: p.source_dz.clone(),
+                fluidity: p.fluidity.clone(),
             }),
         }
+    }
+
+    /// A solver on the same grid for a film whose (film-averaged) viscosity varies over the
+    /// domain: `ratio[m] = mu / mu_ref` at every node `m` of the grid (Dirichlet nodes
+    /// included). The pattern and its symbolic analysis are shared (no new ordering or
+    /// symbolic factorization); only the face conductances change, to
+    /// `h_f^3 / mu_f` with the face viscosity the arithmetic mean of its two nodes
+    /// (`mu_f = (mu_P + mu_nb) / 2`, i.e. the harmonic mean of the two nodal conductances
+    /// `h_f^3 / mu`: the series resistance of the two half cells). The Couette source is
+    /// unchanged: with a viscosity constant across the film the Couette flow `U h / 2` does
+    /// not depend on it. The solver keeps pressures in units of `mu_ref Omega R^2 / C^2`.
+    /// A uniform ratio `c` gives exactly `c p` (the same `p / mu`).
+    pub fn with_viscosity_ratio(&self, ratio: &[f64]) -> Result<Reynolds, ReynoldsError> {
+        let g = &self.pattern.grid;
+        if ratio.len() != g.len() {
+            return Err(ReynoldsError::Shape(format!(
+                "viscosity ratio: {} values for a grid of {} nodes",
+                ratio.len(),
+                g.len()
+            )));
+        }
+        if let Some((m, &r)) = ratio
+            .iter()
+            .enumerate()
+            .find(|(_, r)| !(**r > 0.0) || !r.is_finite())
+        {
+            return Err(ReynoldsError::Shape(format!(
+                "viscosity ratio must be positive and finite, got {r} at node {m}"
+            )));
+        }
+        let (nt, nz, nft) = (g.nt(), g.nz(), g.n_theta_faces());
+        let mut face_t = Vec::with_capacity(nft * nz);
+        for j in 0..nz {
+            for i in 0..nft {
+                let (a, b) = (ratio[g.idx(i, j)], ratio[g.idx(g.east_of_face(i), j)]);
+                face_t.push(2.0 / (a + b));
+            }
+        }
+        let mut face_z = Vec::with_capacity(nt * (nz - 1));
+        for j in 0..nz - 1 {
+            for i in 0..nt {
+                let (a, b) = (ratio[g.idx(i, j)], ratio[g.idx(i, j + 1)]);
+                face_z.push(2.0 / (a + b));
+            }
+        }
+        let fluidity = Field {
+            node: ratio.iter().map(|r| 1.0 / r).collect(),
+            face_t,
+            face_z,
+        };
+        let coarse = match &self.coarse {
+            None => None,
+            Some(c) => {
+                let mut cr = Vec::with_capacity(c.map_t.len() * c.map_z.len());
+                for &jf in &c.map_z {
+                    for &i_f in &c.map_t {
+                        cr.push(ratio[g.idx(i_f, jf)]);
+                    }
+                }
+                Some(Arc::new(Coarse {
+                    solver: c.solver.with_viscosity_ratio(&cr)?,
+                    map_t: c.map_t.clone(),
+                    map_z: c.map_z.clone(),
+                    bracket_t: c.bracket_t.clone(),
+                    bracket_z: c.bracket_z.clone(),
+                }))
+            }
+        };
+        let p = &*self.pattern;
+        Ok(Reynolds {
+            coarse,
+            pattern: Arc::new(Pattern {
+                grid: p.grid.clone(),
+                axial_coeff: p.axial_coeff,
+                unknown: p.unknown.clone(),
+                node: p.node.clone(),
+                col_ptr: p.col_ptr.clone(),
+                row_idx: p.row_idx.clone(),
+                entries: p.entries.clone(),
+                faces: p.faces.clone(),
+                symbolic: p.symbolic.clone(),
+                radial: p.radial,
+                source_dz: p.source_dz.clone(),
+                fluidity: Some(fluidity),
+            }),
+        })
+    }
+
+    /// The viscosity ratio `mu / mu_ref` at the nodes, `None` for an isoviscous solver.
+    pub fn viscosity_ratio(&self) -> Option<Vec<f64>> {
+        self.pattern
+            .fluidity
+            .as_ref()
+            .map(|f| f.node.iter().map(|x| 1.0 / x).collect())
+    }
+
+    /// Face conductances `(circumferential, axial)` of film `h` (`h_f^3 / mu_f` times the
+    /// geometric factors of the module docs), as the static solve assembles them: the
+    /// discrete Poiseuille flow through a face is `g (p_P - p_nb) / 12` in units of
+    /// `Omega R C L / 2` (see [`crate::thermal`]).
+    pub fn face_conductances(&self, h: &Field) -> Result<(Vec<f64>, Vec<f64>), ReynoldsError> {
+        self.pattern.check_field(h, "film")?;
+        Ok(self.pattern.conductances(h, None))
     }
 
     /// The grid this solver works on.
@@ -455,6 +564,10 @@ impl Pattern {
                 gz[k] = a * cube(k, &h.face_z, dh.map(|d| d.face_z.as_slice())) * g.dtheta(i)
                     / (g.z()[j + 1] - g.z()[j]);
             }
+        }
+        if let Some(f) = &self.fluidity {
+            gt.iter_mut().zip(&f.face_t).for_each(|(g, f)| *g *= f);
+            gz.iter_mut().zip(&f.face_z).for_each(|(g, f)| *g *= f);
         }
         (gt, gz)
     }

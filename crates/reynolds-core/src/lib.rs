@@ -33,6 +33,7 @@ pub mod inject;
 pub mod integrate;
 pub mod polar;
 mod solve;
+pub mod thermal;
 
 pub use assembly::{Edges, Reynolds};
 pub use error::ReynoldsError;

@@ -1,0 +1,285 @@
+//! The upwind finite-volume energy equation (see [`crate::thermal`]).
+
+use super::FilmFlows;
+use crate::error::ReynoldsError;
+use crate::grid::{Field, Grid};
+use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
+use faer::Mat;
+
+/// A bush (or pad) conducting to ambient: film half-thickness in series with a 1-D
+/// resistance (dimensionless, see [`crate::thermal`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bush {
+    /// `r_bush = rho c Omega C (t_b / k_b + 1 / h_out)`.
+    pub resistance: f64,
+    /// Ambient temperature `Tb_amb`.
+    pub ambient: f64,
+}
+
+/// Heat transfer to the walls (dimensionless, see [`crate::thermal`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Walls {
+    /// `kappa = k / (rho c Omega C^2)` of the lubricant.
+    pub kappa: f64,
+    /// Shaft at this temperature `Tb_shaft`; `None`: adiabatic shaft.
+    pub shaft: Option<f64>,
+    /// Conducting bush; `None`: adiabatic bush.
+    pub bush: Option<Bush>,
+}
+
+impl Walls {
+    /// Both walls adiabatic.
+    pub fn adiabatic() -> Walls {
+        Walls {
+            kappa: 0.0,
+            shaft: None,
+            bush: None,
+        }
+    }
+}
+
+/// The energy equation's pattern on one grid and its symbolic LU analysis, built once and
+/// reused by every solve (every Picard iteration) on that grid.
+#[derive(Debug, Clone)]
+pub struct EnergySolver {
+    grid: Grid,
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    symbolic: SymbolicLu<usize>,
+}
+
+/// A solved temperature field and its heat balance (dimensionless, [`crate::thermal`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Temperature {
+    /// Film temperature `Tb` at every node.
+    pub t: Vec<f64>,
+    /// Bush surface temperature at every node (the film temperature where the bush is
+    /// adiabatic).
+    pub bush_surface: Vec<f64>,
+    /// Total dissipation `sum Phib dA`.
+    pub dissipation: f64,
+    /// Heat carried out by the flow leaving the domain, `sum F_out Tb`.
+    pub convected_out: f64,
+    /// Heat brought in by the flow entering, `sum F_in Tb_in`.
+    pub convected_in: f64,
+    /// Flow leaving and flow entering the domain.
+    pub outflow: f64,
+    pub inflow: f64,
+    /// Heat conducted into the shaft and into the bush.
+    pub shaft_heat: f64,
+    pub bush_heat: f64,
+    /// Largest control-volume residual of the balance, relative to the total dissipation.
+    pub max_residual: f64,
+}
+
+impl Temperature {
+    /// Flow-weighted (mixed) temperature of the oil leaving the domain.
+    pub fn mixed_outlet(&self) -> f64 {
+        self.convected_out / self.outflow
+    }
+
+    /// Global balance: `(dissipation - convected net - conducted) / dissipation`.
+    pub fn balance_error(&self) -> f64 {
+        (self.dissipation
+            - (self.convected_out - self.convected_in)
+            - self.shaft_heat
+            - self.bush_heat)
+            / self.dissipation
+    }
+}
+
+impl EnergySolver {
+    /// Build the 5-point pattern over every node of `grid` (pad grids) and its symbolic LU.
+    pub fn new(grid: &Grid) -> Result<EnergySolver, ReynoldsError> {
+        if grid.is_periodic() || grid.is_half() {
+            return Err(ReynoldsError::Grid(
+                "energy equation: pad or land grids only".into(),
+            ));
+        }
+        let (nt, nz) = (grid.nt(), grid.nz());
+        let n = nt * nz;
+        let mut col_ptr = vec![0];
+        let mut row_idx = Vec::with_capacity(5 * n);
+        for c in 0..n {
+            let (i, j) = (c % nt, c / nt);
+            if j > 0 {
+                row_idx.push(c - nt);
+            }
+            if i > 0 {
+                row_idx.push(c - 1);
+            }
+            row_idx.push(c);
+            if i + 1 < nt {
+                row_idx.push(c + 1);
+            }
+            if j + 1 < nz {
+                row_idx.push(c + nt);
+            }
+            col_ptr.push(row_idx.len());
+        }
+        let sym = SymbolicSparseColMat::new_checked(n, n, col_ptr.clone(), None, row_idx.clone());
+        let symbolic = SymbolicLu::try_new(sym.as_ref())
+            .map_err(|e| ReynoldsError::Factorization(format!("energy symbolic LU: {e:?}")))?;
+        Ok(EnergySolver {
+            grid: grid.clone(),
+            col_ptr,
+            row_idx,
+            symbolic,
+        })
+    }
+
+    fn at(&self, row: usize, col: usize) -> usize {
+        let s = self.col_ptr[col];
+        s + self.row_idx[s..self.col_ptr[col + 1]]
+            .iter()
+            .position(|&r| r == row)
+            .expect("5-point neighbour")
+    }
+
+    /// Solve the energy equation for `flows` (from [`super::film_flows`] on the same grid),
+    /// film `h`, walls and inlet temperature `t_in`: one sparse LU factorization.
+    pub fn solve(
+        &self,
+        flows: &FilmFlows,
+        h: &Field,
+        walls: &Walls,
+        t_in: f64,
+    ) -> Result<Temperature, ReynoldsError> {
+        let g = &self.grid;
+        let (nt, nz, nft) = (g.nt(), g.nz(), g.n_theta_faces());
+        let n = nt * nz;
+        if flows.external.len() != n || h.node.len() != n {
+            return Err(ReynoldsError::Shape("energy: flows or film of another grid".into()));
+        }
+        if (walls.shaft.is_some() || walls.bush.is_some()) && !(walls.kappa > 0.0) {
+            return Err(ReynoldsError::Shape(format!(
+                "energy: conducting walls need kappa > 0, got {}",
+                walls.kappa
+            )));
+        }
+        let (beta_s, beta_b) = self.wall_coefficients(h, walls);
+        let mut values = vec![0.0; self.row_idx.len()];
+        let mut rhs = vec![0.0; n];
+        for j in 0..nz {
+            for i in 0..nt {
+                let m = g.idx(i, j);
+                let area = g.area(i, j);
+                // Face flows out of m, with the neighbour they join.
+                let mut faces: [(f64, usize); 4] = [(0.0, m); 4];
+                if i < nft {
+                    faces[0] = (flows.face_t[i + j * nft], m + 1);
+                }
+                if i > 0 {
+                    faces[1] = (-flows.face_t[i - 1 + j * nft], m - 1);
+                }
+                if j + 1 < nz {
+                    faces[2] = (flows.face_z[i + j * nt], m + nt);
+                }
+                if j > 0 {
+                    faces[3] = (-flows.face_z[i + (j - 1) * nt], m - nt);
+                }
+                let mut diag = 0.0;
+                for &(f, nb) in &faces {
+                    if nb == m {
+                        continue;
+                    }
+                    if f > 0.0 {
+                        diag += f;
+                    } else {
+                        values[self.at(m, nb)] += f;
+                    }
+                }
+                let e = flows.external[m];
+                if e > 0.0 {
+                    diag += e;
+                } else {
+                    rhs[m] -= e * t_in;
+                }
+                diag += (beta_s[m] + beta_b[m]) * area;
+                rhs[m] += flows.dissipation[m];
+                if let Some(ts) = walls.shaft {
+                    rhs[m] += beta_s[m] * area * ts;
+                }
+                if let Some(b) = walls.bush {
+                    rhs[m] += beta_b[m] * area * b.ambient;
+                }
+                values[self.at(m, m)] += diag;
+            }
+        }
+        let sym = SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx);
+        let mat = SparseColMatRef::new(sym, &values);
+        let lu = Lu::try_new_with_symbolic(self.symbolic.clone(), mat)
+            .map_err(|e| ReynoldsError::Factorization(format!("energy LU: {e:?}")))?;
+        let mut x = Mat::<f64>::zeros(n, 1);
+        for (k, r) in rhs.iter().enumerate() {
+            x[(k, 0)] = *r;
+        }
+        lu.solve_in_place(x.as_mut());
+        let t: Vec<f64> = (0..n).map(|k| x[(k, 0)]).collect();
+        // Residuals and the balance, from the assembled rows.
+        let mut max_res: f64 = 0.0;
+        let mut ax = vec![0.0; n];
+        for c in 0..n {
+            for k in self.col_ptr[c]..self.col_ptr[c + 1] {
+                ax[self.row_idx[k]] += values[k] * t[c];
+            }
+        }
+        let dissipation: f64 = flows.dissipation.iter().sum();
+        for m in 0..n {
+            max_res = max_res.max((ax[m] - rhs[m]).abs() / dissipation.abs());
+        }
+        let (mut cout, mut cin, mut qout, mut qin, mut qs, mut qb) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let mut bush_surface = t.clone();
+        for m in 0..n {
+            let e = flows.external[m];
+            if e > 0.0 {
+                cout += e * t[m];
+                qout += e;
+            } else {
+                cin -= e * t_in;
+                qin -= e;
+            }
+            let area = g.area(m % nt, m / nt);
+            if let Some(ts) = walls.shaft {
+                qs += beta_s[m] * area * (t[m] - ts);
+            }
+            if let Some(b) = walls.bush {
+                let flux = beta_b[m] * (t[m] - b.ambient);
+                qb += flux * area;
+                bush_surface[m] = t[m] - flux * h.node[m] / (2.0 * walls.kappa);
+            }
+        }
+        Ok(Temperature {
+            t,
+            bush_surface,
+            dissipation,
+            convected_out: cout,
+            convected_in: cin,
+            outflow: qout,
+            inflow: qin,
+            shaft_heat: qs,
+            bush_heat: qb,
+            max_residual: max_res,
+        })
+    }
+
+    /// Per-node wall coefficients `(beta_shaft, beta_bush)`.
+    fn wall_coefficients(&self, h: &Field, walls: &Walls) -> (Vec<f64>, Vec<f64>) {
+        let n = h.node.len();
+        let bs = match walls.shaft {
+            Some(_) => h.node.iter().map(|hb| 2.0 * walls.kappa / hb).collect(),
+            None => vec![0.0; n],
+        };
+        let bb = match walls.bush {
+            Some(b) => h
+                .node
+                .iter()
+                .map(|hb| 1.0 / (hb / (2.0 * walls.kappa) + b.resistance))
+                .collect(),
+            None => vec![0.0; n],
+        };
+        (bs, bb)
+    }
+}
