@@ -39,6 +39,7 @@ pub mod newton;
 pub mod physical;
 pub mod reduced;
 pub mod stability;
+pub mod thermal;
 pub mod thrust;
 pub mod tilting_pad;
 

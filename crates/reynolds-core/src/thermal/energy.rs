@@ -147,6 +147,23 @@ impl EnergySolver {
         walls: &Walls,
         t_in: f64,
     ) -> Result<Temperature, ReynoldsError> {
+        self.solve_mixed(flows, h, walls, t_in, &[])
+            .map(|(t, _)| t)
+    }
+
+    /// [`EnergySolver::solve`] with an inlet temperature that mixes in the domain's own
+    /// outflow: `Tb_in = t0 + sum_m c[m] Tb[m]` (`c` empty: `Tb_in = t0`), as a hot-oil
+    /// carry-over from the trailing edge gives. The equation is linear in `Tb_in`, so one LU
+    /// factorization and two solves (the field at `Tb_in = 0` and its response to `Tb_in`)
+    /// give the mixed solution exactly. Returns the field and `Tb_in`.
+    pub fn solve_mixed(
+        &self,
+        flows: &FilmFlows,
+        h: &Field,
+        walls: &Walls,
+        t0: f64,
+        c: &[f64],
+    ) -> Result<(Temperature, f64), ReynoldsError> {
         let g = &self.grid;
         let (nt, nz, nft) = (g.nt(), g.nz(), g.n_theta_faces());
         let n = nt * nz;
@@ -162,6 +179,7 @@ impl EnergySolver {
         let (beta_s, beta_b) = self.wall_coefficients(h, walls);
         let mut values = vec![0.0; self.row_idx.len()];
         let mut rhs = vec![0.0; n];
+        let mut rhs_in = vec![0.0; n];
         for j in 0..nz {
             for i in 0..nt {
                 let m = g.idx(i, j);
@@ -195,7 +213,7 @@ impl EnergySolver {
                 if e > 0.0 {
                     diag += e;
                 } else {
-                    rhs[m] -= e * t_in;
+                    rhs_in[m] -= e;
                 }
                 diag += (beta_s[m] + beta_b[m]) * area;
                 rhs[m] += flows.dissipation[m];
@@ -212,12 +230,29 @@ impl EnergySolver {
         let mat = SparseColMatRef::new(sym, &values);
         let lu = Lu::try_new_with_symbolic(self.symbolic.clone(), mat)
             .map_err(|e| ReynoldsError::Factorization(format!("energy LU: {e:?}")))?;
-        let mut x = Mat::<f64>::zeros(n, 1);
-        for (k, r) in rhs.iter().enumerate() {
-            x[(k, 0)] = *r;
+        if !c.is_empty() && c.len() != n {
+            return Err(ReynoldsError::Shape("energy: mixing weights of another grid".into()));
+        }
+        let mut x = Mat::<f64>::zeros(n, 2);
+        for k in 0..n {
+            x[(k, 0)] = rhs[k];
+            x[(k, 1)] = rhs_in[k];
         }
         lu.solve_in_place(x.as_mut());
-        let t: Vec<f64> = (0..n).map(|k| x[(k, 0)]).collect();
+        let (c0, c1): (f64, f64) = c
+            .iter()
+            .enumerate()
+            .fold((0.0, 0.0), |(a, b), (k, w)| (a + w * x[(k, 0)], b + w * x[(k, 1)]));
+        if !(1.0 - c1 > 0.0) {
+            return Err(ReynoldsError::Shape(format!(
+                "energy: mixing weights feed back more than all the heat (gain {c1})"
+            )));
+        }
+        let t_in = (t0 + c0) / (1.0 - c1);
+        let t: Vec<f64> = (0..n).map(|k| x[(k, 0)] + t_in * x[(k, 1)]).collect();
+        for k in 0..n {
+            rhs[k] += t_in * rhs_in[k];
+        }
         // Residuals and the balance, from the assembled rows.
         let mut max_res: f64 = 0.0;
         let mut ax = vec![0.0; n];
@@ -251,7 +286,7 @@ impl EnergySolver {
                 bush_surface[m] = t[m] - flux * h.node[m] / (2.0 * walls.kappa);
             }
         }
-        Ok(Temperature {
+        Ok((Temperature {
             t,
             bush_surface,
             dissipation,
@@ -262,7 +297,7 @@ impl EnergySolver {
             shaft_heat: qs,
             bush_heat: qb,
             max_residual: max_res,
-        })
+        }, t_in))
     }
 
     /// Per-node wall coefficients `(beta_shaft, beta_bush)`.
