@@ -47,7 +47,12 @@ fn beta_zero_reproduces_the_isoviscous_solve_and_the_global_energy_balance() {
     let lub = Lubricant::exponential(0.03, 40.0, 0.0, 860.0, 2000.0, 0.13).unwrap();
     let op = operating(0.0);
     let s = tl
-        .solve(&lub, &op, &ThermalWalls::default(), &PicardOptions::default())
+        .solve(
+            &lub,
+            &op,
+            &ThermalWalls::default(),
+            &PicardOptions::default(),
+        )
         .unwrap();
     let h = tl.film(op.x, op.y);
     let iso = tl
@@ -86,21 +91,30 @@ fn vg32_land_converges_with_conducting_walls_and_balances_everywhere() {
         .solve(&lub, &op, &conducting(), &PicardOptions::default())
         .unwrap();
     println!(
-        "VG32: {} Picard iterations, {} + {} coarse Cholesky, {} LU; Tin {:.2} C Tout {:.2} C Tmax {:.2} C; P {:.1} W; Fx {:.1} N; supply {:.3e} m^3/s; bush heat {:.3} shaft heat {:.3} of dissipation",
+        "VG32: {} Picard iterations, {} + {} coarse Cholesky, {} sweeps, {} LU; Tin {:.2} C Tout {:.2} C Tmax {:.2} C; P {:.1} W; Fx {:.1} N; supply {:.3e} m^3/s; bush heat {:.3} shaft heat {:.3} of dissipation",
         s.picard_iterations, s.reynolds_factorizations, s.coarse_factorizations,
-        s.energy_factorizations, s.inlet_temperature_c, s.outlet_temperature_c, s.tmax_c,
+        s.energy_sweeps, s.energy_factorizations, s.inlet_temperature_c, s.outlet_temperature_c, s.tmax_c,
         s.friction_power_w, s.force_n[0], s.flow_required_m3_per_s,
         s.balance.bush_heat / s.balance.dissipation, s.balance.shaft_heat / s.balance.dissipation
     );
-    assert!(s.balance.max_residual < 1e-6, "node balance {}", s.balance.max_residual);
-    assert!(s.balance.balance_error().abs() < 1e-6, "{}", s.balance.balance_error());
+    assert!(
+        s.balance.max_residual < 1e-6,
+        "node balance {}",
+        s.balance.max_residual
+    );
+    assert!(
+        s.balance.balance_error().abs() < 1e-6,
+        "{}",
+        s.balance.balance_error()
+    );
     assert!(s.picard_iterations < 40);
-    assert_eq!(s.energy_factorizations, s.picard_iterations);
+    // Two solves per iteration (field, inlet response), at least two sweeps each.
+    assert!(s.energy_sweeps >= 4 * s.picard_iterations);
     assert!(s.tmax_c > s.inlet_temperature_c && s.inlet_temperature_c > 40.0);
     // Hot oil is thinner: the thermal film carries less than the isoviscous one at 40 C.
     let iso = ThermalLand::new(arc(), 0.5, 61, 21).unwrap();
-    let flat = Lubricant::exponential(lub.viscosity_pa_s(40.0), 40.0, 0.0, 860.0, 2000.0, 0.13)
-        .unwrap();
+    let flat =
+        Lubricant::exponential(lub.viscosity_pa_s(40.0), 40.0, 0.0, 860.0, 2000.0, 0.13).unwrap();
     let si = iso
         .solve(&flat, &op, &conducting(), &PicardOptions::default())
         .unwrap();
@@ -122,7 +136,12 @@ fn thermal_land_temperature_converges_with_the_grid() {
     for &(nt, nz) in &grids {
         let s = ThermalLand::new(arc(), 0.5, nt, nz)
             .unwrap()
-            .solve(&lub, &op, &ThermalWalls::default(), &PicardOptions::default())
+            .solve(
+                &lub,
+                &op,
+                &ThermalWalls::default(),
+                &PicardOptions::default(),
+            )
             .unwrap();
         println!(
             "{nt} x {nz}: Tmax {:.4} C, Tout {:.4} C, {} iterations",
@@ -137,7 +156,11 @@ fn thermal_land_temperature_converges_with_the_grid() {
     // First-order upwind convection (and a first-order rupture set): order near 1.
     assert!(ot > 0.7 && ot < 2.3, "Tmax order {ot}");
     assert!(oo > 0.7 && oo < 2.3, "Tout order {oo}");
-    assert!((tout[2] - tout[1]).abs() < 0.5, "fine-grid change {}", tout[2] - tout[1]);
+    assert!(
+        (tout[2] - tout[1]).abs() < 0.5,
+        "fine-grid change {}",
+        tout[2] - tout[1]
+    );
 }
 
 #[test]
@@ -152,10 +175,45 @@ fn picard_relaxation_scan() {
                     &lub,
                     &operating(carry),
                     &ThermalWalls::default(),
-                    &PicardOptions { relaxation: w, aitken, ..Default::default() },
+                    &PicardOptions {
+                        relaxation: w,
+                        aitken,
+                        ..Default::default()
+                    },
                 );
-                println!("carry {carry} aitken {aitken} omega {w}: {:?}", r.map(|s| s.picard_iterations));
+                println!(
+                    "carry {carry} aitken {aitken} omega {w}: {:?}",
+                    r.map(|s| s.picard_iterations)
+                );
             }
         }
+    }
+}
+
+/// Timing of one thermal land point (run with `--ignored --nocapture`; BENCHMARKS.md).
+#[test]
+#[ignore = "timing"]
+fn thermal_land_point_timing() {
+    let lub = Lubricant::iso_vg(IsoGrade::Vg32);
+    let op = operating(LandOperating::DEFAULT_CARRY_OVER);
+    for (nt, nz) in [(30, 30), (61, 21)] {
+        let tl = ThermalLand::new(arc(), 0.5, nt, nz).unwrap();
+        let mut times = Vec::new();
+        let mut last = None;
+        for _ in 0..21 {
+            let t0 = std::time::Instant::now();
+            let s = tl
+                .solve(&lub, &op, &conducting(), &PicardOptions::default())
+                .unwrap();
+            times.push(t0.elapsed().as_secs_f64() * 1e3);
+            last = Some(s);
+        }
+        times.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let s = last.unwrap();
+        println!(
+            "thermal land {nt} x {nz}: median {:.2} ms, min {:.2} ms, max {:.2} ms; {} Picard iterations, {} + {} coarse Cholesky, {} sweeps, {} LU",
+            times[10], times[0], times[20], s.picard_iterations, s.reynolds_factorizations,
+            s.coarse_factorizations, s.energy_sweeps, s.energy_factorizations
+        );
     }
 }

@@ -104,7 +104,12 @@ fn uniform_viscosity_ratio_c_scales_the_pressure_by_c_exactly() {
     // mu_ref Omega R^2 / C^2 (a more viscous film carries more pressure), i.e. p / mu is
     // unchanged. Only rounding separates them (and the cavitated set is the same).
     for (a, b) in p0.iter().zip(&pc) {
-        assert!((a * c - b).abs() <= 1e-13 * c * pmax, "c p0 {} vs {}", a * c, b);
+        assert!(
+            (a * c - b).abs() <= 1e-13 * c * pmax,
+            "c p0 {} vs {}",
+            a * c,
+            b
+        );
     }
     // Ratio 1 reproduces the isoviscous solve bit for bit.
     let one = solver.with_viscosity_ratio(&vec![1.0; g.len()]).unwrap();
@@ -172,7 +177,11 @@ fn adiabatic_slider_temperature_balances_and_converges_at_first_order() {
         let temp = energy.solve(&flows, &h, &Walls::adiabatic(), t_in).unwrap();
         // Every control volume and the whole pad balance (a conservative scheme).
         assert!(temp.max_residual < 1e-12, "residual {}", temp.max_residual);
-        assert!(temp.balance_error().abs() < 1e-12, "{}", temp.balance_error());
+        assert!(
+            temp.balance_error().abs() < 1e-12,
+            "{}",
+            temp.balance_error()
+        );
         assert!(((temp.inflow - temp.outflow) / temp.outflow).abs() < 1e-10);
         let rise = temp.mixed_outlet() - t_in;
         let want = temp.dissipation / temp.outflow;
@@ -218,7 +227,10 @@ fn cavitated_land_with_conducting_walls_balances() {
     for j in 1..nz - 1 {
         for i in 1..nt - 1 {
             let e = flows.external[g.idx(i, j)];
-            assert!(e.abs() < 1e-9 * scale, "interior external flow {e} at ({i}, {j})");
+            assert!(
+                e.abs() < 1e-9 * scale,
+                "interior external flow {e} at ({i}, {j})"
+            );
         }
     }
     let energy = EnergySolver::new(&g).unwrap();
@@ -232,10 +244,17 @@ fn cavitated_land_with_conducting_walls_balances() {
     };
     let temp = energy.solve(&flows, &h, &walls, 0.5).unwrap();
     assert!(temp.max_residual < 1e-12);
-    assert!(temp.balance_error().abs() < 1e-12, "{}", temp.balance_error());
+    assert!(
+        temp.balance_error().abs() < 1e-12,
+        "{}",
+        temp.balance_error()
+    );
     assert!(temp.shaft_heat > 0.0 && temp.bush_heat > 0.0);
     let conducted = (temp.shaft_heat + temp.bush_heat) / temp.dissipation;
-    assert!(conducted > 0.01 && conducted < 0.99, "conducted fraction {conducted}");
+    assert!(
+        conducted > 0.01 && conducted < 0.99,
+        "conducted fraction {conducted}"
+    );
     // The bush surface lies between the film and ambient.
     for (tb, t) in temp.bush_surface.iter().zip(&temp.t) {
         assert!(*tb <= *t + 1e-12 && *tb >= 0.0);
@@ -244,7 +263,10 @@ fn cavitated_land_with_conducting_walls_balances() {
     // discretized differently, equal to O(dx^2).
     let power = reynolds_core::integrate::friction(&g, &h, &sol.p);
     let rel = (temp.dissipation - power).abs() / power;
-    println!("land: dissipation {} friction power {power} rel {rel:.2e}", temp.dissipation);
+    println!(
+        "land: dissipation {} friction power {power} rel {rel:.2e}",
+        temp.dissipation
+    );
     assert!(rel < 1e-2, "dissipation vs friction power {rel}");
 }
 
@@ -268,7 +290,10 @@ fn reformation_inside_a_land_draws_fresh_oil_and_balances() {
             let e = flows.external[m];
             if e.abs() > 1e-9 {
                 // Only at the first full-film node after a cavitated one.
-                assert!(!sol.cavitated[m] && sol.cavitated[g.idx(i - 1, j)], "({i}, {j})");
+                assert!(
+                    !sol.cavitated[m] && sol.cavitated[g.idx(i - 1, j)],
+                    "({i}, {j})"
+                );
                 assert!(e < 0.0, "reformation draws oil: {e}");
                 drawn -= e;
             }
@@ -278,6 +303,13 @@ fn reformation_inside_a_land_draws_fresh_oil_and_balances() {
     let energy = EnergySolver::new(&g).unwrap();
     let temp = energy.solve(&flows, &h, &Walls::adiabatic(), 0.2).unwrap();
     assert!(temp.max_residual < 1e-12);
-    assert!(temp.balance_error().abs() < 1e-12, "{}", temp.balance_error());
-    assert!(temp.t.iter().all(|&t| t >= 0.2 - 1e-12), "no node below the inlet");
+    assert!(
+        temp.balance_error().abs() < 1e-12,
+        "{}",
+        temp.balance_error()
+    );
+    assert!(
+        temp.t.iter().all(|&t| t >= 0.2 - 1e-12),
+        "no node below the inlet"
+    );
 }

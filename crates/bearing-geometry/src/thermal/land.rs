@@ -118,9 +118,11 @@ pub struct ThermalLandSolution {
     pub flow_required_m3_per_s: f64,
     pub picard_iterations: usize,
     /// Numeric Cholesky factorizations of the Reynolds operator (fine grid) and of the
-    /// coarse grids, and numeric LU factorizations of the energy equation.
+    /// coarse grids; column sweeps of the energy equation and the energy solves that fell
+    /// back to the sparse LU (one numeric factorization each).
     pub reynolds_factorizations: usize,
     pub coarse_factorizations: usize,
+    pub energy_sweeps: usize,
     pub energy_factorizations: usize,
     /// The last energy solve's balance (dimensionless).
     pub balance: Temperature,
@@ -177,7 +179,9 @@ impl ThermalLand {
             (op.speed_rad_s, "speed"),
         ] {
             if !(v > 0.0) || !v.is_finite() {
-                return Err(GeometryError::Invalid(format!("{what} must be positive, got {v}")));
+                return Err(GeometryError::Invalid(format!(
+                    "{what} must be positive, got {v}"
+                )));
             }
         }
         if !(0.0..=1.0).contains(&op.carry_over) {
@@ -224,21 +228,31 @@ impl ThermalLand {
         let mut last_change = f64::NAN;
         let mut omega = opts.relaxation;
         let mut prev_res: Option<Vec<f64>> = None;
-        let (mut nfac, mut ncoarse, mut nlu) = (0, 0, 0);
+        let (mut nfac, mut ncoarse, mut nlu, mut nsweep) = (0, 0, 0, 0);
         for it in 1..=opts.max_iterations {
             let ratio: Vec<f64> = t
                 .iter()
                 .map(|tb| lub.viscosity_pa_s(ts + dt0 * tb) / mu_ref)
                 .collect();
             let solver = self.solver.with_viscosity_ratio(&ratio)?;
-            let sol = solver.solve(&h, Cavitation::SwiftStieber, &Edges::ambient(), warm.as_deref())?;
+            let sol = solver.solve(
+                &h,
+                Cavitation::SwiftStieber,
+                &Edges::ambient(),
+                warm.as_deref(),
+            )?;
             nfac += sol.factorizations;
             ncoarse += sol.coarse_factorizations;
             warm = Some(sol.active_set().to_vec());
             let flows = film_flows(&solver, &sol)?;
             // Mixing at the leading edge: the supply (at Tb = 0) plus the carried-over
             // trailing-edge oil, solved exactly with the field (linear in Tb_in).
-            let inflow: f64 = flows.external.iter().filter(|e| **e < 0.0).map(|e| -e).sum();
+            let inflow: f64 = flows
+                .external
+                .iter()
+                .filter(|e| **e < 0.0)
+                .map(|e| -e)
+                .sum();
             let mut weights = vec![0.0; n];
             let mut q_tr = 0.0;
             for j in 0..g.nz() {
@@ -253,7 +267,8 @@ impl ThermalLand {
             let supply = (inflow - carried).max(0.0);
             weights.iter_mut().for_each(|w| *w /= supply + carried);
             let (temp, t_in_new) = self.energy.solve_mixed(&flows, &h, &wall, 0.0, &weights)?;
-            nlu += 1;
+            nsweep += temp.sweeps;
+            nlu += usize::from(temp.used_lu);
             let change = temp
                 .t
                 .iter()
@@ -306,6 +321,7 @@ impl ThermalLand {
                     picard_iterations: it,
                     reynolds_factorizations: nfac,
                     coarse_factorizations: ncoarse,
+                    energy_sweeps: nsweep,
                     energy_factorizations: nlu,
                     balance: temp,
                 });

@@ -168,18 +168,14 @@ impl Lubricant {
                 t_ref_c,
                 beta_per_k,
             } => mu_ref_pa_s * (-beta_per_k * (t_c - t_ref_c)).exp(),
-            ViscosityLaw::Walther { .. } => {
-                self.density_kg_m3 * self.kinematic_cst(t_c) * 1e-6
-            }
+            ViscosityLaw::Walther { .. } => self.density_kg_m3 * self.kinematic_cst(t_c) * 1e-6,
         }
     }
 
     /// Kinematic viscosity (cSt) at `t_c` degC.
     pub fn kinematic_cst(&self, t_c: f64) -> f64 {
         match self.viscosity {
-            ViscosityLaw::Exponential { .. } => {
-                self.viscosity_pa_s(t_c) / self.density_kg_m3 * 1e6
-            }
+            ViscosityLaw::Exponential { .. } => self.viscosity_pa_s(t_c) / self.density_kg_m3 * 1e6,
             ViscosityLaw::Walther { a, b } => {
                 10f64.powf(10f64.powf(a - b * (t_c + KELVIN).log10())) - 0.7
             }
@@ -197,7 +193,10 @@ mod tests {
             let (n40, n100, rho) = g.typical();
             let l = Lubricant::iso_vg(g);
             assert!((l.kinematic_cst(40.0) - n40).abs() < 1e-10 * n40, "{g:?}");
-            assert!((l.kinematic_cst(100.0) - n100).abs() < 1e-10 * n100, "{g:?}");
+            assert!(
+                (l.kinematic_cst(100.0) - n100).abs() < 1e-10 * n100,
+                "{g:?}"
+            );
             assert!((l.viscosity_pa_s(40.0) - rho * n40 * 1e-6).abs() < 1e-12);
             let mut prev = f64::INFINITY;
             for k in 0..=140 {
@@ -207,7 +206,10 @@ mod tests {
             }
         }
         // Grades are ordered at every temperature.
-        let (a, b) = (Lubricant::iso_vg(IsoGrade::Vg32), Lubricant::iso_vg(IsoGrade::Vg68));
+        let (a, b) = (
+            Lubricant::iso_vg(IsoGrade::Vg32),
+            Lubricant::iso_vg(IsoGrade::Vg68),
+        );
         assert!(a.viscosity_pa_s(70.0) < b.viscosity_pa_s(70.0));
     }
 

@@ -6,5 +6,7 @@
 pub mod land;
 pub mod lubricant;
 
-pub use land::{BushData, LandOperating, PicardOptions, ThermalLand, ThermalLandSolution, ThermalWalls};
+pub use land::{
+    BushData, LandOperating, PicardOptions, ThermalLand, ThermalLandSolution, ThermalWalls,
+};
 pub use lubricant::{IsoGrade, Lubricant, ViscosityLaw};

@@ -72,7 +72,14 @@ pub struct Temperature {
     pub bush_heat: f64,
     /// Largest control-volume residual of the balance, relative to the total dissipation.
     pub max_residual: f64,
+    /// Column sweeps of the two solves (field and inlet response).
+    pub sweeps: usize,
+    /// Whether the sweeps stalled and the sparse LU solved instead.
+    pub used_lu: bool,
 }
+
+/// Most column sweeps before the sparse LU takes over.
+const MAX_SWEEPS: usize = 60;
 
 impl Temperature {
     /// Flow-weighted (mixed) temperature of the oil leaving the domain.
@@ -139,7 +146,8 @@ impl EnergySolver {
     }
 
     /// Solve the energy equation for `flows` (from [`super::film_flows`] on the same grid),
-    /// film `h`, walls and inlet temperature `t_in`: one sparse LU factorization.
+    /// film `h`, walls and inlet temperature `t_in`: column sweeps (block Gauss-Seidel in
+    /// the direction of rotation), the sparse LU if they stall.
     pub fn solve(
         &self,
         flows: &FilmFlows,
@@ -147,14 +155,13 @@ impl EnergySolver {
         walls: &Walls,
         t_in: f64,
     ) -> Result<Temperature, ReynoldsError> {
-        self.solve_mixed(flows, h, walls, t_in, &[])
-            .map(|(t, _)| t)
+        self.solve_mixed(flows, h, walls, t_in, &[]).map(|(t, _)| t)
     }
 
     /// [`EnergySolver::solve`] with an inlet temperature that mixes in the domain's own
     /// outflow: `Tb_in = t0 + sum_m c[m] Tb[m]` (`c` empty: `Tb_in = t0`), as a hot-oil
-    /// carry-over from the trailing edge gives. The equation is linear in `Tb_in`, so one LU
-    /// factorization and two solves (the field at `Tb_in = 0` and its response to `Tb_in`)
+    /// carry-over from the trailing edge gives. The equation is linear in `Tb_in`, so two
+    /// solves with the same operator (the field at `Tb_in = 0` and its response to `Tb_in`)
     /// give the mixed solution exactly. Returns the field and `Tb_in`.
     pub fn solve_mixed(
         &self,
@@ -168,7 +175,9 @@ impl EnergySolver {
         let (nt, nz, nft) = (g.nt(), g.nz(), g.n_theta_faces());
         let n = nt * nz;
         if flows.external.len() != n || h.node.len() != n {
-            return Err(ReynoldsError::Shape("energy: flows or film of another grid".into()));
+            return Err(ReynoldsError::Shape(
+                "energy: flows or film of another grid".into(),
+            ));
         }
         if (walls.shaft.is_some() || walls.bush.is_some()) && !(walls.kappa > 0.0) {
             return Err(ReynoldsError::Shape(format!(
@@ -226,23 +235,44 @@ impl EnergySolver {
                 values[self.at(m, m)] += diag;
             }
         }
-        let sym = SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx);
-        let mat = SparseColMatRef::new(sym, &values);
-        let lu = Lu::try_new_with_symbolic(self.symbolic.clone(), mat)
-            .map_err(|e| ReynoldsError::Factorization(format!("energy LU: {e:?}")))?;
         if !c.is_empty() && c.len() != n {
-            return Err(ReynoldsError::Shape("energy: mixing weights of another grid".into()));
+            return Err(ReynoldsError::Shape(
+                "energy: mixing weights of another grid".into(),
+            ));
         }
+        // Column-by-column block Gauss-Seidel in the direction of rotation (tridiagonal
+        // solves along each column): exact after one sweep when no face carries oil
+        // against the rotation, a few sweeps otherwise; the sparse LU if it stalls.
         let mut x = Mat::<f64>::zeros(n, 2);
-        for k in 0..n {
-            x[(k, 0)] = rhs[k];
-            x[(k, 1)] = rhs_in[k];
-        }
-        lu.solve_in_place(x.as_mut());
-        let (c0, c1): (f64, f64) = c
-            .iter()
-            .enumerate()
-            .fold((0.0, 0.0), |(a, b), (k, w)| (a + w * x[(k, 0)], b + w * x[(k, 1)]));
+        let mut x0 = vec![0.0; n];
+        let mut x1 = vec![0.0; n];
+        let s0 = self.sweep_solve(&values, &rhs, &mut x0);
+        let s1 = self.sweep_solve(&values, &rhs_in, &mut x1);
+        let (sweeps, used_lu) = match (s0, s1) {
+            (Some(a), Some(b)) => {
+                for k in 0..n {
+                    x[(k, 0)] = x0[k];
+                    x[(k, 1)] = x1[k];
+                }
+                (a + b, false)
+            }
+            _ => {
+                let sym =
+                    SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx);
+                let mat = SparseColMatRef::new(sym, &values);
+                let lu = Lu::try_new_with_symbolic(self.symbolic.clone(), mat)
+                    .map_err(|e| ReynoldsError::Factorization(format!("energy LU: {e:?}")))?;
+                for k in 0..n {
+                    x[(k, 0)] = rhs[k];
+                    x[(k, 1)] = rhs_in[k];
+                }
+                lu.solve_in_place(x.as_mut());
+                (2 * MAX_SWEEPS, true)
+            }
+        };
+        let (c0, c1): (f64, f64) = c.iter().enumerate().fold((0.0, 0.0), |(a, b), (k, w)| {
+            (a + w * x[(k, 0)], b + w * x[(k, 1)])
+        });
         if !(1.0 - c1 > 0.0) {
             return Err(ReynoldsError::Shape(format!(
                 "energy: mixing weights feed back more than all the heat (gain {c1})"
@@ -286,18 +316,77 @@ impl EnergySolver {
                 bush_surface[m] = t[m] - flux * h.node[m] / (2.0 * walls.kappa);
             }
         }
-        Ok((Temperature {
-            t,
-            bush_surface,
-            dissipation,
-            convected_out: cout,
-            convected_in: cin,
-            outflow: qout,
-            inflow: qin,
-            shaft_heat: qs,
-            bush_heat: qb,
-            max_residual: max_res,
-        }, t_in))
+        Ok((
+            Temperature {
+                t,
+                bush_surface,
+                dissipation,
+                convected_out: cout,
+                convected_in: cin,
+                outflow: qout,
+                inflow: qin,
+                shaft_heat: qs,
+                bush_heat: qb,
+                max_residual: max_res,
+                sweeps,
+                used_lu,
+            },
+            t_in,
+        ))
+    }
+
+    /// Block Gauss-Seidel by columns for `A x = b` (`x` in: start, out: solution); the
+    /// number of sweeps, `None` if it did not settle within [`MAX_SWEEPS`].
+    fn sweep_solve(&self, values: &[f64], b: &[f64], x: &mut [f64]) -> Option<usize> {
+        let g = &self.grid;
+        let (nt, nz) = (g.nt(), g.nz());
+        let v = |r: usize, c: usize| values[self.at(r, c)];
+        let (mut cp, mut dp) = (vec![0.0; nz], vec![0.0; nz]);
+        for sweep in 1..=MAX_SWEEPS {
+            let mut change: f64 = 0.0;
+            let mut size: f64 = 0.0;
+            for i in 0..nt {
+                // Thomas algorithm along column i.
+                for j in 0..nz {
+                    let m = i + j * nt;
+                    let mut d = b[m];
+                    if i > 0 {
+                        d -= v(m, m - 1) * x[m - 1];
+                    }
+                    if i + 1 < nt {
+                        d -= v(m, m + 1) * x[m + 1];
+                    }
+                    let a = if j > 0 { v(m, m - nt) } else { 0.0 };
+                    let c = if j + 1 < nz { v(m, m + nt) } else { 0.0 };
+                    let (cprev, dprev) = if j > 0 {
+                        (cp[j - 1], dp[j - 1])
+                    } else {
+                        (0.0, 0.0)
+                    };
+                    let den = v(m, m) - a * cprev;
+                    cp[j] = c / den;
+                    dp[j] = (d - a * dprev) / den;
+                }
+                for j in (0..nz).rev() {
+                    let m = i + j * nt;
+                    let new = if j + 1 < nz {
+                        dp[j] - cp[j] * x[m + nt]
+                    } else {
+                        dp[j]
+                    };
+                    change = change.max((new - x[m]).abs());
+                    size = size.max(new.abs());
+                    x[m] = new;
+                }
+            }
+            if !change.is_finite() {
+                return None;
+            }
+            if sweep > 1 && change <= 1e-14 * size {
+                return Some(sweep);
+            }
+        }
+        None
     }
 
     /// Per-node wall coefficients `(beta_shaft, beta_bush)`.
