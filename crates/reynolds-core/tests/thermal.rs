@@ -313,3 +313,60 @@ fn reformation_inside_a_land_draws_fresh_oil_and_balances() {
         "no node below the inlet"
     );
 }
+
+/// Frozen-viscosity dynamic coefficients: Lund's perturbation solves on a variable-viscosity
+/// solver equal central differences of the static force with the viscosity field held fixed
+/// (full film, so no rupture boundary moves).
+#[test]
+fn frozen_viscosity_perturbation_equals_finite_differences() {
+    let g = Grid::uniform_pad(-1.5, 0.0, 41, 15).unwrap();
+    let ratio: Vec<f64> = (0..g.len())
+        .map(|m| {
+            let (t, z) = (g.theta()[m % g.nt()], g.z()[m / g.nt()]);
+            (-0.8 * (t + 1.5)).exp() * (1.0 + 0.2 * z * z)
+        })
+        .collect();
+    let solver = Reynolds::new(g.clone(), 4.0)
+        .unwrap()
+        .with_viscosity_ratio(&ratio)
+        .unwrap();
+    let film = |x: f64, y: f64| g.sample(&|t, _| 1.0 - x * t.cos() - y * t.sin());
+    let (x0, y0) = (0.5, 0.1);
+    let force = |x: f64, y: f64| {
+        let s = solver
+            .solve(
+                &film(x, y),
+                Cavitation::SwiftStieber,
+                &Edges::ambient(),
+                None,
+            )
+            .unwrap();
+        assert!(s.cavitated.iter().all(|c| !c), "full film");
+        s.force()
+    };
+    let sol = solver
+        .solve(
+            &film(x0, y0),
+            Cavitation::SwiftStieber,
+            &Edges::ambient(),
+            None,
+        )
+        .unwrap();
+    let dhx = g.sample(&|t, _| -t.cos());
+    let dhy = g.sample(&|t, _| -t.sin());
+    let pert = sol.perturb(&[&dhx, &dhy]).unwrap();
+    let d = 1e-5;
+    for (k, (dx, dy)) in [(d, 0.0), (0.0, d)].into_iter().enumerate() {
+        let (fp, fm) = (force(x0 + dx, y0 + dy), force(x0 - dx, y0 - dy));
+        let lund = reynolds_core::integrate::force(&g, &pert[k].displacement);
+        for i in 0..2 {
+            let fd = (fp[i] - fm[i]) / (2.0 * d);
+            let scale = lund[0].abs().max(lund[1].abs());
+            assert!(
+                (fd - lund[i]).abs() < 1e-6 * scale,
+                "dF{i}/dq{k}: finite difference {fd}, Lund {}",
+                lund[i]
+            );
+        }
+    }
+}

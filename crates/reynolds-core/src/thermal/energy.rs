@@ -286,9 +286,9 @@ impl EnergySolver {
         // Residuals and the balance, from the assembled rows.
         let mut max_res: f64 = 0.0;
         let mut ax = vec![0.0; n];
-        for c in 0..n {
+        for (c, tc) in t.iter().enumerate() {
             for k in self.col_ptr[c]..self.col_ptr[c + 1] {
-                ax[self.row_idx[k]] += values[k] * t[c];
+                ax[self.row_idx[k]] += values[k] * tc;
             }
         }
         let dissipation: f64 = flows.dissipation.iter().sum();
