@@ -82,6 +82,49 @@ fn beta_zero_reproduces_the_isoviscous_solve_and_the_global_energy_balance() {
     assert_eq!(s.picard_iterations, 3);
 }
 
+/// beta = 0 with carry-over: the leading-edge temperature is the mix of the supply and the
+/// carried-over trailing oil, and the oil leaving the system (side flow plus the trailing
+/// oil not carried over) is heated by exactly the friction power over rho c Q_supply.
+#[test]
+fn beta_zero_with_carry_over_mixes_and_balances_the_system() {
+    let tl = ThermalLand::new(arc(), 0.5, 61, 21).unwrap();
+    let lub = Lubricant::exponential(0.03, 40.0, 0.0, 860.0, 2000.0, 0.13).unwrap();
+    let lambda = 0.6;
+    let op = operating(lambda);
+    let s = tl
+        .solve(
+            &lub,
+            &op,
+            &ThermalWalls::default(),
+            &PicardOptions::default(),
+        )
+        .unwrap();
+    let (qs, qtr, ttr) = (
+        s.flow_required_m3_per_s,
+        s.trailing_flow_m3_per_s,
+        s.trailing_temperature_c,
+    );
+    let mix = (qs * 40.0 + lambda * qtr * ttr) / (qs + lambda * qtr);
+    assert!(
+        (s.inlet_temperature_c - mix).abs() < 1e-9,
+        "{} vs {mix}",
+        s.inlet_temperature_c
+    );
+    assert!(s.inlet_temperature_c > 40.0);
+    // Everything leaving the land at T_out (flow Q_out = Q_supply + lambda Q_tr) minus the
+    // carried part is what leaves the system: Q_supply at T_sys.
+    let length = 2.0 * op.radius_m * 0.5;
+    let q_out = s.balance.outflow * op.speed_rad_s * op.radius_m * op.clearance_m * length / 2.0;
+    assert!((q_out - (qs + lambda * qtr)).abs() < 1e-9 * q_out);
+    let t_sys = (q_out * s.outlet_temperature_c - lambda * qtr * ttr) / qs;
+    let want = 40.0 + s.friction_power_w / (lub.density_kg_m3 * lub.specific_heat_j_per_kg_k * qs);
+    println!(
+        "carry-over 0.6: T_in {:.4} C, system outlet {t_sys:.6} C, 40 + P/(rho c Qs) {want:.6} C",
+        s.inlet_temperature_c
+    );
+    assert!((t_sys - want).abs() < 1e-9 * (want - 40.0));
+}
+
 #[test]
 fn vg32_land_converges_with_conducting_walls_and_balances_everywhere() {
     let tl = ThermalLand::new(arc(), 0.5, 61, 21).unwrap();

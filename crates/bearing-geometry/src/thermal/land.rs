@@ -116,6 +116,10 @@ pub struct ThermalLandSolution {
     pub friction_power_w: f64,
     /// Fresh supply the land needs (m^3/s).
     pub flow_required_m3_per_s: f64,
+    /// Oil leaving through the trailing edge (m^3/s) and its mixed temperature: what the
+    /// carry-over takes from.
+    pub trailing_flow_m3_per_s: f64,
+    pub trailing_temperature_c: f64,
     pub picard_iterations: usize,
     /// Numeric Cholesky factorizations of the Reynolds operator (fine grid) and of the
     /// coarse grids; column sweeps of the energy equation and the energy solves that fell
@@ -318,6 +322,15 @@ impl ThermalLand {
                     tmax_c: to_c(temp.t.iter().cloned().fold(f64::MIN, f64::max)),
                     friction_power_w: temp.dissipation * heat_unit,
                     flow_required_m3_per_s: supply * flow_unit,
+                    trailing_flow_m3_per_s: q_tr * flow_unit,
+                    trailing_temperature_c: to_c(
+                        (0..g.nz())
+                            .map(|j| g.idx(nt - 1, j))
+                            .filter(|&m| flows.external[m] > 0.0)
+                            .map(|m| flows.external[m] * temp.t[m])
+                            .sum::<f64>()
+                            / q_tr,
+                    ),
                     picard_iterations: it,
                     reynolds_factorizations: nfac,
                     coarse_factorizations: ncoarse,
