@@ -370,3 +370,47 @@ fn frozen_viscosity_perturbation_equals_finite_differences() {
         }
     }
 }
+
+/// Oil running against the rotation: a pad fed at high pressure from its trailing edge, so
+/// that the Poiseuille flow reverses the circumferential flow over part of the pad. The
+/// column sweeps then need several passes (or the LU takes over); either way every control
+/// volume balances, and with adiabatic walls no node is colder than the inlet (the upwind
+/// scheme's maximum principle: no oscillation at infinite in-plane Peclet number).
+#[test]
+fn reversed_flow_pad_balances_without_undershoot() {
+    let g = Grid::uniform_pad(0.0, 1.5, 41, 15).unwrap();
+    let solver = Reynolds::new(g.clone(), 1.0).unwrap();
+    let h: Field = g.sample(&|t, _| 1.2 - 0.2 * t);
+    let edges = Edges {
+        z_low: 0.0,
+        z_high: 0.0,
+        leading: 0.0,
+        trailing: 8.0,
+    };
+    let sol = solver
+        .solve(&h, Cavitation::SwiftStieber, &edges, None)
+        .unwrap();
+    let flows = film_flows(&solver, &sol).unwrap();
+    let backwards = flows.face_t.iter().filter(|&&f| f < 0.0).count();
+    assert!(backwards > 20, "faces with reversed flow: {backwards}");
+    let energy = EnergySolver::new(&g).unwrap();
+    let temp = energy.solve(&flows, &h, &Walls::adiabatic(), 1.0).unwrap();
+    println!(
+        "reversed flow: {backwards} faces, {} sweeps, LU {}",
+        temp.sweeps, temp.used_lu
+    );
+    assert!(temp.max_residual < 1e-10, "residual {}", temp.max_residual);
+    assert!(temp.balance_error().abs() < 1e-10);
+    assert!(temp.t.iter().all(|&t| t >= 1.0 - 1e-12), "undershoot");
+    // The sparse LU (forced) gives the same field.
+    let lu = EnergySolver::new(&g)
+        .unwrap()
+        .with_max_sweeps(1)
+        .solve(&flows, &h, &Walls::adiabatic(), 1.0)
+        .unwrap();
+    assert!(lu.used_lu && !temp.used_lu);
+    let scale = temp.t.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    for (a, b) in lu.t.iter().zip(&temp.t) {
+        assert!((a - b).abs() < 1e-11 * scale, "LU {a} vs sweeps {b}");
+    }
+}

@@ -48,6 +48,7 @@ pub struct EnergySolver {
     col_ptr: Vec<usize>,
     row_idx: Vec<usize>,
     symbolic: SymbolicLu<usize>,
+    max_sweeps: usize,
 }
 
 /// A solved temperature field and its heat balance (dimensionless, [`crate::thermal`]).
@@ -134,7 +135,15 @@ impl EnergySolver {
             col_ptr,
             row_idx,
             symbolic,
+            max_sweeps: MAX_SWEEPS,
         })
+    }
+
+    /// The same solver with at most `n` column sweeps before the sparse LU takes over
+    /// (`n < 2`: always the LU; default [`MAX_SWEEPS`]).
+    pub fn with_max_sweeps(mut self, n: usize) -> EnergySolver {
+        self.max_sweeps = n;
+        self
     }
 
     fn at(&self, row: usize, col: usize) -> usize {
@@ -267,7 +276,7 @@ impl EnergySolver {
                     x[(k, 1)] = rhs_in[k];
                 }
                 lu.solve_in_place(x.as_mut());
-                (2 * MAX_SWEEPS, true)
+                (2 * self.max_sweeps, true)
             }
         };
         let (c0, c1): (f64, f64) = c.iter().enumerate().fold((0.0, 0.0), |(a, b), (k, w)| {
@@ -336,13 +345,13 @@ impl EnergySolver {
     }
 
     /// Block Gauss-Seidel by columns for `A x = b` (`x` in: start, out: solution); the
-    /// number of sweeps, `None` if it did not settle within [`MAX_SWEEPS`].
+    /// number of sweeps, `None` if it did not settle within `max_sweeps`.
     fn sweep_solve(&self, values: &[f64], b: &[f64], x: &mut [f64]) -> Option<usize> {
         let g = &self.grid;
         let (nt, nz) = (g.nt(), g.nz());
         let v = |r: usize, c: usize| values[self.at(r, c)];
         let (mut cp, mut dp) = (vec![0.0; nz], vec![0.0; nz]);
-        for sweep in 1..=MAX_SWEEPS {
+        for sweep in 1..=self.max_sweeps {
             let mut change: f64 = 0.0;
             let mut size: f64 = 0.0;
             for i in 0..nt {

@@ -36,7 +36,7 @@
 //! Every node of the grid (edges included) owns its vertex-centred control volume.
 //! Convection is first-order upwind: a face carries the temperature of the node it leaves,
 //! which keeps the matrix an M-matrix (stable at any Peclet number; the film's Peclet number
-//! `rho c Omega C^2 / k` times `(R/C)^2` is of order 10^3 to 10^5). Dissipation: the Couette
+//! `rho c Omega R^2 / k` is of order 10^5 to 10^7). Dissipation: the Couette
 //! part `m_P / h_P` at the node times its area; the Poiseuille part face by face,
 //! `g_f (p_P - p_nb)^2 / 12` (the dissipation of the dual cell of the face), half to each
 //! node. In the cavitated region the Couette shear is counted over the full width (the
