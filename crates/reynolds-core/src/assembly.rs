@@ -37,6 +37,10 @@
 //! the Couette flux difference uses the same face values `h_e`, `h_w`, so that the discrete
 //! flows ([`crate::integrate`]) conserve mass cell by cell in the full film.
 //!
+//! A variable (film-averaged) viscosity ([`Reynolds::with_viscosity_ratio`]) divides every
+//! conductance by its face viscosity ratio `m_f = (m_P + m_nb) / 2` and leaves the Couette
+//! source alone; without it nothing changes.
+//!
 //! # Cavitation rule
 //!
 //! - Gumbel (half-Sommerfeld): the linear problem is solved on every unknown and negative

@@ -140,7 +140,7 @@ impl EnergySolver {
     }
 
     /// The same solver with at most `n` column sweeps before the sparse LU takes over
-    /// (`n < 2`: always the LU; default [`MAX_SWEEPS`]).
+    /// (`n < 2`: always the LU; default 60).
     pub fn with_max_sweeps(mut self, n: usize) -> EnergySolver {
         self.max_sweeps = n;
         self
