@@ -351,10 +351,18 @@ fn interp_text(a: &Answer) -> String {
         );
     }
     let _ = writeln!(out, "method    {}", a.method);
-    let _ = writeln!(
-        out,
-        "frame     table frame: x along the load (down), y horizontal, rotation from x to y"
-    );
+    // The journal frame applies to tables with journal coefficients (`kxx`, ...); a thrust
+    // table's coordinates (`z`, `phix`, `phiy`) are the collar's, named in its columns.
+    let journal = a
+        .dimensionless
+        .iter()
+        .any(|(n, _)| n.starts_with("kx") || n.starts_with("cx") || n == "eccentricity");
+    if journal {
+        let _ = writeln!(
+            out,
+            "frame     table frame: x along the load (down), y horizontal, rotation from x to y"
+        );
+    }
     for n in &a.notes {
         let _ = writeln!(out, "note      {n}");
     }

@@ -301,6 +301,12 @@ fn sweep(
 /// meet the target.
 fn accuracy_lines(plan: &tablegen::Plan, a: &tablegen::sweep::AccuracySummary) -> Vec<String> {
     use tablegen::accuracy::Refinement;
+    if plan.family.row_kind() == tablegen::family::RowKind::Own {
+        return vec![format!(
+            "no error estimate (not available for {} tables)",
+            plan.bearing_kind
+        )];
+    }
     if !plan.refinement.estimates() {
         return vec!["no error estimate (solver.error-estimate = false)".into()];
     }
