@@ -31,6 +31,7 @@ pub mod error;
 pub mod grid;
 pub mod inject;
 pub mod integrate;
+pub mod jfo;
 mod solve;
 
 pub use assembly::{Edges, Reynolds};

@@ -1,0 +1,227 @@
+//! The primal-dual active-set iteration of the mass-conserving problem (see [`super`]): the
+//! balances, the matrix of one partition, and the iteration.
+
+use super::{Jfo, JfoOptions, JfoSolution, Supply};
+use crate::assembly::{Edges, Entry, Face, Pattern};
+use crate::error::ReynoldsError;
+use crate::grid::Field;
+use crate::solve::Cavitation;
+use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::solvers::Lu;
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::Mat;
+
+/// The film-dependent coefficients of the balances: face conductances and the Couette and
+/// squeeze coefficients.
+pub(super) struct Coefficients {
+    pub gt: Vec<f64>,
+    pub gz: Vec<f64>,
+}
+
+/// East and west circumferential face indices of unknown `u`.
+#[inline]
+pub(super) fn east_west(pat: &Pattern, u: usize) -> (usize, usize) {
+    match (pat.faces[u][0].0, pat.faces[u][1].0) {
+        (Face::T(e), Face::T(w)) => (e, w),
+        _ => unreachable!("east and west faces are circumferential"),
+    }
+}
+
+/// The balances `R_u` of every unknown for full-node fields `p`, `theta` (see the module
+/// docs of [`super`]), with film `h`, its rate `hdot` (None: steady) and conductances `c`.
+/// Linear in `(p, theta)`; also the derivative of the balances with respect to the film when
+/// `c` holds the conductance derivatives and `h`/`hdot` the film derivatives (the caller
+/// chooses which terms it wants).
+pub(super) fn balances(
+    pat: &Pattern,
+    c: &Coefficients,
+    h: &Field,
+    hdot: Option<&Field>,
+    p: &[f64],
+    theta: &[f64],
+) -> Vec<f64> {
+    let g = &pat.grid;
+    let nt = g.nt();
+    (0..pat.node.len())
+        .map(|u| {
+            let m = pat.node[u];
+            let (i, j) = (m % nt, m / nt);
+            let diff: f64 = pat.faces[u]
+                .iter()
+                .map(|&(f, nb)| Pattern::g_of(f, &c.gt, &c.gz) * (p[m] - p[nb]))
+                .sum();
+            let (e, w) = east_west(pat, u);
+            let west = pat.faces[u][1].1;
+            let couette = 6.0 * g.dz(j) * (theta[m] * h.face_t[e] - theta[west] * h.face_t[w]);
+            let squeeze = hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * theta[m] * hd.node[m]);
+            diff + couette + squeeze
+        })
+        .collect()
+}
+
+impl Jfo {
+    /// Solve the mass-conserving problem for film `h` (and film rate `hdot = dh/dtau`, None
+    /// for a steady film) with edge pressures `edges` and leading-edge `supply`. `warm` is the
+    /// partition of a nearby solution ([`JfoSolution::cavitated_set`]); without it the
+    /// Swift-Stieber set of the same film is the start.
+    pub fn solve(
+        &self,
+        h: &Field,
+        hdot: Option<&Field>,
+        edges: &Edges,
+        supply: &Supply,
+        warm: Option<&[bool]>,
+        opts: &JfoOptions,
+    ) -> Result<JfoSolution, ReynoldsError> {
+        let pat = &*self.reynolds.pattern;
+        let n = pat.node.len();
+        pat.check_field(h, "film thickness")?;
+        if let Some(hd) = hdot {
+            pat.check_field(hd, "film rate")?;
+        }
+        if !(supply.leading >= 0.0 && supply.leading <= 1.0) {
+            return Err(ReynoldsError::Grid(format!(
+                "supply film fraction must be in [0, 1], got {}",
+                supply.leading
+            )));
+        }
+        let mut cold_start_factorizations = 0;
+        let mut cav = match warm {
+            Some(w) if w.len() == n => w.to_vec(),
+            _ => {
+                // Checks the film (positive) as well.
+                let ss = self
+                    .reynolds
+                    .solve(h, Cavitation::SwiftStieber, edges, None)?;
+                cold_start_factorizations = ss.factorizations + ss.coarse_factorizations;
+                ss.active_set().to_vec()
+            }
+        };
+        let (gt, gz) = pat.conductances(h, None);
+        let c = Coefficients { gt, gz };
+        // Edge values: pressures and film fractions of the Dirichlet nodes.
+        let mut p = vec![0.0; pat.grid.len()];
+        let mut theta = vec![1.0; pat.grid.len()];
+        for m in 0..pat.grid.len() {
+            if pat.unknown[m] == usize::MAX {
+                p[m] = pat.edge_value(m, edges);
+                if !pat.grid.is_periodic() && m % pat.grid.nt() == 0 {
+                    theta[m] = supply.leading;
+                }
+            }
+        }
+        let mut iterations = 0;
+        loop {
+            iterations += 1;
+            let lu = self.factorize(&c, h, hdot, &cav)?;
+            // Right-hand side: minus the balances with the unknowns at zero.
+            for u in 0..n {
+                let m = pat.node[u];
+                p[m] = 0.0;
+                theta[m] = if cav[u] { 0.0 } else { 1.0 };
+            }
+            let r0 = balances(pat, &c, h, hdot, &p, &theta);
+            let mut x = Mat::<f64>::zeros(n, 1);
+            for u in 0..n {
+                x[(u, 0)] = -r0[u];
+            }
+            lu.solve_in_place(x.as_mut());
+            for u in 0..n {
+                let m = pat.node[u];
+                if cav[u] {
+                    theta[m] = x[(u, 0)];
+                } else {
+                    p[m] = x[(u, 0)];
+                }
+            }
+            let pscale = p.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
+            let mut changed = 0;
+            for u in 0..n {
+                let m = pat.node[u];
+                let flip = if cav[u] {
+                    theta[m] > 1.0 + opts.tol
+                } else {
+                    p[m] < -opts.tol * pscale
+                };
+                if flip {
+                    cav[u] = !cav[u];
+                    changed += 1;
+                }
+            }
+            if changed == 0 {
+                return Ok(JfoSolution {
+                    reynolds: self.reynolds.clone(),
+                    film: h.clone(),
+                    hdot: hdot.cloned(),
+                    supply: *supply,
+                    p,
+                    theta,
+                    cavitated: cav,
+                    iterations,
+                    cold_start_factorizations,
+                    lu,
+                });
+            }
+            if iterations >= opts.max_iterations {
+                return Err(ReynoldsError::ActiveSetNotConverged {
+                    iterations,
+                    changed,
+                });
+            }
+        }
+    }
+
+    /// Numeric LU of the matrix of partition `cav` (see the module docs of [`super`]).
+    fn factorize(
+        &self,
+        c: &Coefficients,
+        h: &Field,
+        hdot: Option<&Field>,
+        cav: &[bool],
+    ) -> Result<Lu<usize, f64>, ReynoldsError> {
+        let pat = &*self.reynolds.pattern;
+        let g = &pat.grid;
+        let nt = g.nt();
+        let n = pat.node.len();
+        // Per cavitated column: its own-row and east-row coefficients.
+        let mut own = vec![0.0; n];
+        let mut east = vec![0.0; n];
+        let mut diag = vec![0.0; n];
+        for u in 0..n {
+            let m = pat.node[u];
+            let (i, j) = (m % nt, m / nt);
+            if cav[u] {
+                let (e, _) = east_west(pat, u);
+                let he = h.face_t[e];
+                own[u] = 6.0 * g.dz(j) * he + hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * hd.node[m]);
+                east[u] = -6.0 * g.dz(j) * he;
+            } else {
+                diag[u] = pat.faces[u]
+                    .iter()
+                    .map(|&(f, _)| Pattern::g_of(f, &c.gt, &c.gz))
+                    .sum();
+            }
+        }
+        let values: Vec<f64> = pat
+            .entries
+            .iter()
+            .zip(&pat.row_idx)
+            .map(|(&(col, e), &row)| match (cav[col], e) {
+                (false, Entry::Diag) => diag[col],
+                (false, Entry::Off(f)) => -Pattern::g_of(f, &c.gt, &c.gz),
+                (true, Entry::Diag) => own[col],
+                (true, Entry::Off(f)) => {
+                    if f == pat.faces[col][0].0 && pat.unknown[pat.faces[col][0].1] == row {
+                        east[col]
+                    } else {
+                        0.0
+                    }
+                }
+            })
+            .collect();
+        let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
+        let mat = SparseColMatRef::new(sym, &values);
+        Lu::try_new_with_symbolic(self.symbolic.clone(), mat)
+            .map_err(|e| ReynoldsError::Factorization(format!("sparse LU (mass-conserving): {e:?}")))
+    }
+}
