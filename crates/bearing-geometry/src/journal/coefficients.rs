@@ -11,6 +11,7 @@ use crate::groups::{
     sommerfeld_of_load, Dimensionless,
 };
 use crate::stability::lund_stability;
+use reynolds_core::grid::{Field, Grid};
 use reynolds_core::{integrate, LcpOptions, StaticSolution};
 
 /// The solution at one journal position, in the solver's dimensionless variables (pressure
@@ -73,6 +74,21 @@ impl Dimensionless {
     }
 }
 
+/// Couette flow of the end rows' half volumes (ambient pressure, full film) through a pad's
+/// trailing edge, whole film.
+fn end_rows_couette_out(grid: &Grid, h: &Field) -> f64 {
+    let (nz, nft) = (grid.nz(), grid.n_theta_faces());
+    let last = nft - 1;
+    let mut rows = vec![nz - 1];
+    if !grid.is_half() {
+        rows.push(0);
+    }
+    rows.iter()
+        .map(|&j| 0.5 * grid.dz(j) * h.face_t[last + j * nft])
+        .sum::<f64>()
+        * grid.mirror()
+}
+
 impl Model {
     /// Full solution at journal position `(x, y)`: force, stiffness, damping, friction,
     /// flows, peak pressure and minimum film.
@@ -94,6 +110,10 @@ impl Model {
         warm: Option<&WarmStart>,
         lcp: &LcpOptions,
     ) -> Result<(PointSolution, WarmStart), GeometryError> {
+        if self.mass_conserving {
+            // Each position's partition is settled (the active-set options do not apply).
+            return self.at_position_mass_conserving(x, y, warm);
+        }
         let sols = self.static_solve(x, y, warm, lcp)?;
         let mut out = PointSolution {
             x,
@@ -114,6 +134,63 @@ impl Model {
             self.add_domain(&mut out, d, s)?;
         }
         Ok((out, warm_of(&sols)))
+    }
+
+    /// [`Model::at_position`] with mass-conserving cavitation: the linearization of each
+    /// land's converged JFO film (`reynolds_core::jfo`), its flows from the discrete mass
+    /// balance (`flow_in`: what the grooves supply through the leading edges; `flow_side`:
+    /// the leakage through both ends), and the friction with the full Couette shear counted
+    /// over the cavity (as for Swift-Stieber, see `reynolds_core::integrate::friction`).
+    fn at_position_mass_conserving(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&WarmStart>,
+    ) -> Result<(PointSolution, WarmStart), GeometryError> {
+        let sols = self.mass_conserving_solve(x, y, warm)?;
+        let mut out = PointSolution {
+            x,
+            y,
+            force: [0.0; 2],
+            stiffness: [[0.0; 2]; 2],
+            damping: [[0.0; 2]; 2],
+            friction: 0.0,
+            peak_pressure: f64::NEG_INFINITY,
+            flow_in: 0.0,
+            flow_side: 0.0,
+            min_film: self.bearing.min_film(x, y),
+            length_to_diameter: self.bearing.length_to_diameter,
+            factorizations: 0,
+            settled: true,
+        };
+        for s in &sols {
+            let grid = s.grid();
+            let fs = s.force();
+            out.force[0] += fs[0];
+            out.force[1] += fs[1];
+            let [dhx, dhy] = journal_derivatives(grid);
+            let pert = s.perturb(&[&dhx, &dhy])?;
+            for (j, pj) in pert.iter().enumerate() {
+                let fd = integrate::force(grid, &pj.displacement);
+                let fv = integrate::force(grid, &pj.velocity);
+                for i in 0..2 {
+                    out.stiffness[i][j] -= fd[i];
+                    out.damping[i][j] -= fv[i];
+                }
+            }
+            out.friction += integrate::friction(grid, s.film(), &s.p);
+            out.peak_pressure = out.peak_pressure.max(integrate::peak(&s.p));
+            // The flow the groove supplies through the leading edge, every row (the end rows'
+            // half volumes carry Couette flow at ambient pressure), as for Swift-Stieber; what
+            // does not leave through the trailing edge leaves through the ends.
+            let inflow = integrate::leading_edge_inflow(grid, s.film(), &s.p);
+            let outflow = s.mass_balance().outflow + end_rows_couette_out(grid, s.film());
+            out.flow_in += inflow;
+            out.flow_side += inflow - outflow;
+            out.factorizations += s.iterations + s.cold_start_factorizations;
+        }
+        let warm = sols.iter().map(|s| s.cavitated_set().to_vec()).collect();
+        Ok((out, warm))
     }
 
     /// Add one domain's force, coefficients, friction, peak pressure and flows to `out`.

@@ -7,6 +7,7 @@ use crate::error::GeometryError;
 use crate::grid_spec::GridSpec;
 use crate::land::Land;
 use reynolds_core::grid::Nodes;
+use reynolds_core::jfo::{Jfo, JfoOptions, JfoSolution, Supply};
 use reynolds_core::{Cavitation, Edges, LcpOptions, Reynolds, StaticSolution};
 use std::f64::consts::PI;
 
@@ -20,6 +21,9 @@ pub(super) struct Domain {
     pub(super) land: Land,
     pub(super) solver: Reynolds,
     pub(super) edges: Edges,
+    /// The mass-conserving solver of the domain (a model built with
+    /// [`Model::new_mass_conserving`]), sharing the Reynolds solver's pattern.
+    pub(super) jfo: Option<Jfo>,
 }
 
 /// A bearing ready to solve: the Reynolds solvers of its domains (built once, shared by every
@@ -29,6 +33,9 @@ pub struct Model {
     pub(super) bearing: JournalBearing,
     pub(super) domains: Vec<Domain>,
     pub(super) cavitation: Cavitation,
+    /// Mass-conserving (JFO) cavitation instead of `cavitation` (which then only gives the
+    /// Swift-Stieber cold start of each solve).
+    pub(super) mass_conserving: bool,
     /// The same bearing on a grid of half the nodes each way (when the grid is large enough):
     /// its equilibrium is the starting point of this one's (see `Model::at_sommerfeld`).
     pub(crate) coarse: Option<Box<Model>>,
@@ -63,6 +70,7 @@ fn domains(
                 land: full_turn(),
                 solver: Reynolds::new(g, a)?,
                 edges: Edges::ambient(),
+                jfo: None,
             }]
         }
         Layout::FullFromMaxFilm => {
@@ -74,6 +82,7 @@ fn domains(
                 land: full_turn(),
                 solver: Reynolds::new(g, a)?,
                 edges: Edges::ambient(),
+                jfo: None,
             }]
         }
         Layout::Lands(lands) => lands
@@ -95,6 +104,7 @@ fn domains(
                         leading: bearing.groove_pressure,
                         trailing: bearing.groove_pressure,
                     },
+                    jfo: None,
                 })
             })
             .collect::<Result<Vec<_>, GeometryError>>()?,
@@ -124,8 +134,81 @@ impl Model {
             bearing: bearing.clone(),
             domains,
             cavitation,
+            mass_conserving: false,
             coarse,
         })
+    }
+
+    /// Discretize `bearing` with `grid` per land for mass-conserving (JFO) cavitation
+    /// ([`reynolds_core::jfo`]): grooves and the edges of a partial arc supply full film
+    /// (flooded). A film needs a supply, so an ungrooved 360-degree film (periodic, or
+    /// starting at the section of largest film with no groove to feed it) is refused.
+    pub fn new_mass_conserving(
+        bearing: &JournalBearing,
+        grid: &GridSpec,
+    ) -> Result<Model, GeometryError> {
+        if !matches!(bearing.layout, Layout::Lands(_)) {
+            return Err(GeometryError::Invalid(
+                "mass-conserving (JFO) cavitation needs a supply: an axially grooved bearing or a partial arc, not an ungrooved 360-degree film".into(),
+            ));
+        }
+        let mut m = Model::new(bearing, grid, Cavitation::SwiftStieber)?;
+        m.make_mass_conserving()?;
+        Ok(m)
+    }
+
+    fn make_mass_conserving(&mut self) -> Result<(), GeometryError> {
+        for d in &mut self.domains {
+            d.jfo = Some(Jfo::new(&d.solver)?);
+        }
+        self.mass_conserving = true;
+        if let Some(c) = &mut self.coarse {
+            c.make_mass_conserving()?;
+        }
+        Ok(())
+    }
+
+    /// Whether the model uses mass-conserving (JFO) cavitation.
+    pub fn is_mass_conserving(&self) -> bool {
+        self.mass_conserving
+    }
+
+    /// Mass-conserving solutions of every domain at journal position `(x, y)` (a model built
+    /// with [`Model::new_mass_conserving`]), each warm-started from `warm` when given.
+    pub fn mass_conserving_solve(
+        &self,
+        x: f64,
+        y: f64,
+        warm: Option<&WarmStart>,
+    ) -> Result<Vec<JfoSolution>, GeometryError> {
+        let min = self.bearing.min_film(x, y);
+        if !(min > 0.0) {
+            return Err(GeometryError::OutsideClearance {
+                target: format!("journal at ({x:.4}, {y:.4})"),
+                eccentricity: x.hypot(y),
+            });
+        }
+        self.domains
+            .iter()
+            .enumerate()
+            .map(|(k, d)| {
+                let Some(jfo) = &d.jfo else {
+                    return Err(GeometryError::Invalid(
+                        "this model was not built for mass-conserving cavitation".into(),
+                    ));
+                };
+                let w = warm.and_then(|w| w.get(k)).map(|v| v.as_slice());
+                let h = land_film(d.solver.grid(), d.land, x, y);
+                Ok(jfo.solve(
+                    &h,
+                    None,
+                    &d.edges,
+                    &Supply::flooded(),
+                    w,
+                    &JfoOptions::default(),
+                )?)
+            })
+            .collect()
     }
 
     /// The bearing this model discretizes.
