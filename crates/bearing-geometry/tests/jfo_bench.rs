@@ -20,7 +20,10 @@ fn sommerfeld_points(m: &Model, reps: usize) -> (f64, f64) {
     for _ in 0..reps {
         fact = 0;
         for &s in &som {
-            fact += m.at_sommerfeld(s, &Default::default()).unwrap().factorizations;
+            fact += m
+                .at_sommerfeld(s, &Default::default())
+                .unwrap()
+                .factorizations;
         }
     }
     (
@@ -38,13 +41,21 @@ fn bench_two_groove_point_40x20() {
     let reps = 20;
     let (ts, fs) = sommerfeld_points(&ss, reps);
     let (tj, fj) = sommerfeld_points(&jfo, reps);
-    println!("Swift-Stieber point: {:.3} ms, {fs:.1} factorizations", 1e3 * ts);
-    println!("JFO point:           {:.3} ms, {fj:.1} factorizations (LU and cold-start Cholesky)", 1e3 * tj);
+    println!(
+        "Swift-Stieber point: {:.3} ms, {fs:.1} factorizations",
+        1e3 * ts
+    );
+    println!(
+        "JFO point:           {:.3} ms, {fj:.1} factorizations (LU and cold-start Cholesky)",
+        1e3 * tj
+    );
     // Per-position counts at the JFO equilibrium of S = 0.5: cold and warm.
     let p = jfo.at_sommerfeld(0.5, &Default::default()).unwrap();
     let cold = jfo.mass_conserving_solve(p.x, p.y, None).unwrap();
     let warm: Vec<Vec<bool>> = cold.iter().map(|s| s.cavitated_set().to_vec()).collect();
-    let again = jfo.mass_conserving_solve(p.x + 1e-3, p.y, Some(&warm)).unwrap();
+    let again = jfo
+        .mass_conserving_solve(p.x + 1e-3, p.y, Some(&warm))
+        .unwrap();
     for (k, (c, w)) in cold.iter().zip(&again).enumerate() {
         println!(
             "  land {k}: cold {} LU + {} Cholesky, warm (dx 1e-3) {} LU",
@@ -68,13 +79,22 @@ fn bench_one_factorization() {
         solver.factorize_film(&h).unwrap();
     }
     let tc = t0.elapsed().as_secs_f64() / n as f64;
-    let ss = solver.solve(&h, Cavitation::SwiftStieber, &Edges::ambient(), None).unwrap();
+    let ss = solver
+        .solve(&h, Cavitation::SwiftStieber, &Edges::ambient(), None)
+        .unwrap();
     let warm = ss.active_set().to_vec();
     let t0 = Instant::now();
     let mut it = 0;
     for _ in 0..n {
         it = jfo
-            .solve(&h, None, &Edges::ambient(), &Supply::flooded(), Some(&warm), &JfoOptions::default())
+            .solve(
+                &h,
+                None,
+                &Edges::ambient(),
+                &Supply::flooded(),
+                Some(&warm),
+                &JfoOptions::default(),
+            )
             .unwrap()
             .iterations;
     }
@@ -97,10 +117,19 @@ fn bench_large_grid() {
     let t0 = Instant::now();
     let jfo = Jfo::new(&solver).unwrap();
     let ts = t0.elapsed().as_secs_f64();
-    let h = solver.grid().sample(&|t, _| 1.0 - 0.6 * (t - 200f64.to_radians()).cos());
+    let h = solver
+        .grid()
+        .sample(&|t, _| 1.0 - 0.6 * (t - 200f64.to_radians()).cos());
     let t0 = Instant::now();
     let s = jfo
-        .solve(&h, None, &Edges::ambient(), &Supply::flooded(), None, &JfoOptions::default())
+        .solve(
+            &h,
+            None,
+            &Edges::ambient(),
+            &Supply::flooded(),
+            None,
+            &JfoOptions::default(),
+        )
         .unwrap();
     let t = t0.elapsed().as_secs_f64();
     println!(

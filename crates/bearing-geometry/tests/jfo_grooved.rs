@@ -39,7 +39,12 @@ fn lands() -> Vec<Land> {
 
 /// The journal position of the Swift-Stieber equilibrium at S = 0.5 (40 x 20 per land).
 fn position() -> (f64, f64) {
-    let m = Model::new(&bearing(), &GridSpec::uniform(40, 20), Cavitation::SwiftStieber).unwrap();
+    let m = Model::new(
+        &bearing(),
+        &GridSpec::uniform(40, 20),
+        Cavitation::SwiftStieber,
+    )
+    .unwrap();
     let p = m.at_sommerfeld(0.5, &Default::default()).unwrap();
     (p.x, p.y)
 }
@@ -63,15 +68,21 @@ fn loaded_land_jfo_equals_swift_stieber_and_unloaded_land_shows_the_reformation_
                 .unwrap();
             let jfo = Jfo::new(&solver)
                 .unwrap()
-                .solve(&h, None, &edges, &Supply::flooded(), None, &JfoOptions::default())
+                .solve(
+                    &h,
+                    None,
+                    &edges,
+                    &Supply::flooded(),
+                    None,
+                    &JfoOptions::default(),
+                )
                 .unwrap();
             let g = solver.grid();
             let peak = ss.p.iter().fold(0.0f64, |m, v| m.max(*v));
-            let diff = ss
-                .p
-                .iter()
-                .zip(&jfo.p)
-                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            let diff =
+                ss.p.iter()
+                    .zip(&jfo.p)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
             // Does a cavity re-form inside the land (a row whose film fraction returns to 1
             // before the trailing edge)?
             let mut reforms = false;
@@ -92,23 +103,38 @@ fn loaded_land_jfo_equals_swift_stieber_and_unloaded_land_shows_the_reformation_
             assert!(!reforms, "land {k}: a cavity re-forms inside the land");
             let loaded = land.min_film(x, y) <= bearing().min_film(x, y) + 1e-12;
             if loaded {
-                assert!(diff <= LOADED_LAND_TOL * peak, "loaded land: {diff} vs peak {peak}");
+                assert!(
+                    diff <= LOADED_LAND_TOL * peak,
+                    "loaded land: {diff} vs peak {peak}"
+                );
                 // And the linearizations: Lund's (zero perturbation on the cavitated nodes)
                 // and JFO's (the cavity's film fraction moves, but feeds no full film).
                 let dh = [g.sample_theta(&|t| -t.cos()), g.sample_theta(&|t| -t.sin())];
                 let ps = ss.perturb(&[&dh[0], &dh[1]]).unwrap();
                 let pj = jfo.perturb(&[&dh[0], &dh[1]]).unwrap();
                 for (a, b) in ps.iter().zip(&pj) {
-                    for (u, v) in [(&a.displacement, &b.displacement), (&a.velocity, &b.velocity)] {
+                    for (u, v) in [
+                        (&a.displacement, &b.displacement),
+                        (&a.velocity, &b.velocity),
+                    ] {
                         let scale = u.iter().fold(0.0f64, |m, w| m.max(w.abs()));
-                        let d = u.iter().zip(v).fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
-                        assert!(d <= LOADED_LAND_TOL * scale, "loaded land perturbation: {d} vs {scale}");
+                        let d = u
+                            .iter()
+                            .zip(v)
+                            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+                        assert!(
+                            d <= LOADED_LAND_TOL * scale,
+                            "loaded land perturbation: {d} vs {scale}"
+                        );
                     }
                 }
             } else {
                 // Swift-Stieber's hump in the converging tail; JFO has no pressure there.
                 let pj = jfo.p.iter().fold(0.0f64, |m, v| m.max(*v));
-                assert!(peak > 0.0 && pj == 0.0, "unloaded land: peaks {peak} / {pj}");
+                assert!(
+                    peak > 0.0 && pj == 0.0,
+                    "unloaded land: peaks {peak} / {pj}"
+                );
             }
         }
     }
@@ -124,11 +150,22 @@ fn equilibrium_difference_is_grid_independent() {
     for grid in [GridSpec::uniform(40, 20), GridSpec::uniform(80, 40)] {
         let ss = Model::new(&bearing(), &grid, Cavitation::SwiftStieber).unwrap();
         let jfo = Model::new_mass_conserving(&bearing(), &grid).unwrap();
-        let a = ss.at_sommerfeld(0.5, &Default::default()).unwrap().dimensionless();
-        let b = jfo.at_sommerfeld(0.5, &Default::default()).unwrap().dimensionless();
+        let a = ss
+            .at_sommerfeld(0.5, &Default::default())
+            .unwrap()
+            .dimensionless();
+        let b = jfo
+            .at_sommerfeld(0.5, &Default::default())
+            .unwrap()
+            .dimensionless();
         println!(
             "{} x {}: eps {:.6} / {:.6}, attitude {:.4} / {:.4}",
-            grid.circumferential, grid.axial, a.eccentricity, b.eccentricity, a.attitude_deg, b.attitude_deg
+            grid.circumferential,
+            grid.axial,
+            a.eccentricity,
+            b.eccentricity,
+            a.attitude_deg,
+            b.attitude_deg
         );
         d.push(a.attitude_deg - b.attitude_deg);
     }

@@ -118,8 +118,16 @@ fn check(nt: usize, nz: usize, half: bool) {
         qm[j] -= STEP;
         let sp = c.solve(qp, Some(base.cavitated_set()));
         let sm = c.solve(qm, Some(base.cavitated_set()));
-        assert_eq!(sp.cavitated_set(), base.cavitated_set(), "partition moved at +step {j}");
-        assert_eq!(sm.cavitated_set(), base.cavitated_set(), "partition moved at -step {j}");
+        assert_eq!(
+            sp.cavitated_set(),
+            base.cavitated_set(),
+            "partition moved at +step {j}"
+        );
+        assert_eq!(
+            sm.cavitated_set(),
+            base.cavitated_set(),
+            "partition moved at -step {j}"
+        );
         let (fp, fm) = (sp.force(), sm.force());
         for i in 0..2 {
             let d = -(fp[i] - fm[i]) / (2.0 * STEP);

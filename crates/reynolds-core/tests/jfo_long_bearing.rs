@@ -41,6 +41,9 @@ use reynolds_core::jfo::{Jfo, JfoOptions, Supply};
 use reynolds_core::{integrate, Edges, Reynolds};
 use std::f64::consts::PI;
 
+mod jfo_support;
+use jfo_support::{bisect, fitted_order, quad};
+
 const EPS: f64 = 0.6;
 
 // Tolerances. The exact solution is computed to round-off, so every tolerance is the
@@ -67,59 +70,6 @@ const ORDER_MIN: f64 = 1.4;
 const RUPTURE_ORDER_MIN: f64 = 1.3;
 const ORDER_MAX: f64 = 3.0;
 const P_SUPPLY: f64 = 1.0;
-
-/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre polynomial).
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|k| {
-            let mut x = (PI * (k as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for m in 2..=n {
-                    let p2 = ((2 * m - 1) as f64 * x * p1 - (m - 1) as f64 * p0) / m as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
-}
-
-/// Composite Gauss-Legendre quadrature of `f` over `[a, b]`.
-fn quad(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    let gl = gauss_legendre(12);
-    let panels = 64;
-    let w = (b - a) / panels as f64;
-    let mut s = 0.0;
-    for k in 0..panels {
-        let (lo, hi) = (a + k as f64 * w, a + (k + 1) as f64 * w);
-        for &(x, wt) in &gl {
-            s += 0.5 * (hi - lo) * wt * f(0.5 * (lo + hi) + 0.5 * (hi - lo) * x);
-        }
-    }
-    s
-}
-
-fn bisect(f: &dyn Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
-    let flo = f(lo);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if (f(mid) > 0.0) == (flo > 0.0) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    0.5 * (lo + hi)
-}
 
 fn film(t: f64) -> f64 {
     1.0 - EPS * t.cos()
@@ -200,7 +150,14 @@ fn discrete(nt: usize) -> Discrete {
         trailing: P_SUPPLY,
     };
     let sol = jfo
-        .solve(&h, None, &edges, &Supply::flooded(), None, &JfoOptions::default())
+        .solve(
+            &h,
+            None,
+            &edges,
+            &Supply::flooded(),
+            None,
+            &JfoOptions::default(),
+        )
         .unwrap();
     let g = sol.grid();
     let row: Vec<f64> = (0..nt).map(|i| sol.p[g.idx(i, 1)]).collect();
@@ -216,20 +173,6 @@ fn discrete(nt: usize) -> Discrete {
         iterations: sol.iterations,
         residual: sol.max_balance_residual(),
     }
-}
-
-/// Observed order: the least-squares slope of `log |error|` against `log spacing` over the
-/// grid sequence (the fronts fall at a different place in their cells on every grid, so the
-/// error is not a smooth function of the spacing and two-grid ratios scatter; the fit over a
-/// sequence of nine grids measures the trend).
-fn fitted_order(spacing: &[f64], errors: &[f64]) -> f64 {
-    let xs: Vec<f64> = spacing.iter().map(|s| s.ln()).collect();
-    let ys: Vec<f64> = errors.iter().map(|e| e.abs().ln()).collect();
-    let n = xs.len() as f64;
-    let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
-    let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
-    let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
-    sxy / sxx
 }
 
 #[test]
@@ -283,7 +226,10 @@ fn long_bearing_with_supply_line_matches_semi_analytic_solution() {
         );
         if nt >= 161 {
             let rel = (w - w_exact).abs() / w_exact;
-            assert!(rel < LOAD_TOL, "nt {nt}: load {w} vs {w_exact} (rel {rel:.2e})");
+            assert!(
+                rel < LOAD_TOL,
+                "nt {nt}: load {w} vs {w_exact} (rel {rel:.2e})"
+            );
         }
         e_q.push(d.q - ex.q);
         e_r.push(d.rupture - ex.rupture);

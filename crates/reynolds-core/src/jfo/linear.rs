@@ -108,7 +108,14 @@ impl JfoSolution {
         let pat = &*self.reynolds.pattern;
         let (gt, gz) = pat.conductances(&self.film, None);
         let c = Coefficients { gt, gz };
-        let r = balances(pat, &c, &self.film, self.hdot.as_ref(), &self.p, &self.theta);
+        let r = balances(
+            pat,
+            &c,
+            &self.film,
+            self.hdot.as_ref(),
+            &self.p,
+            &self.theta,
+        );
         let g = &pat.grid;
         let scale = (0..pat.node.len())
             .map(|u| {

@@ -193,7 +193,8 @@ impl Jfo {
             if cav[u] {
                 let (e, _) = east_west(pat, u);
                 let he = h.face_t[e];
-                own[u] = 6.0 * g.dz(j) * he + hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * hd.node[m]);
+                own[u] =
+                    6.0 * g.dz(j) * he + hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * hd.node[m]);
                 east[u] = -6.0 * g.dz(j) * he;
             } else {
                 diag[u] = pat.faces[u]
@@ -221,7 +222,8 @@ impl Jfo {
             .collect();
         let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
         let mat = SparseColMatRef::new(sym, &values);
-        Lu::try_new_with_symbolic(self.symbolic.clone(), mat)
-            .map_err(|e| ReynoldsError::Factorization(format!("sparse LU (mass-conserving): {e:?}")))
+        Lu::try_new_with_symbolic(self.symbolic.clone(), mat).map_err(|e| {
+            ReynoldsError::Factorization(format!("sparse LU (mass-conserving): {e:?}"))
+        })
     }
 }
