@@ -9,7 +9,9 @@
 //! (0.5, 0.2): a cavity with a rupture front after the smallest film and a reformation front
 //! before the supply, both inside the domain. Forces as functions of the journal position
 //! `(x, y)` and velocity `(x', y')` (`h = 1 - x cos - y sin`, `dh/dtau = -x' cos - y' sin`);
-//! `K_ij = -dF_i/dq_j`, `B_ij = -dF_i/dq'_j`.
+//! `K_ij = -dF_i/dq_j`, `B_ij = -dF_i/dq'_j`. A third film, a land whose cavity runs into
+//! its trailing edge, exercises the block-triangular factorization. The film fractions'
+//! responses are checked against central differences as well.
 
 use reynolds_core::grid::{Field, Grid, Nodes};
 use reynolds_core::jfo::{Jfo, JfoOptions, JfoSolution, Supply};
@@ -30,8 +32,15 @@ struct Case {
     edges: Edges,
 }
 
-fn case(nt: usize, nz: usize, half: bool) -> Case {
-    let theta = Nodes::uniform(PI, 3.0 * PI, nt).unwrap();
+/// The film of the module docs (`supply_line`), or a 160-degree land from 280 to 80 deg
+/// with ambient edges whose cavity runs into its trailing edge (no reformation inside: the
+/// partition's matrix is block triangular, factored by Cholesky and a cavity sweep).
+fn case(nt: usize, nz: usize, half: bool, supply_line: bool) -> Case {
+    let theta = if supply_line {
+        Nodes::uniform(PI, 3.0 * PI, nt).unwrap()
+    } else {
+        Nodes::uniform(280f64.to_radians(), 440f64.to_radians(), nt).unwrap()
+    };
     let grid = if half {
         Grid::half(theta, Nodes::uniform(0.0, 1.0, nz).unwrap(), false).unwrap()
     } else {
@@ -40,11 +49,15 @@ fn case(nt: usize, nz: usize, half: bool) -> Case {
     let solver = Reynolds::new(grid, 1.0).unwrap();
     Case {
         jfo: Jfo::new(&solver).unwrap(),
-        edges: Edges {
-            z_low: 0.0,
-            z_high: 0.0,
-            leading: 1.0,
-            trailing: 1.0,
+        edges: if supply_line {
+            Edges {
+                z_low: 0.0,
+                z_high: 0.0,
+                leading: 1.0,
+                trailing: 1.0,
+            }
+        } else {
+            Edges::ambient()
         },
     }
 }
@@ -72,8 +85,8 @@ fn derivatives(g: &Grid) -> [Field; 2] {
     [g.sample_theta(&|t| -t.cos()), g.sample_theta(&|t| -t.sin())]
 }
 
-fn check(nt: usize, nz: usize, half: bool) {
-    let c = case(nt, nz, half);
+fn check(nt: usize, nz: usize, half: bool, supply_line: bool) {
+    let c = case(nt, nz, half, supply_line);
     let q0 = [0.5, 0.2, 0.0, 0.0];
     let base = c.solve(q0, None);
     let mb = base.mass_balance();
@@ -96,7 +109,13 @@ fn check(nt: usize, nz: usize, half: bool) {
     let row: Vec<bool> = (0..nt).map(|i| base.theta[g.idx(i, mid)] < 1.0).collect();
     let first = row.iter().position(|&b| b).expect("a cavity");
     let last = row.iter().rposition(|&b| b).unwrap();
-    assert!(first > 0 && last + 5 < nt, "cavity from {first} to {last}");
+    if supply_line {
+        assert!(first > 0 && last + 5 < nt, "cavity from {first} to {last}");
+        assert!(base.factored_by_lu());
+    } else {
+        assert!(first > 0 && last + 2 == nt, "cavity from {first} to {last}");
+        assert!(!base.factored_by_lu());
+    }
     let dh = derivatives(g);
     let pert = base.perturb(&[&dh[0], &dh[1]]).unwrap();
     let mut k_lin = [[0.0; 2]; 2];
@@ -110,6 +129,8 @@ fn check(nt: usize, nz: usize, half: bool) {
         }
     }
     let mut k_fd = [[0.0; 2]; 2];
+    let mut theta_err = 0.0f64;
+    let mut theta_scale = 0.0f64;
     let mut b_fd = [[0.0; 2]; 2];
     for j in 0..4 {
         let mut qp = q0;
@@ -129,6 +150,17 @@ fn check(nt: usize, nz: usize, half: bool) {
             "partition moved at -step {j}"
         );
         let (fp, fm) = (sp.force(), sm.force());
+        // The cavity's film fractions too (they carry no force where no film re-forms).
+        let lin = if j < 2 {
+            &pert[j].displacement_theta
+        } else {
+            &pert[j - 2].velocity_theta
+        };
+        for (m, l) in lin.iter().enumerate() {
+            let d = (sp.theta[m] - sm.theta[m]) / (2.0 * STEP);
+            theta_err = theta_err.max((d - l).abs());
+            theta_scale = theta_scale.max(d.abs());
+        }
         for i in 0..2 {
             let d = -(fp[i] - fm[i]) / (2.0 * STEP);
             if j < 2 {
@@ -138,6 +170,8 @@ fn check(nt: usize, nz: usize, half: bool) {
             }
         }
     }
+    println!("  film fractions: max |linear - fd| {theta_err:.1e} of {theta_scale:.3}");
+    assert!(theta_scale > 0.0 && theta_err < COEFF_TOL * theta_scale);
     let scale_k = k_lin.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
     let scale_b = b_lin.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
     for i in 0..2 {
@@ -159,10 +193,15 @@ fn check(nt: usize, nz: usize, half: bool) {
 
 #[test]
 fn jfo_coefficients_equal_central_differences_full_grid() {
-    check(73, 11, false);
+    check(73, 11, false, true);
 }
 
 #[test]
 fn jfo_coefficients_equal_central_differences_half_grid() {
-    check(97, 8, true);
+    check(97, 8, true, true);
+}
+
+#[test]
+fn jfo_coefficients_equal_central_differences_cavity_into_the_groove() {
+    check(61, 9, true, false);
 }

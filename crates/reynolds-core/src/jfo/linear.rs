@@ -5,7 +5,6 @@ use super::JfoSolution;
 use crate::assembly::Pattern;
 use crate::error::ReynoldsError;
 use crate::grid::Field;
-use faer::linalg::solvers::Solve;
 use faer::Mat;
 
 /// First-order response of a mass-conserving film to one generalized coordinate `q` of the
@@ -74,7 +73,7 @@ impl JfoSolution {
                 rhs[(u, 2 * c + 1)] = -12.0 * g.area(i, j) * self.theta[m] * d.node[m];
             }
         }
-        self.lu.solve_in_place(rhs.as_mut());
+        self.factor.solve_in_place(&self.cavitated, rhs.as_mut());
         let split = |col: usize| {
             let mut dp = vec![0.0; g.len()];
             let mut dt = vec![0.0; g.len()];

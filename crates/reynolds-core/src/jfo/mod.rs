@@ -47,6 +47,14 @@
 //! method on the semismooth equation `min(p, 1 - theta) = 0` with the universal variable
 //! (Giacopini et al. 2010 write the same complementarity pair): each iteration one LU.
 //!
+//! # Factorization
+//!
+//! When no full node is fed by a cavitated west neighbour (no reformation front inside the
+//! domain, as in a land whose cavity ends at a groove) the matrix is block lower triangular:
+//! the full rows form the Swift-Stieber operator (symmetric positive definite, one Cholesky
+//! with the Reynolds solver's symbolic analysis) and the cavity's film fractions follow by a
+//! sweep in the direction of the surface motion (`factor` module). Otherwise one sparse LU.
+//!
 //! The cold start is the Swift-Stieber set of the same film (its Cholesky solves are cheap);
 //! its rupture boundary is the JFO one in the limit (both put `p = dp/dn = 0` there), so the
 //! active-set iteration mostly moves the reformation fronts.
@@ -65,13 +73,14 @@
 //! `h dtheta/dt` of the cavity, which makes JFO coefficients depend on the excitation
 //! frequency, is not included.
 
+mod factor;
 mod linear;
 mod solve;
 
 use crate::assembly::Reynolds;
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
-use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::linalg::solvers::SymbolicLu;
 use faer::sparse::SymbolicSparseColMatRef;
 
 pub use linear::{FilmPerturbation, MassBalance};
@@ -131,11 +140,14 @@ pub struct JfoSolution {
     pub theta: Vec<f64>,
     /// Cavitated flag per unknown: the partition, to warm-start a nearby solve.
     cavitated: Vec<bool>,
-    /// Active-set iterations (each one LU factorization of this grid).
+    /// Active-set iterations (each one factorization of this grid).
     pub iterations: usize,
+    /// How many of them were sparse LU factorizations (the others: Cholesky factorizations
+    /// of the full block, see "Factorization" in the module docs).
+    pub lu_factorizations: usize,
     /// Cholesky factorizations of the Swift-Stieber cold start (this grid and coarser ones).
     pub cold_start_factorizations: usize,
-    lu: Lu<usize, f64>,
+    factor: factor::Factor,
 }
 
 impl Jfo {
@@ -188,6 +200,12 @@ impl JfoSolution {
             v[pat.node[u]] = c;
         }
         v
+    }
+
+    /// Whether the last partition was factored by sparse LU (a reformation front inside the
+    /// domain) rather than by the Cholesky factorization of its full block.
+    pub fn factored_by_lu(&self) -> bool {
+        self.factor.is_lu()
     }
 
     /// Film force on the journal `[Fx, Fy] = -sum p (cos, sin) dA`.

@@ -1,14 +1,12 @@
 //! The primal-dual active-set iteration of the mass-conserving problem (see [`super`]): the
 //! balances, the matrix of one partition, and the iteration.
 
+use super::factor::Factor;
 use super::{Jfo, JfoOptions, JfoSolution, Supply};
-use crate::assembly::{Edges, Entry, Face, Pattern};
+use crate::assembly::{Edges, Face, Pattern};
 use crate::error::ReynoldsError;
 use crate::grid::Field;
 use crate::solve::Cavitation;
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::Lu;
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::Mat;
 
 /// The film-dependent coefficients of the balances: face conductances and the Couette and
@@ -111,9 +109,11 @@ impl Jfo {
             }
         }
         let mut iterations = 0;
+        let mut lu_factorizations = 0;
         loop {
             iterations += 1;
-            let lu = self.factorize(&c, h, hdot, &cav)?;
+            let factor = Factor::new(pat, &self.symbolic, &c, h, hdot, &cav)?;
+            lu_factorizations += usize::from(factor.is_lu());
             // Right-hand side: minus the balances with the unknowns at zero.
             for u in 0..n {
                 let m = pat.node[u];
@@ -125,7 +125,7 @@ impl Jfo {
             for u in 0..n {
                 x[(u, 0)] = -r0[u];
             }
-            lu.solve_in_place(x.as_mut());
+            factor.solve_in_place(&cav, x.as_mut());
             for u in 0..n {
                 let m = pat.node[u];
                 if cav[u] {
@@ -159,7 +159,8 @@ impl Jfo {
                     cavitated: cav,
                     iterations,
                     cold_start_factorizations,
-                    lu,
+                    lu_factorizations,
+                    factor,
                 });
             }
             if iterations >= opts.max_iterations {
@@ -169,61 +170,5 @@ impl Jfo {
                 });
             }
         }
-    }
-
-    /// Numeric LU of the matrix of partition `cav` (see the module docs of [`super`]).
-    fn factorize(
-        &self,
-        c: &Coefficients,
-        h: &Field,
-        hdot: Option<&Field>,
-        cav: &[bool],
-    ) -> Result<Lu<usize, f64>, ReynoldsError> {
-        let pat = &*self.reynolds.pattern;
-        let g = &pat.grid;
-        let nt = g.nt();
-        let n = pat.node.len();
-        // Per cavitated column: its own-row and east-row coefficients.
-        let mut own = vec![0.0; n];
-        let mut east = vec![0.0; n];
-        let mut diag = vec![0.0; n];
-        for u in 0..n {
-            let m = pat.node[u];
-            let (i, j) = (m % nt, m / nt);
-            if cav[u] {
-                let (e, _) = east_west(pat, u);
-                let he = h.face_t[e];
-                own[u] =
-                    6.0 * g.dz(j) * he + hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * hd.node[m]);
-                east[u] = -6.0 * g.dz(j) * he;
-            } else {
-                diag[u] = pat.faces[u]
-                    .iter()
-                    .map(|&(f, _)| Pattern::g_of(f, &c.gt, &c.gz))
-                    .sum();
-            }
-        }
-        let values: Vec<f64> = pat
-            .entries
-            .iter()
-            .zip(&pat.row_idx)
-            .map(|(&(col, e), &row)| match (cav[col], e) {
-                (false, Entry::Diag) => diag[col],
-                (false, Entry::Off(f)) => -Pattern::g_of(f, &c.gt, &c.gz),
-                (true, Entry::Diag) => own[col],
-                (true, Entry::Off(f)) => {
-                    if f == pat.faces[col][0].0 && pat.unknown[pat.faces[col][0].1] == row {
-                        east[col]
-                    } else {
-                        0.0
-                    }
-                }
-            })
-            .collect();
-        let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
-        let mat = SparseColMatRef::new(sym, &values);
-        Lu::try_new_with_symbolic(self.symbolic.clone(), mat).map_err(|e| {
-            ReynoldsError::Factorization(format!("sparse LU (mass-conserving): {e:?}"))
-        })
     }
 }
