@@ -58,8 +58,8 @@ fn bench_two_groove_point_40x20() {
         .unwrap();
     for (k, (c, w)) in cold.iter().zip(&again).enumerate() {
         println!(
-            "  land {k}: cold {} LU + {} Cholesky, warm (dx 1e-3) {} LU",
-            c.iterations, c.cold_start_factorizations, w.iterations
+            "  land {k}: cold {} iterations ({} LU) + {} Cholesky of the cold start, warm (dx 1e-3) {} iterations ({} LU)",
+            c.iterations, c.lu_factorizations, c.cold_start_factorizations, w.iterations, w.lu_factorizations
         );
     }
 }
@@ -84,9 +84,9 @@ fn bench_one_factorization() {
         .unwrap();
     let warm = ss.active_set().to_vec();
     let t0 = Instant::now();
-    let mut it = 0;
+    let mut it = (0, 0);
     for _ in 0..n {
-        it = jfo
+        let s = jfo
             .solve(
                 &h,
                 None,
@@ -95,15 +95,17 @@ fn bench_one_factorization() {
                 Some(&warm),
                 &JfoOptions::default(),
             )
-            .unwrap()
-            .iterations;
+            .unwrap();
+        it = (s.iterations, s.lu_factorizations);
     }
     let tj = t0.elapsed().as_secs_f64() / n as f64;
     println!(
-        "40 x 20 land: one Cholesky {:.4} ms; JFO solve from the Swift-Stieber set {:.4} ms ({it} LU, {:.4} ms per LU iteration)",
+        "40 x 20 land: one Cholesky {:.4} ms; JFO solve from the Swift-Stieber set {:.4} ms ({} iterations, {} LU; {:.4} ms per iteration)",
         1e3 * tc,
         1e3 * tj,
-        1e3 * tj / it as f64
+        it.0,
+        it.1,
+        1e3 * tj / it.0 as f64
     );
 }
 
@@ -133,10 +135,46 @@ fn bench_large_grid() {
         .unwrap();
     let t = t0.elapsed().as_secs_f64();
     println!(
-        "1200 x 300 land: symbolic LU {:.2} s, solve {:.2} s ({} LU + {} Cholesky cold start), imbalance {:.1e}",
+        "1200 x 300 land: symbolic LU {:.2} s, solve {:.2} s ({} iterations, {} LU, + {} Cholesky cold start), imbalance {:.1e}",
         ts,
         t,
         s.iterations,
+        s.lu_factorizations,
+        s.cold_start_factorizations,
+        s.mass_balance().relative_imbalance()
+    );
+    // The same size with a reformation front inside (the long-bearing film of
+    // reynolds-core's tests, L/D 1: a supply line at pi, pressure 1): sparse LU iterations.
+    let land =
+        Grid::uniform_pad(std::f64::consts::PI, 3.0 * std::f64::consts::PI, 1200, 300).unwrap();
+    let solver = Reynolds::new(land, 1.0).unwrap();
+    let jfo = Jfo::new(&solver).unwrap();
+    let h = solver
+        .grid()
+        .sample(&|t, _| 1.0 - 0.5 * t.cos() - 0.2 * t.sin());
+    let edges = Edges {
+        z_low: 0.0,
+        z_high: 0.0,
+        leading: 1.0,
+        trailing: 1.0,
+    };
+    let t0 = Instant::now();
+    let s = jfo
+        .solve(
+            &h,
+            None,
+            &edges,
+            &Supply::flooded(),
+            None,
+            &JfoOptions::default(),
+        )
+        .unwrap();
+    let t = t0.elapsed().as_secs_f64();
+    println!(
+        "1200 x 300 supply-line film: solve {:.2} s ({} iterations, {} LU, + {} Cholesky cold start), imbalance {:.1e}",
+        t,
+        s.iterations,
+        s.lu_factorizations,
         s.cold_start_factorizations,
         s.mass_balance().relative_imbalance()
     );
