@@ -79,6 +79,7 @@ impl Model {
         let mut warm: Option<WarmStart> = None;
         let mut residual = f64::INFINITY;
         let mut fact = 0;
+        let mut last_step: Option<(f64, f64)> = None;
         // `max_iterations` positions, each with one active-set step (the set settles along
         // with the angle).
         for it in 0..opts.max_iterations {
@@ -88,12 +89,19 @@ impl Model {
             let l = if it == 0 { LcpOptions::default() } else { lcp };
             let (mut sol, w) = self.at_position_with(x, y, warm.as_ref(), &l)?;
             fact += sol.factorizations;
-            warm = Some(w);
             let [fx, fy] = sol.force;
             let (g, h) = (-fx, fy);
             if !(g.hypot(h) > 0.0) {
+                // A starved mass-conserving film can carry nothing at some attitudes (the
+                // groove's oil fills no gap): go back half way from the last loaded angle.
+                if let (true, Some((phi_prev, step))) = (self.mass_conserving, last_step) {
+                    phi = phi_prev + 0.5 * step;
+                    last_step = Some((phi_prev, 0.5 * step));
+                    continue;
+                }
                 return Err(GeometryError::NoLoad { eccentricity: eps });
             }
+            warm = Some(w);
             let psi = h.atan2(g);
             residual = psi.abs();
             if sol.settled && residual < opts.tolerance {
@@ -109,7 +117,9 @@ impl Model {
             if !(dpsi.abs() > 0.0) || !dpsi.is_finite() {
                 break;
             }
-            phi += (-psi / dpsi).clamp(-0.5, 0.5);
+            let step = (-psi / dpsi).clamp(-0.5, 0.5);
+            last_step = Some((phi, step));
+            phi += step;
         }
         Err(GeometryError::NotConverged {
             target,

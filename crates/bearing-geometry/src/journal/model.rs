@@ -36,6 +36,8 @@ pub struct Model {
     /// Mass-conserving (JFO) cavitation instead of `cavitation` (which then only gives the
     /// Swift-Stieber cold start of each solve).
     pub(super) mass_conserving: bool,
+    /// What the grooves (or a partial arc's leading edge) supply to a mass-conserving film.
+    pub(super) supply: Supply,
     /// The same bearing on a grid of half the nodes each way (when the grid is large enough):
     /// its equilibrium is the starting point of this one's (see `Model::at_sommerfeld`).
     pub(crate) coarse: Option<Box<Model>>,
@@ -135,6 +137,7 @@ impl Model {
             domains,
             cavitation,
             mass_conserving: false,
+            supply: Supply::flooded(),
             coarse,
         })
     }
@@ -168,6 +171,31 @@ impl Model {
         Ok(())
     }
 
+    /// A starved mass-conserving model: the lubricant reaches each land's leading edge with
+    /// film fraction `fraction` in (0, 1] (1: flooded, the default of
+    /// [`Model::new_mass_conserving`]), at the groove pressure.
+    pub fn with_groove_film_fraction(mut self, fraction: f64) -> Result<Model, GeometryError> {
+        if !self.mass_conserving {
+            return Err(GeometryError::Invalid(
+                "a groove film fraction needs mass-conserving cavitation".into(),
+            ));
+        }
+        if !(fraction > 0.0 && fraction <= 1.0) {
+            return Err(GeometryError::Invalid(format!(
+                "groove film fraction must be in (0, 1], got {fraction}"
+            )));
+        }
+        self.set_supply(Supply { leading: fraction });
+        Ok(self)
+    }
+
+    fn set_supply(&mut self, supply: Supply) {
+        self.supply = supply;
+        if let Some(c) = &mut self.coarse {
+            c.set_supply(supply);
+        }
+    }
+
     /// Whether the model uses mass-conserving (JFO) cavitation.
     pub fn is_mass_conserving(&self) -> bool {
         self.mass_conserving
@@ -199,14 +227,7 @@ impl Model {
                 };
                 let w = warm.and_then(|w| w.get(k)).map(|v| v.as_slice());
                 let h = land_film(d.solver.grid(), d.land, x, y);
-                Ok(jfo.solve(
-                    &h,
-                    None,
-                    &d.edges,
-                    &Supply::flooded(),
-                    w,
-                    &JfoOptions::default(),
-                )?)
+                Ok(jfo.solve(&h, None, &d.edges, &self.supply, w, &JfoOptions::default())?)
             })
             .collect()
     }

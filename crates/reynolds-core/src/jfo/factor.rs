@@ -26,7 +26,7 @@ use faer::{MatMut, Side};
 #[derive(Debug, Clone)]
 pub(super) enum Factor {
     /// The whole matrix by sparse LU.
-    Lu(Lu<usize, f64>),
+    Lu(Box<Lu<usize, f64>>),
     /// Cholesky of the full block, then the cavity sweep.
     Triangular(Box<Triangular>),
 }
@@ -110,7 +110,9 @@ impl Factor {
         for u in 0..n {
             let m = pat.node[u];
             let (i, j) = (m % nt, m / nt);
-            let full_diag: f64 = pat.faces[u]
+            // The full column's diagonal; the Cholesky of the triangular case keeps it on the
+            // cavitated rows too, which it holds at zero (any positive value would do).
+            diag[u] = pat.faces[u]
                 .iter()
                 .map(|&(f, _)| Pattern::g_of(f, &c.gt, &c.gz))
                 .sum();
@@ -120,11 +122,6 @@ impl Factor {
                 own[u] =
                     6.0 * g.dz(j) * he + hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * hd.node[m]);
                 east[u] = -6.0 * g.dz(j) * he;
-                // The Cholesky of the triangular case holds the cavitated rows at zero with
-                // this diagonal (any positive value would do).
-                diag[u] = full_diag;
-            } else {
-                diag[u] = full_diag;
             }
         }
         let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
@@ -195,7 +192,7 @@ impl Factor {
             .map_err(|e| {
                 ReynoldsError::Factorization(format!("sparse LU (mass-conserving): {e:?}"))
             })?;
-        Ok(Factor::Lu(lu))
+        Ok(Factor::Lu(Box::new(lu)))
     }
 
     /// Whether this is a sparse LU (not the triangular case).

@@ -115,10 +115,9 @@ impl Jfo {
             let factor = Factor::new(pat, &self.symbolic, &c, h, hdot, &cav)?;
             lu_factorizations += usize::from(factor.is_lu());
             // Right-hand side: minus the balances with the unknowns at zero.
-            for u in 0..n {
-                let m = pat.node[u];
+            for (&m, &c) in pat.node.iter().zip(&cav) {
                 p[m] = 0.0;
-                theta[m] = if cav[u] { 0.0 } else { 1.0 };
+                theta[m] = if c { 0.0 } else { 1.0 };
             }
             let r0 = balances(pat, &c, h, hdot, &p, &theta);
             let mut x = Mat::<f64>::zeros(n, 1);
@@ -136,15 +135,14 @@ impl Jfo {
             }
             let pscale = p.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
             let mut changed = 0;
-            for u in 0..n {
-                let m = pat.node[u];
-                let flip = if cav[u] {
+            for (&m, c) in pat.node.iter().zip(cav.iter_mut()) {
+                let flip = if *c {
                     theta[m] > 1.0 + opts.tol
                 } else {
                     p[m] < -opts.tol * pscale
                 };
                 if flip {
-                    cav[u] = !cav[u];
+                    *c = !*c;
                     changed += 1;
                 }
             }
