@@ -90,6 +90,68 @@ fn sweep_order(pat: &Pattern, cav: &[bool]) -> Option<Vec<usize>> {
     Some(order)
 }
 
+/// The stored values (pattern order) of the general matrix of a partition: full columns
+/// hold `diag` and `-g`, cavitated ones `own` and `east` (see the module docs of [`super`]).
+pub(super) fn general_values(
+    pat: &Pattern,
+    c: &Coefficients,
+    diag: &[f64],
+    own: &[f64],
+    east: &[f64],
+    cav: &[bool],
+) -> Vec<f64> {
+    pat.entries
+        .iter()
+        .zip(&pat.row_idx)
+        .map(|(&(col, e), &row)| match (cav[col], e) {
+            (false, Entry::Diag) => diag[col],
+            (false, Entry::Off(f)) => -Pattern::g_of(f, &c.gt, &c.gz),
+            (true, Entry::Diag) => own[col],
+            (true, Entry::Off(f)) => {
+                if f == pat.faces[col][0].0 && pat.unknown[pat.faces[col][0].1] == row {
+                    east[col]
+                } else {
+                    0.0
+                }
+            }
+        })
+        .collect()
+}
+
+/// Per unknown: the full column's diagonal, and a cavitated column's own-row and east-row
+/// coefficients (zero for full columns).
+pub(super) fn column_coefficients(
+    pat: &Pattern,
+    c: &Coefficients,
+    h: &Field,
+    hdot: Option<&Field>,
+    cav: &[bool],
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let g = &pat.grid;
+    let nt = g.nt();
+    let n = pat.node.len();
+    let mut own = vec![0.0; n];
+    let mut east = vec![0.0; n];
+    let mut diag = vec![0.0; n];
+    for u in 0..n {
+        let m = pat.node[u];
+        let (i, j) = (m % nt, m / nt);
+        // The full column's diagonal; the Cholesky of the triangular case keeps it on the
+        // cavitated rows too, which it holds at zero (any positive value would do).
+        diag[u] = pat.faces[u]
+            .iter()
+            .map(|&(f, _)| Pattern::g_of(f, &c.gt, &c.gz))
+            .sum();
+        if cav[u] {
+            let (e, _) = east_west(pat, u);
+            let he = h.face_t[e];
+            own[u] = 6.0 * g.dz(j) * he + hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * hd.node[m]);
+            east[u] = -6.0 * g.dz(j) * he;
+        }
+    }
+    (diag, own, east)
+}
+
 impl Factor {
     /// Factor the matrix of partition `cav` (see the module docs of [`super`]).
     pub(super) fn new(
@@ -100,30 +162,8 @@ impl Factor {
         hdot: Option<&Field>,
         cav: &[bool],
     ) -> Result<Factor, ReynoldsError> {
-        let g = &pat.grid;
-        let nt = g.nt();
         let n = pat.node.len();
-        // Per cavitated column: its own-row coefficient and its east-row one.
-        let mut own = vec![0.0; n];
-        let mut east = vec![0.0; n];
-        let mut diag = vec![0.0; n];
-        for u in 0..n {
-            let m = pat.node[u];
-            let (i, j) = (m % nt, m / nt);
-            // The full column's diagonal; the Cholesky of the triangular case keeps it on the
-            // cavitated rows too, which it holds at zero (any positive value would do).
-            diag[u] = pat.faces[u]
-                .iter()
-                .map(|&(f, _)| Pattern::g_of(f, &c.gt, &c.gz))
-                .sum();
-            if cav[u] {
-                let (e, _) = east_west(pat, u);
-                let he = h.face_t[e];
-                own[u] =
-                    6.0 * g.dz(j) * he + hdot.map_or(0.0, |hd| 12.0 * g.area(i, j) * hd.node[m]);
-                east[u] = -6.0 * g.dz(j) * he;
-            }
-        }
+        let (diag, own, east) = column_coefficients(pat, c, h, hdot, cav);
         let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
         if let Some(order) = sweep_order(pat, cav) {
             let values: Vec<f64> = pat
@@ -171,23 +211,7 @@ impl Factor {
                 .collect();
             return Ok(Factor::Triangular(Box::new(Triangular { llt, sweep })));
         }
-        let values: Vec<f64> = pat
-            .entries
-            .iter()
-            .zip(&pat.row_idx)
-            .map(|(&(col, e), &row)| match (cav[col], e) {
-                (false, Entry::Diag) => diag[col],
-                (false, Entry::Off(f)) => -Pattern::g_of(f, &c.gt, &c.gz),
-                (true, Entry::Diag) => own[col],
-                (true, Entry::Off(f)) => {
-                    if f == pat.faces[col][0].0 && pat.unknown[pat.faces[col][0].1] == row {
-                        east[col]
-                    } else {
-                        0.0
-                    }
-                }
-            })
-            .collect();
+        let values = general_values(pat, c, &diag, &own, &east, cav);
         let lu = Lu::try_new_with_symbolic(symbolic_lu.clone(), SparseColMatRef::new(sym, &values))
             .map_err(|e| {
                 ReynoldsError::Factorization(format!("sparse LU (mass-conserving): {e:?}"))

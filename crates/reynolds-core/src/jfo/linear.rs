@@ -115,6 +115,10 @@ impl JfoSolution {
             &self.p,
             &self.theta,
         );
+        let r: Vec<f64> = match &self.source {
+            Some(src) => r.iter().zip(src).map(|(a, b)| a + b).collect(),
+            None => r,
+        };
         let g = &pat.grid;
         let scale = (0..pat.node.len())
             .map(|u| {

@@ -74,15 +74,18 @@
 //! frequency, is not included.
 
 mod factor;
+mod harmonic;
 mod linear;
 mod solve;
+mod transient;
 
-use crate::assembly::Reynolds;
+use crate::assembly::{Edges, Reynolds};
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
 use faer::sparse::linalg::solvers::SymbolicLu;
 use faer::sparse::SymbolicSparseColMatRef;
 
+pub use harmonic::HarmonicResponse;
 pub use linear::{FilmPerturbation, MassBalance};
 
 /// A mass-conserving solver for one grid: the Reynolds solver's pattern and a symbolic LU
@@ -133,6 +136,10 @@ pub struct JfoSolution {
     film: Field,
     hdot: Option<Field>,
     supply: Supply,
+    edges: Edges,
+    /// The fixed source of a time step's balances (None for a static solve).
+    source: Option<Vec<f64>>,
+    symbolic: SymbolicLu<usize>,
     /// Pressure at every node (edge values on the edges, zero in the cavity).
     pub p: Vec<f64>,
     /// Film fraction at every node (1 in the full film and on the edges, the supply fraction

@@ -71,6 +71,22 @@ impl Jfo {
         warm: Option<&[bool]>,
         opts: &JfoOptions,
     ) -> Result<JfoSolution, ReynoldsError> {
+        self.solve_with_source(h, hdot, edges, supply, None, warm, opts)
+    }
+
+    /// [`Jfo::solve`] with a fixed source added to every balance (one value per unknown):
+    /// the history terms of a time step ([`Jfo::step`]).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn solve_with_source(
+        &self,
+        h: &Field,
+        hdot: Option<&Field>,
+        edges: &Edges,
+        supply: &Supply,
+        source: Option<&[f64]>,
+        warm: Option<&[bool]>,
+        opts: &JfoOptions,
+    ) -> Result<JfoSolution, ReynoldsError> {
         let pat = &*self.reynolds.pattern;
         let n = pat.node.len();
         pat.check_field(h, "film thickness")?;
@@ -119,7 +135,12 @@ impl Jfo {
                 p[m] = 0.0;
                 theta[m] = if c { 0.0 } else { 1.0 };
             }
-            let r0 = balances(pat, &c, h, hdot, &p, &theta);
+            let mut r0 = balances(pat, &c, h, hdot, &p, &theta);
+            if let Some(src) = source {
+                for (r, s) in r0.iter_mut().zip(src) {
+                    *r += s;
+                }
+            }
             let mut x = Mat::<f64>::zeros(n, 1);
             for u in 0..n {
                 x[(u, 0)] = -r0[u];
@@ -152,6 +173,9 @@ impl Jfo {
                     film: h.clone(),
                     hdot: hdot.cloned(),
                     supply: *supply,
+                    edges: *edges,
+                    source: source.map(|s| s.to_vec()),
+                    symbolic: self.symbolic.clone(),
                     p,
                     theta,
                     cavitated: cav,
