@@ -82,3 +82,67 @@ fn starving_the_grooves_lowers_the_load_and_delays_the_full_film() {
         last = (w, s);
     }
 }
+
+/// The harmonic linearization with the cavity's storage
+/// (`Model::mass_conserving_harmonic`) against the quasi-static one
+/// (`PointSolution::stiffness`, `damping`):
+///
+/// - Flooded: no film re-forms inside a land, the full film does not see the cavity, and the
+///   two are the same (to round-off) at any frequency.
+/// - Starved (film fraction 0.6): the loaded land's full film starts 28 deg after its leading
+///   edge. Its stiffness tends to the quasi-static one as the frequency goes to zero, while
+///   its damping keeps the storage's share.
+#[test]
+fn harmonic_coefficients_with_storage() {
+    let grid = GridSpec::uniform(80, 20);
+    let flooded = Model::new_mass_conserving(&bearing(), &grid).unwrap();
+    let p = flooded
+        .at_eccentricity(ECCENTRICITY, &Default::default())
+        .unwrap();
+    for omega in [0.5, 1.0, 2.0] {
+        let (k, b) = flooded
+            .mass_conserving_harmonic(p.x, p.y, omega, None)
+            .unwrap();
+        let (ek, eb) = (max_rel(&k, &p.stiffness), max_rel(&b, &p.damping));
+        println!("flooded, w {omega}: K {ek:.1e}, B {eb:.1e} from quasi-static");
+        assert!(ek < 1e-10 && eb < 1e-10);
+    }
+    let starved = Model::new_mass_conserving(&bearing(), &grid)
+        .unwrap()
+        .with_groove_film_fraction(0.6)
+        .unwrap();
+    let p = starved
+        .at_eccentricity(ECCENTRICITY, &Default::default())
+        .unwrap();
+    let mut ek_low = f64::NAN;
+    for omega in [1e-4, 0.5, 1.0, 2.0] {
+        let (k, b) = starved
+            .mass_conserving_harmonic(p.x, p.y, omega, None)
+            .unwrap();
+        let (ek, eb) = (max_rel(&k, &p.stiffness), max_rel(&b, &p.damping));
+        println!(
+            "starved 0.6, w {omega}: K {k:.4?} B {b:.4?}; K {ek:.1e}, B {eb:.1e} from quasi-static"
+        );
+        if omega < 1e-3 {
+            ek_low = ek;
+            // The storage changes the damping at any frequency (measured: 9.6e-2 relative at
+            // 1e-4; the stiffness moves by 5 %, 13 % and 18 % at 0.5, 1 and 2).
+            assert!(eb > 1e-3);
+        }
+    }
+    // Z(w) = K_qs + j w (B_qs + storage) + O(w^2): Re Z at w = 1e-4 within O(w^2) of K_qs
+    // (measured 2.6e-9).
+    assert!(ek_low < 1e-7, "stiffness at w -> 0: {ek_low:.2e}");
+}
+
+/// Largest difference of two 2 x 2 matrices relative to the largest entry of the second.
+fn max_rel(a: &[[f64; 2]; 2], b: &[[f64; 2]; 2]) -> f64 {
+    let scale = b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut e = 0.0f64;
+    for i in 0..2 {
+        for j in 0..2 {
+            e = e.max((a[i][j] - b[i][j]).abs() / scale);
+        }
+    }
+    e
+}

@@ -193,6 +193,46 @@ impl Model {
         Ok((out, warm))
     }
 
+    /// Frequency-dependent stiffness and damping of a mass-conserving model at journal
+    /// position `(x, y)` and excitation frequency `omega` (in units of the running speed,
+    /// > 0), the cavity's storage included (`reynolds_core::jfo::JfoSolution::harmonic`):
+    /// `Z_ij = -dF_i/dq_j` per unit complex amplitude, `K = Re Z`, `B = Im Z / omega`. Where
+    /// no film re-forms inside a land these equal [`PointSolution::stiffness`] and
+    /// [`PointSolution::damping`] (the quasi-static linearization); where one does, the film
+    /// fraction reaching the front lags the motion and they depend on `omega`. One complex
+    /// sparse LU per land.
+    pub fn mass_conserving_harmonic(
+        &self,
+        x: f64,
+        y: f64,
+        omega: f64,
+        warm: Option<&WarmStart>,
+    ) -> Result<([[f64; 2]; 2], [[f64; 2]; 2]), GeometryError> {
+        if !(omega > 0.0) || !omega.is_finite() {
+            return Err(GeometryError::Invalid(format!(
+                "excitation frequency ratio must be positive and finite, got {omega}"
+            )));
+        }
+        let sols = self.mass_conserving_solve(x, y, warm)?;
+        let mut k = [[0.0; 2]; 2];
+        let mut b = [[0.0; 2]; 2];
+        for s in &sols {
+            let grid = s.grid();
+            let [dhx, dhy] = journal_derivatives(grid);
+            let resp = s.harmonic(&[&dhx, &dhy], omega)?;
+            for (j, r) in resp.iter().enumerate() {
+                let re: Vec<f64> = r.pressure.iter().map(|c| c.re).collect();
+                let im: Vec<f64> = r.pressure.iter().map(|c| c.im).collect();
+                let (fr, fi) = (integrate::force(grid, &re), integrate::force(grid, &im));
+                for i in 0..2 {
+                    k[i][j] -= fr[i];
+                    b[i][j] -= fi[i] / omega;
+                }
+            }
+        }
+        Ok((k, b))
+    }
+
     /// Add one domain's force, coefficients, friction, peak pressure and flows to `out`.
     fn add_domain(
         &self,
