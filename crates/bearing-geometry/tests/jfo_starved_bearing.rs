@@ -100,9 +100,10 @@ fn harmonic_coefficients_with_storage() {
         .at_eccentricity(ECCENTRICITY, &Default::default())
         .unwrap();
     for omega in [0.5, 1.0, 2.0] {
-        let (k, b) = flooded
+        let hc = flooded
             .mass_conserving_harmonic(p.x, p.y, omega, None)
             .unwrap();
+        let (k, b) = (hc.stiffness, hc.damping);
         let (ek, eb) = (max_rel(&k, &p.stiffness), max_rel(&b, &p.damping));
         println!("flooded, w {omega}: K {ek:.1e}, B {eb:.1e} from quasi-static");
         assert!(ek < 1e-10 && eb < 1e-10);
@@ -116,9 +117,10 @@ fn harmonic_coefficients_with_storage() {
         .unwrap();
     let mut ek_low = f64::NAN;
     for omega in [1e-4, 0.5, 1.0, 2.0] {
-        let (k, b) = starved
+        let hc = starved
             .mass_conserving_harmonic(p.x, p.y, omega, None)
             .unwrap();
+        let (k, b) = (hc.stiffness, hc.damping);
         let (ek, eb) = (max_rel(&k, &p.stiffness), max_rel(&b, &p.damping));
         println!(
             "starved 0.6, w {omega}: K {k:.4?} B {b:.4?}; K {ek:.1e}, B {eb:.1e} from quasi-static"

@@ -45,6 +45,18 @@ pub struct PointSolution {
     pub settled: bool,
 }
 
+/// Frequency-dependent coefficients of a mass-conserving film
+/// ([`Model::mass_conserving_harmonic`]), solver units as in [`PointSolution`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HarmonicCoefficients {
+    /// Excitation frequency over running speed.
+    pub omega: f64,
+    /// `Re Z_ij`, `Z_ij = -dF_i/dq_j` per unit complex amplitude.
+    pub stiffness: [[f64; 2]; 2],
+    /// `Im Z_ij / omega`.
+    pub damping: [[f64; 2]; 2],
+}
+
 impl PointSolution {
     /// The tables' dimensionless groups (DESIGN.md), computed in [`crate::groups`].
     pub fn dimensionless(&self) -> Dimensionless {
@@ -195,7 +207,7 @@ impl Model {
 
     /// Frequency-dependent stiffness and damping of a mass-conserving model at journal
     /// position `(x, y)` and excitation frequency `omega` (in units of the running speed,
-    /// > 0), the cavity's storage included (`reynolds_core::jfo::JfoSolution::harmonic`):
+    /// positive), the cavity's storage included (`reynolds_core::jfo::JfoSolution::harmonic`):
     /// `Z_ij = -dF_i/dq_j` per unit complex amplitude, `K = Re Z`, `B = Im Z / omega`. Where
     /// no film re-forms inside a land these equal [`PointSolution::stiffness`] and
     /// [`PointSolution::damping`] (the quasi-static linearization); where one does, the film
@@ -207,7 +219,7 @@ impl Model {
         y: f64,
         omega: f64,
         warm: Option<&WarmStart>,
-    ) -> Result<([[f64; 2]; 2], [[f64; 2]; 2]), GeometryError> {
+    ) -> Result<HarmonicCoefficients, GeometryError> {
         if !(omega > 0.0) || !omega.is_finite() {
             return Err(GeometryError::Invalid(format!(
                 "excitation frequency ratio must be positive and finite, got {omega}"
@@ -230,7 +242,11 @@ impl Model {
                 }
             }
         }
-        Ok((k, b))
+        Ok(HarmonicCoefficients {
+            omega,
+            stiffness: k,
+            damping: b,
+        })
     }
 
     /// Add one domain's force, coefficients, friction, peak pressure and flows to `out`.

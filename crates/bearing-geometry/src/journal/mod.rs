@@ -14,5 +14,5 @@ pub mod kinematics;
 pub mod model;
 
 pub use bearing::{JournalBearing, Land, Layout};
-pub use coefficients::PointSolution;
+pub use coefficients::{HarmonicCoefficients, PointSolution};
 pub use model::{Model, WarmStart};

@@ -64,14 +64,16 @@
 //! At the converged partition the balances are smooth in the film and its rate: perturbing
 //! the film by `dh` and its rate by `dhdot`, the first-order changes of the unknowns (`dp` in
 //! the full film, `dtheta` in the cavity) solve `J dx = -dR/dh dh - dR/dhdot dhdot` with the
-//! same LU `J` of the last iteration: no new factorization. This is the exact derivative of the
+//! same factorization `J` of the last iteration: no new factorization. This is the exact derivative of the
 //! discrete nonlinear forces as long as no node sits on its switch (`p = 0` and `theta = 1`
 //! at once), which central differences of the nonlinear solve confirm
 //! (`tests/jfo_linearization.rs`). The rupture and reformation fronts move through the
 //! cavity's `dtheta`: a node next to a front changes its liquid share, the discrete front's
-//! motion. The coefficients are those of the quasi-static squeeze term: the storage
-//! `h dtheta/dt` of the cavity, which makes JFO coefficients depend on the excitation
-//! frequency, is not included.
+//! motion. These are the coefficients of the quasi-static squeeze term ([`JfoSolution::perturb`]):
+//! the storage `12 h dtheta/dtau` of the cavity is left out. With it the coefficients depend
+//! on the excitation frequency ([`JfoSolution::harmonic`], one complex LU per frequency);
+//! the two agree where no film re-forms inside the domain. [`Jfo::step`] advances a film in
+//! time (trapezoidal rule), the independent check of the harmonic linearization.
 
 mod factor;
 mod harmonic;
