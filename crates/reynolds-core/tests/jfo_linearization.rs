@@ -10,7 +10,8 @@
 //! before the supply, both inside the domain. Forces as functions of the journal position
 //! `(x, y)` and velocity `(x', y')` (`h = 1 - x cos - y sin`, `dh/dtau = -x' cos - y' sin`);
 //! `K_ij = -dF_i/dq_j`, `B_ij = -dF_i/dq'_j`. A third film, a land whose cavity runs into
-//! its trailing edge, exercises the block-triangular factorization. The film fractions'
+//! its trailing edge, exercises the block-triangular factorization; a periodic film fed
+//! through its ends, the upwind flux across the seam. The film fractions'
 //! responses are checked against central differences as well.
 
 use reynolds_core::grid::{Field, Grid, Nodes};
@@ -32,33 +33,55 @@ struct Case {
     edges: Edges,
 }
 
-/// The film of the module docs (`supply_line`), or a 160-degree land from 280 to 80 deg
-/// with ambient edges whose cavity runs into its trailing edge (no reformation inside: the
-/// partition's matrix is block triangular, factored by Cholesky and a cavity sweep).
-fn case(nt: usize, nz: usize, half: bool, supply_line: bool) -> Case {
-    let theta = if supply_line {
-        Nodes::uniform(PI, 3.0 * PI, nt).unwrap()
-    } else {
-        Nodes::uniform(280f64.to_radians(), 440f64.to_radians(), nt).unwrap()
+/// Which film.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Film {
+    /// The film of the module docs.
+    SupplyLine,
+    /// A 160-degree land from 280 to 80 deg with ambient edges whose cavity runs into its
+    /// trailing edge (no reformation inside: the partition's matrix is block triangular,
+    /// factored by Cholesky and a cavity sweep).
+    Land,
+    /// A periodic 360-degree film fed through both ends at pressure 0.5 (end plenums), with a
+    /// cavity between the ends that re-forms: the upwind Couette flux crosses the seam.
+    Periodic,
+}
+
+fn case(nt: usize, nz: usize, half: bool, film: Film) -> Case {
+    let theta = match film {
+        Film::SupplyLine => Nodes::uniform(PI, 3.0 * PI, nt).unwrap(),
+        Film::Land => Nodes::uniform(280f64.to_radians(), 440f64.to_radians(), nt).unwrap(),
+        Film::Periodic => {
+            Nodes::from_vec((0..nt).map(|k| 2.0 * PI * k as f64 / nt as f64).collect()).unwrap()
+        }
     };
+    let periodic = film == Film::Periodic;
     let grid = if half {
-        Grid::half(theta, Nodes::uniform(0.0, 1.0, nz).unwrap(), false).unwrap()
+        Grid::half(theta, Nodes::uniform(0.0, 1.0, nz).unwrap(), periodic).unwrap()
+    } else if periodic {
+        Grid::periodic(theta, Nodes::uniform(-1.0, 1.0, nz).unwrap()).unwrap()
     } else {
         Grid::pad(theta, Nodes::uniform(-1.0, 1.0, nz).unwrap()).unwrap()
     };
     let solver = Reynolds::new(grid, 1.0).unwrap();
+    let edges = match film {
+        Film::SupplyLine => Edges {
+            z_low: 0.0,
+            z_high: 0.0,
+            leading: 1.0,
+            trailing: 1.0,
+        },
+        Film::Land => Edges::ambient(),
+        Film::Periodic => Edges {
+            z_low: 0.5,
+            z_high: 0.5,
+            leading: 0.0,
+            trailing: 0.0,
+        },
+    };
     Case {
         jfo: Jfo::new(&solver).unwrap(),
-        edges: if supply_line {
-            Edges {
-                z_low: 0.0,
-                z_high: 0.0,
-                leading: 1.0,
-                trailing: 1.0,
-            }
-        } else {
-            Edges::ambient()
-        },
+        edges,
     }
 }
 
@@ -85,8 +108,8 @@ fn derivatives(g: &Grid) -> [Field; 2] {
     [g.sample_theta(&|t| -t.cos()), g.sample_theta(&|t| -t.sin())]
 }
 
-fn check(nt: usize, nz: usize, half: bool, supply_line: bool) {
-    let c = case(nt, nz, half, supply_line);
+fn check(nt: usize, nz: usize, half: bool, film: Film) {
+    let c = case(nt, nz, half, film);
     let q0 = [0.5, 0.2, 0.0, 0.0];
     let base = c.solve(q0, None);
     let mb = base.mass_balance();
@@ -105,16 +128,19 @@ fn check(nt: usize, nz: usize, half: bool, supply_line: bool) {
     // The cavity must hold both fronts inside the domain: liquid shares below one, and full
     // film before the supply line.
     let g = base.grid();
-    let mid = g.first_unknown_row();
+    let mid = if g.is_half() { 0 } else { g.nz() / 2 };
     let row: Vec<bool> = (0..nt).map(|i| base.theta[g.idx(i, mid)] < 1.0).collect();
     let first = row.iter().position(|&b| b).expect("a cavity");
     let last = row.iter().rposition(|&b| b).unwrap();
-    if supply_line {
-        assert!(first > 0 && last + 5 < nt, "cavity from {first} to {last}");
-        assert!(base.factored_by_lu());
-    } else {
-        assert!(first > 0 && last + 2 == nt, "cavity from {first} to {last}");
-        assert!(!base.factored_by_lu());
+    match film {
+        Film::SupplyLine | Film::Periodic => {
+            assert!(first > 0 && last + 5 < nt, "cavity from {first} to {last}");
+            assert!(base.factored_by_lu());
+        }
+        Film::Land => {
+            assert!(first > 0 && last + 2 == nt, "cavity from {first} to {last}");
+            assert!(!base.factored_by_lu());
+        }
     }
     let dh = derivatives(g);
     let pert = base.perturb(&[&dh[0], &dh[1]]).unwrap();
@@ -193,15 +219,21 @@ fn check(nt: usize, nz: usize, half: bool, supply_line: bool) {
 
 #[test]
 fn jfo_coefficients_equal_central_differences_full_grid() {
-    check(73, 11, false, true);
+    check(73, 11, false, Film::SupplyLine);
 }
 
 #[test]
 fn jfo_coefficients_equal_central_differences_half_grid() {
-    check(97, 8, true, true);
+    check(97, 8, true, Film::SupplyLine);
 }
 
 #[test]
 fn jfo_coefficients_equal_central_differences_cavity_into_the_groove() {
-    check(61, 9, true, false);
+    check(61, 9, true, Film::Land);
+}
+
+#[test]
+fn jfo_coefficients_equal_central_differences_periodic() {
+    check(72, 11, false, Film::Periodic);
+    check(90, 7, true, Film::Periodic);
 }

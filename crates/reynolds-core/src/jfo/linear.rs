@@ -32,20 +32,17 @@ pub struct MassBalance {
     pub outflow: f64,
     /// Flows leaving through the low and high bearing ends.
     pub side: [f64; 2],
+    /// The sum of the magnitudes of every boundary face's flow (edges and ends): the scale of
+    /// [`MassBalance::relative_imbalance`], which stays meaningful when the net flows vanish
+    /// (a periodic film fed and drained through its ends).
+    pub gross: f64,
 }
 
 impl MassBalance {
-    /// `(inflow - outflow - side) / max(|inflow|, |outflow|, |side|)`: zero to round-off for
-    /// a conservative scheme.
+    /// `(inflow - outflow - side) / gross`: zero to round-off for a conservative scheme.
     pub fn relative_imbalance(&self) -> f64 {
         let side = self.side[0] + self.side[1];
-        let scale = self
-            .inflow
-            .abs()
-            .max(self.outflow.abs())
-            .max(side.abs())
-            .max(1e-300);
-        (self.inflow - self.outflow - side) / scale
+        (self.inflow - self.outflow - side) / self.gross.max(1e-300)
     }
 }
 
@@ -145,16 +142,22 @@ impl JfoSolution {
             0.5 * g.dz(j) * self.theta[a] * self.film.face_t[k]
                 - gt[k] * (self.p[b] - self.p[a]) / 12.0
         };
+        let mut gross = 0.0;
         let (inflow, outflow) = if g.is_periodic() {
             (0.0, 0.0)
         } else {
-            (
-                rows.clone().map(|j| face_flow(0, j)).sum::<f64>(),
-                rows.clone().map(|j| face_flow(nft - 1, j)).sum::<f64>(),
-            )
+            let (mut a, mut b) = (0.0, 0.0);
+            for j in rows.clone() {
+                let (fi, fo) = (face_flow(0, j), face_flow(nft - 1, j));
+                a += fi;
+                b += fo;
+                gross += fi.abs() + fo.abs();
+            }
+            (a, b)
         };
-        // Flow out through the axial face between row `ji` (unknowns) and end row `je`.
-        let end = |ji: usize, je: usize, jf: usize| -> f64 {
+        // Flow out through the axial face between row `ji` (unknowns) and end row `je`, and
+        // the sum of its magnitudes.
+        let end = |ji: usize, je: usize, jf: usize| -> (f64, f64) {
             (0..nt)
                 .filter(|&i| g.column_has_equations(i))
                 .map(|i| {
@@ -162,19 +165,23 @@ impl JfoSolution {
                         * (self.p[g.idx(i, ji)] - self.p[g.idx(i, je)])
                         / 12.0
                 })
-                .sum()
+                .fold((0.0, 0.0), |(s, a), q| (s + q, a + q.abs()))
         };
-        let hi = end(nz - 2, nz - 1, nz - 2);
+        let (hi, hi_gross) = end(nz - 2, nz - 1, nz - 2);
         let mirror = g.mirror();
         let side = if g.is_half() {
+            gross = gross * mirror + 2.0 * hi_gross;
             [hi, hi]
         } else {
-            [end(1, 0, 0), hi]
+            let (lo, lo_gross) = end(1, 0, 0);
+            gross += hi_gross + lo_gross;
+            [lo, hi]
         };
         MassBalance {
             inflow: inflow * mirror,
             outflow: outflow * mirror,
             side,
+            gross,
         }
     }
 
