@@ -174,3 +174,43 @@ fn equilibrium_difference_is_grid_independent() {
     assert!(d[0] > 0.1 && d[1] > 0.1);
     assert!((d[0] - d[1]).abs() < 0.05 * d[0]);
 }
+
+/// Every point of a Sommerfeld sweep and an eccentricity sweep (0.1 to 0.9) converges with
+/// mass-conserving cavitation, for the two-groove bearing (S 5 to 0.02, 12 points) and the
+/// three-lobe bearing of `configs/three_lobe_ld05.toml` (preload 0.5, the load on a lobe;
+/// S 5 to 0.25, 8 points: below about 0.2 the journal would leave the assembled clearance,
+/// with Swift-Stieber as well), on two grids; each land balances its mass and the
+/// active-set iterations stay few (measured: at most 4).
+#[test]
+fn sweeps_converge() {
+    let three_lobe = JournalBearing::grooved(0.5, 3, 20.0, 180.0, 0.0, 0.5, 0.5).unwrap();
+    for (name, b, s_min, n) in [
+        ("two-groove", bearing(), 0.02, 12),
+        ("three-lobe", three_lobe, 0.25, 8),
+    ] {
+        for grid in [GridSpec::uniform(40, 20), GridSpec::uniform(80, 40)] {
+            let m = Model::new_mass_conserving(&b, &grid).unwrap();
+            let mut worst = 0usize;
+            for k in 0..n {
+                let s = 5.0 * (s_min / 5.0f64).powf(k as f64 / (n - 1) as f64);
+                let p = m
+                    .at_sommerfeld(s, &Default::default())
+                    .unwrap_or_else(|e| panic!("{name} S {s}: {e}"));
+                for f in m.mass_conserving_solve(p.x, p.y, None).unwrap() {
+                    assert!(f.mass_balance().relative_imbalance().abs() < MASS_TOL);
+                    worst = worst.max(f.iterations);
+                }
+            }
+            for k in 1..10 {
+                let e = 0.1 * k as f64;
+                m.at_eccentricity(e, &Default::default())
+                    .unwrap_or_else(|err| panic!("{name} eps {e}: {err}"));
+            }
+            println!(
+                "{name} {} x {}: most active-set iterations of a cold solve {worst}",
+                grid.circumferential, grid.axial
+            );
+            assert!(worst <= 10);
+        }
+    }
+}
