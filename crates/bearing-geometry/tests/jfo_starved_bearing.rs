@@ -4,7 +4,7 @@
 //! moves the leading edge of the full film downstream, monotonically; full supply is the
 //! flooded model; the mass balance holds at every point.
 //!
-//! Measured at eps = 0.6, 80 x 20 per land: the load falls to 0.998, 0.989, 0.941, 0.848,
+//! Measured at eps = 0.6, 80 x 20 per land: the load falls to 0.9999, 0.989, 0.941, 0.848,
 //! 0.645 and 0.430 of the flooded one at film fractions 0.9 to 0.45, and the full film of the
 //! loaded land starts 2, 4, 16, 28, 43 and 51 deg after its leading edge (2 deg flooded).
 //! At 0.4 no equilibrium with the load along x exists at this eccentricity: over every

@@ -27,6 +27,10 @@
 //! `eps = 0.6` starvation thus spans `theta_s in (0.25, 0.3108)`, and the load falls from the
 //! flooded 8.17 to zero across it.
 //!
+//! A supply between `theta_*` and 1 is more than the film takes: the edge floods and the
+//! solution is the flooded one (the discrete edge rule of `reynolds_core::jfo` makes this
+//! exact: the backflow the edge receives would raise its film fraction above one).
+//!
 //! The discrete problem: as in `jfo_long_bearing.rs` (three axial nodes, `(D/L)^2 = 1e-12`).
 
 use reynolds_core::grid::{Grid, Nodes};
@@ -35,7 +39,7 @@ use reynolds_core::{Edges, Reynolds};
 use std::f64::consts::PI;
 
 mod jfo_support;
-use jfo_support::{bisect, fitted_order, quad};
+use jfo_support::{bisect, quad};
 
 const EPS: f64 = 0.6;
 const NT: usize = 641;
@@ -45,17 +49,11 @@ const NT: usize = 641;
 const LOAD_TOL: f64 = 3e-4;
 /// Sub-cell reformation angle, in cells (measured: at most 0.017 cell).
 const REFORMATION_CELLS: f64 = 0.1;
-/// Oversupplied (a supply between `theta_*` and 1): the exact solution is the flooded one;
-/// the discrete load within this of the flooded discrete load, relative (measured 1.4e-3 at
-/// 641 nodes: the same first-order leading-edge error as [`CRITICAL_EDGE_TOL`], the leading
-/// face's Couette flux carrying `theta_s h / 2` into a full first node).
-const LIMIT_TOL: f64 = 3e-3;
-/// Flooded limit `theta_s -> theta_*`: the exact starved solution tends to the flooded one,
-/// with its front on the leading edge; the discrete one converges to it at first order
-/// (measured relative load differences 5.4e-3, 2.7e-3, 1.4e-3, 6.8e-4 on 321 to 2561 nodes,
-/// fitted order 1.00): the leading edge's half cell carries no balance, so the backflow
-/// of the pressure gradient leaves the film there. Bound on the coarsest grid.
-const CRITICAL_EDGE_TOL: f64 = 1e-2;
+/// Flooded limit `theta_s -> theta_*`: the exact starved solution tends to the flooded one
+/// with its front on the leading edge; the discrete starved load at `theta_* (1 - 1e-6)`
+/// within this of the discrete flooded one, relative (measured 4.7e-5 at 641 nodes; before
+/// the starved leading edge had its own rule, 2.7e-3, a first-order error).
+const LIMIT_TOL: f64 = 3e-4;
 /// Mass balance, relative (the figure).
 const MASS_TOL: f64 = 1e-8;
 
@@ -168,26 +166,11 @@ fn starved_long_bearing_matches_semi_analytic_solution_and_is_monotone() {
             d.imbalance
         );
         assert!(d.imbalance.abs() < MASS_TOL);
-        let critical = frac > 0.99;
-        if critical {
-            // The front sits on the leading edge, whose half cell carries no balance: the
-            // pressure's backflow leaves through the edge, a first-order error.
-            let rel: Vec<f64> = [321, 641, 1281, 2561]
-                .iter()
-                .map(|&nt| {
-                    let (a, b) = (discrete(1.0, nt), discrete(ts, nt));
-                    (a.load - b.load) / a.load
-                })
-                .collect();
-            let dt: Vec<f64> = [321, 641, 1281, 2561]
-                .iter()
-                .map(|&n| 2.0 * PI / (n - 1) as f64)
-                .collect();
-            let k = fitted_order(&dt, &rel);
-            println!("  starved at theta_* against flooded, relative: {rel:?}, order {k:.2}");
-            assert!(rel[0] < CRITICAL_EDGE_TOL && k > 0.8 && k < 1.3);
-            last = Some(d);
-            continue;
+        if frac > 0.99 {
+            // The flooded limit: the front on the leading edge.
+            let rel = (d.load - flooded.load).abs() / flooded.load;
+            println!("  against flooded: {rel:.1e}");
+            assert!(rel < LIMIT_TOL, "flooded limit: {rel:.2e}");
         }
         assert!(
             (d.load - w).abs() < LOAD_TOL * w,
@@ -213,16 +196,16 @@ fn starved_long_bearing_matches_semi_analytic_solution_and_is_monotone() {
     let dry = discrete(0.9 * (1.0 - EPS) / (1.0 + EPS), NT);
     assert_eq!(dry.load, 0.0);
     assert!(dry.imbalance.abs() < MASS_TOL);
-    // More than the film takes (theta_* < theta_s < 1): the film is full from the leading
-    // edge and, but for the leading cell's Couette inflow, the flooded solution.
+    // More than the film takes (theta_* < theta_s < 1): the edge floods, and the solution
+    // is the flooded one.
     let over = discrete(0.5 * (1.0 + t_star), NT);
-    let rel = (over.load - flooded.load).abs() / flooded.load;
     println!(
-        "oversupplied (theta_s {:.4}): load {:.7}, rel diff to flooded {rel:.1e}",
+        "oversupplied (theta_s {:.4}): load {:.7}, flooded {:.7}",
         0.5 * (1.0 + t_star),
-        over.load
+        over.load,
+        flooded.load
     );
-    assert!(rel < LIMIT_TOL);
+    assert_eq!(over.load, flooded.load, "an oversupplied edge floods");
     assert_eq!(
         over.reformation, flooded.reformation,
         "full film from the leading edge"

@@ -19,7 +19,7 @@
 //! ([`super::Jfo::step`]).
 
 use super::factor::{column_coefficients, general_values};
-use super::solve::{balances, Coefficients};
+use super::solve::{balances, coefficients};
 use super::JfoSolution;
 use crate::assembly::Entry;
 use crate::error::ReynoldsError;
@@ -58,8 +58,7 @@ impl JfoSolution {
         let g = &pat.grid;
         let nt = g.nt();
         let n = pat.node.len();
-        let (gt, gz) = pat.conductances(&self.film, None);
-        let c = Coefficients { gt, gz };
+        let c = coefficients(pat, &self.film, None, &self.starved_rows);
         let cav = &self.cavitated;
         let (diag, own, east) = column_coefficients(pat, &c, &self.film, None, cav);
         let real = general_values(pat, &c, &diag, &own, &east, cav);
@@ -90,8 +89,7 @@ impl JfoSolution {
         let mut rhs = Mat::<c64>::zeros(n, dh.len());
         for (k, d) in dh.iter().enumerate() {
             pat.check_field(d, "film derivative")?;
-            let (dgt, dgz) = pat.conductances(&self.film, Some(d));
-            let dc = Coefficients { gt: dgt, gz: dgz };
+            let dc = coefficients(pat, &self.film, Some(d), &self.starved_rows);
             let dr = balances(pat, &dc, d, None, &self.p, &self.theta);
             for u in 0..n {
                 let m = pat.node[u];

@@ -1,6 +1,6 @@
 //! The linearization of a converged mass-conserving solution and its flows.
 
-use super::solve::{balances, Coefficients};
+use super::solve::{balances, coefficients, Coefficients};
 use super::JfoSolution;
 use crate::assembly::Pattern;
 use crate::error::ReynoldsError;
@@ -58,8 +58,7 @@ impl JfoSolution {
         let mut rhs = Mat::<f64>::zeros(n, 2 * dh.len());
         for (c, d) in dh.iter().enumerate() {
             pat.check_field(d, "film derivative")?;
-            let (gt, gz) = pat.conductances(&self.film, Some(d));
-            let dc = Coefficients { gt, gz };
+            let dc = coefficients(pat, &self.film, Some(d), &self.starved_rows);
             // d/dq of the diffusion and Couette terms (the steady squeeze term does not
             // depend on the film; with a film rate, its derivative is that of theta only).
             let dr = balances(pat, &dc, d, None, &self.p, &self.theta);
@@ -102,8 +101,7 @@ impl JfoSolution {
     /// `6 dz h_e` (a check of the solve).
     pub fn max_balance_residual(&self) -> f64 {
         let pat = &*self.reynolds.pattern;
-        let (gt, gz) = pat.conductances(&self.film, None);
-        let c = Coefficients { gt, gz };
+        let c = coefficients(pat, &self.film, None, &self.starved_rows);
         let r = balances(
             pat,
             &c,
@@ -133,7 +131,7 @@ impl JfoSolution {
         let g = &pat.grid;
         let (nt, nz) = (g.nt(), g.nz());
         let nft = g.n_theta_faces();
-        let (gt, gz) = pat.conductances(&self.film, None);
+        let Coefficients { gt, gz } = coefficients(pat, &self.film, None, &self.starved_rows);
         let rows = g.first_unknown_row()..nz - 1;
         // Flow through circumferential face `i` of row `j`.
         let face_flow = |i: usize, j: usize| -> f64 {

@@ -32,6 +32,19 @@
 //! edge pressure and, for the leading edge of a pad, the supply film fraction
 //! ([`Supply::leading`], 1 for a flooded groove). The trailing edge only receives flow.
 //!
+//! # Starved leading edge
+//!
+//! With a supply below full film (`Supply::leading < 1`) the leading edge of each row is in
+//! one of two modes, chosen like the partition. *Starved*: its face carries the supply's
+//! Couette flow `theta_s h / 2` and no pressure flow, the backflow `b` that the first node
+//! pushes into the edge's half cell staying there (the edge's film fraction is
+//! `theta_s + 2 b / (dz h)`). *Flooded*: the edge is full film at the groove pressure (as for
+//! `theta_s = 1`). An edge is starved while that film fraction stays at or below one, and
+//! flooded while its net inflow does not exceed the supply: one criterion, the backflow
+//! against `(1 - theta_s) dz h / 2`. A supply above what the film takes thus gives the
+//! flooded solution exactly, and a front next to the edge is resolved like any other
+//! (without the rule the edge lost the backflow, a first-order error).
+//!
 //! # Solution: primal-dual active set
 //!
 //! Each unknown node is either *full* (`theta = 1`, unknown `p`) or *cavitated* (`p = 0`,
@@ -149,6 +162,9 @@ pub struct JfoSolution {
     pub theta: Vec<f64>,
     /// Cavitated flag per unknown: the partition, to warm-start a nearby solve.
     cavitated: Vec<bool>,
+    /// Per row: whether its leading edge is starved (its leading face carries the supply's
+    /// Couette flow only).
+    starved_rows: Vec<bool>,
     /// Active-set iterations (each one factorization of this grid).
     pub iterations: usize,
     /// How many of them were sparse LU factorizations (the others: Cholesky factorizations

@@ -16,6 +16,25 @@ pub(super) struct Coefficients {
     pub gz: Vec<f64>,
 }
 
+/// Conductances of film `h` (or, with `dh`, their derivatives) with the leading faces of
+/// the rows whose leading edge is starved removed (see "Starved leading edge" in the module
+/// docs of [`super`]); `starved` has one flag per row.
+pub(super) fn coefficients(
+    pat: &Pattern,
+    h: &Field,
+    dh: Option<&Field>,
+    starved: &[bool],
+) -> Coefficients {
+    let (mut gt, gz) = pat.conductances(h, dh);
+    let nft = pat.grid.n_theta_faces();
+    for (j, &s) in starved.iter().enumerate() {
+        if s {
+            gt[j * nft] = 0.0;
+        }
+    }
+    Coefficients { gt, gz }
+}
+
 /// East and west circumferential face indices of unknown `u`.
 #[inline]
 pub(super) fn east_west(pat: &Pattern, u: usize) -> (usize, usize) {
@@ -111,15 +130,23 @@ impl Jfo {
                 ss.active_set().to_vec()
             }
         };
-        let (gt, gz) = pat.conductances(h, None);
-        let c = Coefficients { gt, gz };
+        let g = &pat.grid;
+        let (nt, nz, nft) = (g.nt(), g.nz(), g.n_theta_faces());
+        // Rows whose leading edge is starved (a pad with a supply below full film): every
+        // row with balances to start with.
+        let starving = !g.is_periodic() && supply.leading < 1.0;
+        let mut starved: Vec<bool> = (0..nz)
+            .map(|j| starving && j >= g.first_unknown_row() && j + 1 < nz)
+            .collect();
+        let (gt_full, _) = pat.conductances(h, None);
+        let mut c = coefficients(pat, h, None, &starved);
         // Edge values: pressures and film fractions of the Dirichlet nodes.
-        let mut p = vec![0.0; pat.grid.len()];
-        let mut theta = vec![1.0; pat.grid.len()];
-        for m in 0..pat.grid.len() {
+        let mut p = vec![0.0; g.len()];
+        let mut theta = vec![1.0; g.len()];
+        for m in 0..g.len() {
             if pat.unknown[m] == usize::MAX {
                 p[m] = pat.edge_value(m, edges);
-                if !pat.grid.is_periodic() && m % pat.grid.nt() == 0 {
+                if starved[m / nt] && m % nt == 0 {
                     theta[m] = supply.leading;
                 }
             }
@@ -167,8 +194,35 @@ impl Jfo {
                     changed += 1;
                 }
             }
+            // Starved leading edges: the edge's film fraction with the backflow `b` it
+            // receives, `theta_s + 2 b / (dz h)`, may not exceed one (then the edge is
+            // flooded); a flooded edge may not take in more than the supply.
+            let mut modes_changed = false;
+            if starving {
+                for j in g.first_unknown_row()..nz - 1 {
+                    let k = j * nft;
+                    let b = gt_full[k] * (p[g.idx(1, j)] - p[g.idx(0, j)]) / 12.0;
+                    let cap = 0.5 * (1.0 - supply.leading) * g.dz(j) * h.face_t[k];
+                    let margin = opts.tol * (b.abs() + cap.abs());
+                    let flip = if starved[j] {
+                        b > cap + margin
+                    } else {
+                        b < cap - margin
+                    };
+                    if flip {
+                        starved[j] = !starved[j];
+                        theta[g.idx(0, j)] = if starved[j] { supply.leading } else { 1.0 };
+                        changed += 1;
+                        modes_changed = true;
+                    }
+                }
+            }
+            if modes_changed {
+                c = coefficients(pat, h, None, &starved);
+            }
             if changed == 0 {
                 return Ok(JfoSolution {
+                    starved_rows: starved,
                     reynolds: self.reynolds.clone(),
                     film: h.clone(),
                     hdot: hdot.cloned(),

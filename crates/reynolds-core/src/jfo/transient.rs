@@ -13,7 +13,7 @@
 //! (`12 dth dz theta hdot`) and the fixed source `S^n - 24 dth dz theta^n h^n / dtau`, so each
 //! step is a [`Jfo::solve`] with that source, warm-started from the previous partition.
 
-use super::solve::{balances, Coefficients};
+use super::solve::{balances, coefficients};
 use super::{Jfo, JfoOptions, JfoSolution};
 use crate::error::ReynoldsError;
 use crate::grid::Field;
@@ -36,8 +36,7 @@ impl Jfo {
         let pat = &*self.reynolds.pattern;
         let g = &pat.grid;
         let nt = g.nt();
-        let (gt, gz) = pat.conductances(&prev.film, None);
-        let c = Coefficients { gt, gz };
+        let c = coefficients(pat, &prev.film, None, &prev.starved_rows);
         let s_prev = balances(pat, &c, &prev.film, None, &prev.p, &prev.theta);
         let source: Vec<f64> = (0..pat.node.len())
             .map(|u| {

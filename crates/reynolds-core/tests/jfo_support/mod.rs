@@ -1,4 +1,6 @@
-//! Helpers of the JFO tests: quadrature, bisection and the fitted observed order.
+//! Helpers of the JFO tests: quadrature, bisection and the fitted observed order (each test
+//! uses some of them).
+#![allow(dead_code)]
 
 use std::f64::consts::PI;
 
