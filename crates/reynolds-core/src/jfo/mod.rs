@@ -27,8 +27,8 @@
 //!
 //! The Couette flux through a circumferential face is first-order upwind (the surface moves
 //! towards +theta, so face e takes `theta_P`): the only choice that keeps the cavity's
-//! transport monotone and `theta` in [0, 1]. The squeeze term is quasi-static (`theta`
-//! frozen, `d(theta h)/dt ~ theta dh/dt`; see "Linearization"). Dirichlet nodes carry the
+//! transport monotone and `theta` in [0, 1]. The squeeze term of a steady solve is
+//! quasi-static (`theta` frozen, `d(theta h)/dt ~ theta dh/dt`; see "Linearization"). Dirichlet nodes carry the
 //! edge pressure and, for the leading edge of a pad, the supply film fraction
 //! ([`Supply::leading`], 1 for a flooded groove). The trailing edge only receives flow.
 //!
@@ -52,13 +52,14 @@
 //! of a full node holds the diffusion stencil (its 5-point column of `A`), the column of a
 //! cavitated node its Couette coefficients (`6 dz h_e + 12 dth dz hdot` on its own row,
 //! `-6 dz h_e` on its east neighbour's row), so every partition fits the 5-point pattern of
-//! [`crate::assembly`]; the matrix is not symmetric, and one sparse LU with a symbolic analysis
-//! made once per grid ([`Jfo::new`]) solves it. The partition is then updated by the signs of
+//! [`crate::assembly`]; one factorization solves it (see "Factorization"). The partition is
+//! then updated by the signs of
 //! the complementarity pair: a full node with `p < -tol max|p|` is cavitated, a cavitated node
 //! with `theta > 1 + tol` is filled; stop when nothing changes. The solution then satisfies
 //! `p >= -tol max|p|`, `theta <= 1 + tol` and every balance to round-off. This is Newton's
 //! method on the semismooth equation `min(p, 1 - theta) = 0` with the universal variable
-//! (Giacopini et al. 2010 write the same complementarity pair): each iteration one LU.
+//! (Giacopini et al. 2010 write the same complementarity pair): each iteration one
+//! factorization.
 //!
 //! # Factorization
 //!
@@ -66,7 +67,8 @@
 //! domain, as in a land whose cavity ends at a groove) the matrix is block lower triangular:
 //! the full rows form the Swift-Stieber operator (symmetric positive definite, one Cholesky
 //! with the Reynolds solver's symbolic analysis) and the cavity's film fractions follow by a
-//! sweep in the direction of the surface motion (`factor` module). Otherwise one sparse LU.
+//! sweep in the direction of the surface motion (`factor` module). Otherwise the matrix is
+//! not symmetric: one sparse LU, with a symbolic analysis made once per grid ([`Jfo::new`]).
 //!
 //! The cold start is the Swift-Stieber set of the same film (its Cholesky solves are cheap);
 //! its rupture boundary is the JFO one in the limit (both put `p = dp/dn = 0` there), so the
