@@ -86,9 +86,9 @@ const BAD_CASES: &[BadCase] = &[
         expect: &["bearing.grooves.width-deg", "must be positive", "got -20"],
     },
     BadCase {
-        what: "mass-conserving cavitation (not implemented)",
+        what: "mass-conserving cavitation of an ungrooved 360-degree film (no supply)",
         edit: ("cavitation = \"reynolds\"", "cavitation = \"jfo\""),
-        expect: &["solver.cavitation", "jfo", "not implemented"],
+        expect: &["solver.cavitation", "jfo", "ungrooved 360-degree", "supply"],
     },
     BadCase {
         what: "unknown cavitation model",

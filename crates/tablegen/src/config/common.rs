@@ -441,10 +441,82 @@ pub fn frequency(
     }
 }
 
+/// The cavitation model of a table's films, as tablegen sees it: the pressure-only
+/// conditions of the Reynolds solver (`reynolds_core::Cavitation`: Gumbel, Swift-Stieber), or
+/// mass-conserving cavitation (JFO / Elrod-Adams, `reynolds_core::jfo`), which has its own
+/// solver and reaches a family through [`crate::family::SolveContext::cavitation_model`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CavitationModel {
+    /// A pressure-only condition (`solver.cavitation = "gumbel" | "reynolds"`).
+    Pressure(Cavitation),
+    /// Mass-conserving JFO (`solver.cavitation = "jfo"`); the plan's `cavitation` is then
+    /// Swift-Stieber, the cold start of each JFO solve (the two share the rupture condition).
+    Jfo,
+}
+
+/// Root attribute `cavitation` of a JFO table: the model and which coefficients its rows
+/// report (docs/jfo.md, "Tables").
+pub const JFO_ATTRIBUTE: &str = "jfo (mass-conserving, Jakobsson-Floberg-Olsson / Elrod-Adams; flooded grooves). Coefficients: the cavity's storage makes them depend on the excitation frequency; each row reports the harmonic ones at its excitation frequency w = freq_ratio x Omega: K = Re Z, B = Im Z / (w / Omega), Z = -dF/dq per unit complex amplitude, in the groups K = k C / W, B = b C Omega / W. Where no film re-forms inside a land (a cavity that runs into the next groove) they equal the quasi-static coefficients (checked against central differences) at every w; where one re-forms, K tends to the quasi-static stiffness as w -> 0 and B keeps the storage's share. The headline (static row) K, B and wfr, mcrit are synchronous and Lund's stability at the whirl frequency (fixed-point iteration on the harmonic coefficients).";
+
+impl CavitationModel {
+    /// The root attribute `cavitation` of a table: `pressure_only`, the description of the
+    /// pressure-only condition, unless the model is JFO.
+    pub fn attribute(self, pressure_only: &str) -> String {
+        match self {
+            CavitationModel::Pressure(_) => pressure_only.to_string(),
+            CavitationModel::Jfo => JFO_ATTRIBUTE.to_string(),
+        }
+    }
+}
+
+/// Whether the family and the frequency axis can use the cavitation model: JFO only for a
+/// fixed-geometry journal bearing with an oil supply (grooves or a partial arc), at positive
+/// excitation frequencies (its damping is `Im Z / w`). `kind` is the config's `bearing.type`.
+pub fn check_cavitation(
+    model: CavitationModel,
+    family: &dyn crate::family::Family,
+    kind: &str,
+    frequency: &FrequencyAxis,
+) -> Result<(), ConfigError> {
+    if model != CavitationModel::Jfo {
+        return Ok(());
+    }
+    let Some(journal) = crate::family::journal::Journal::of(family) else {
+        let what = if family.active().is_some() {
+            "active lubrication ([active])".to_string()
+        } else {
+            format!("bearing.type = \"{kind}\"")
+        };
+        return Err(rule(
+            "solver.cavitation",
+            format!("\"jfo\" (mass-conserving) is implemented for fixed-geometry journal bearings only (type = \"plain\" with grooves or a partial arc, \"lobed\"), not yet for {what}; use \"reynolds\""),
+        ));
+    };
+    if !matches!(journal.bearing.layout, bearing_geometry::Layout::Lands(_)) {
+        return Err(rule(
+            "solver.cavitation",
+            "\"jfo\" (mass-conserving) needs an oil supply, and an ungrooved 360-degree film has none: with ambient ends its only steady mass-conserving state is a dry film; give bearing.grooves or bearing.partial-arc, or use \"reynolds\"",
+        ));
+    }
+    let key = match frequency {
+        FrequencyAxis::Ratio(_) => "sweep.frequency-ratio",
+        FrequencyAxis::Hertz(_) => "sweep.frequency-hz",
+    };
+    if frequency.values().contains(&0.0) {
+        return Err(rule(
+            key,
+            "0 with solver.cavitation = \"jfo\": the damping of a JFO row is Im Z / w at its excitation frequency w, which must be positive",
+        ));
+    }
+    Ok(())
+}
+
 /// The validated `[solver]` section.
 #[derive(Debug, Clone)]
 pub struct Solver {
+    /// The pressure-only condition (for JFO: Swift-Stieber, its cold start).
     pub cavitation: Cavitation,
+    pub cavitation_model: CavitationModel,
     /// The table's grid; with `solver.accuracy`, the largest grid of the ladder.
     pub grid: GridSpec,
     pub newton: NewtonOptions,
@@ -489,15 +561,17 @@ fn refinement(s: &RawSolver, grid: GridSpec) -> Result<(Refinement, GridSpec), C
 
 /// `[solver]`: cavitation model, grid, Newton options, error estimate.
 pub fn solver(s: &RawSolver) -> Result<Solver, ConfigError> {
-    let cavitation =
-        match s.cavitation {
-            RawCavitation::Gumbel => Cavitation::Gumbel,
-            RawCavitation::Reynolds => Cavitation::SwiftStieber,
-            RawCavitation::Jfo => return Err(rule(
-                "solver.cavitation",
-                "\"jfo\" (mass-conserving) is not implemented yet; use \"reynolds\" or \"gumbel\"",
-            )),
-        };
+    let (cavitation, cavitation_model) = match s.cavitation {
+        RawCavitation::Gumbel => (
+            Cavitation::Gumbel,
+            CavitationModel::Pressure(Cavitation::Gumbel),
+        ),
+        RawCavitation::Reynolds => (
+            Cavitation::SwiftStieber,
+            CavitationModel::Pressure(Cavitation::SwiftStieber),
+        ),
+        RawCavitation::Jfo => (Cavitation::SwiftStieber, CavitationModel::Jfo),
+    };
     let grid = grid(&s.grid)?;
     let mut newton = NewtonOptions::default();
     if let Some(n) = s.max_iterations {
@@ -521,6 +595,7 @@ pub fn solver(s: &RawSolver) -> Result<Solver, ConfigError> {
     let (refinement, grid) = refinement(s, grid)?;
     Ok(Solver {
         cavitation,
+        cavitation_model,
         grid,
         newton,
         refinement,

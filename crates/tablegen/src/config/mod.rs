@@ -35,7 +35,7 @@ pub mod tilting;
 
 pub use crate::actuation::{GainAxes, GainSet};
 pub use common::{
-    FrequencyAxis, PointAxis, DEFAULT_GRID, MAX_NODES, MIN_AXIAL, MIN_CIRCUMFERENTIAL,
+    CavitationModel, FrequencyAxis, PointAxis, DEFAULT_GRID, MAX_NODES, MIN_AXIAL, MIN_CIRCUMFERENTIAL,
 };
 pub use operating::{Operating, Rotation};
 
@@ -135,6 +135,8 @@ pub struct Plan {
     pub bearing_kind: String,
     pub grid: GridSpec,
     pub cavitation: Cavitation,
+    /// The cavitation model (JFO, or the pressure-only `cavitation`).
+    pub cavitation_model: CavitationModel,
     pub newton: NewtonOptions,
     /// The discretization-error estimate and the refinement to `solver.accuracy`.
     pub refinement: crate::accuracy::Refinement,
@@ -191,6 +193,7 @@ impl Plan {
         SolveContext {
             grid: &self.grid,
             cavitation: self.cavitation,
+            cavitation_model: self.cavitation_model,
             newton: &self.newton,
             speeds_rad_s,
             gains: &self.gains,
@@ -290,10 +293,12 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
     };
     let common::Solver {
         cavitation,
+        cavitation_model,
         grid,
         newton,
         refinement,
     } = common::solver(&raw.solver)?;
+    common::check_cavitation(cavitation_model, family.as_ref(), &bearing_kind, &frequency)?;
     let name = common::output_name(&raw.output)?;
     let plan = Plan {
         name,
@@ -301,6 +306,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         bearing_kind,
         grid,
         cavitation,
+        cavitation_model,
         newton,
         refinement,
         points,

@@ -1,9 +1,22 @@
 //! The fixed-geometry journal bearing family (plain 360-degree, axially grooved, partial
-//! arc, multi-lobe): one Reynolds model over its lands; the coefficients do not depend on
-//! the excitation frequency.
+//! arc, multi-lobe): one Reynolds model over its lands.
+//!
+//! With a pressure-only cavitation condition (Gumbel, Swift-Stieber) the coefficients do not
+//! depend on the excitation frequency: every row of a point holds the static row's. With
+//! mass-conserving cavitation (JFO, docs/jfo.md) the cavity's storage makes them frequency
+//! dependent: each row holds the harmonic coefficients at its excitation frequency
+//! ([`Model::mass_conserving_harmonic`], `K = Re Z`, `B = Im Z / w`), the static row the
+//! synchronous ones, and the point's HDF5 values add each land's cavity and outflow
+//! ([`jfo_extras`]).
 
-use super::{Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
-use bearing_geometry::{GeometryError, JournalBearing, Layout, Model};
+use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
+use crate::config::CavitationModel;
+use crate::whirl::whirl_fixed_point;
+use bearing_geometry::groups::{coefficient_group, inlet_flow_group};
+use bearing_geometry::model::WarmStart;
+use bearing_geometry::stability::{lund_stability, Stability};
+use bearing_geometry::{GeometryError, JournalBearing, Layout, Model, PointSolution};
+use reynolds_core::jfo::JfoSolution;
 
 /// The mirror image y -> -y of a bearing's layout (each land keeps its number): a land
 /// from `a` to `b` becomes one from `-b` to `-a`, a lobe's offset direction `t` becomes `-t`.
@@ -59,10 +72,11 @@ impl Family for Journal {
         &'a self,
         ctx: SolveContext<'a>,
     ) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
-        Ok(Box::new(JournalSolver {
-            model: Model::new(&self.bearing, ctx.grid, ctx.cavitation)?,
-            ctx,
-        }))
+        let model = match ctx.cavitation_model {
+            CavitationModel::Jfo => Model::new_mass_conserving(&self.bearing, ctx.grid)?,
+            CavitationModel::Pressure(c) => Model::new(&self.bearing, ctx.grid, c)?,
+        };
+        Ok(Box::new(JournalSolver { model, ctx }))
     }
 }
 
@@ -78,9 +92,151 @@ impl PointSolver for JournalSolver<'_> {
             Target::Eccentricity(e) => self.model.at_eccentricity(e, newton)?,
             Target::Sommerfeld(s) => self.model.at_sommerfeld(s, newton)?,
         };
+        if self.model.is_mass_conserving() {
+            return jfo_row(&self.model, &sol, &point.frequency_ratio);
+        }
         Ok((
             PointRow::statics_only(sol.dimensionless()),
             sol.factorizations,
         ))
     }
+}
+
+/// The table row of a mass-conserving equilibrium `sol`: the harmonic coefficients at each
+/// of `freqs` (excitation / running speed, positive: the plan refuses 0), the synchronous ones
+/// as the headline, Lund's stability at the whirl frequency (fixed-point iteration on the
+/// frequency-dependent coefficients, as for tilting pads), and the lands' cavities and
+/// outflows. The factorizations counted: the equilibrium's, the solves at its position (the
+/// cold one that gives the partition, and the warm one that each harmonic evaluation
+/// repeats) and one complex LU per land per evaluation.
+fn jfo_row(
+    model: &Model,
+    sol: &PointSolution,
+    freqs: &[f64],
+) -> Result<(PointRow, usize), GeometryError> {
+    let (x, y) = (sol.x, sol.y);
+    let cold = model.mass_conserving_solve(x, y, None)?;
+    let warm: WarmStart = cold.iter().map(|s| s.cavitated_set().to_vec()).collect();
+    let lands = model.mass_conserving_solve(x, y, Some(&warm))?;
+    let solves = |s: &[JfoSolution]| {
+        s.iter()
+            .map(|l| l.iterations + l.cold_start_factorizations)
+            .sum::<usize>()
+    };
+    let per_evaluation = solves(&lands) + lands.len();
+    let mut factorizations = sol.factorizations + solves(&cold) + solves(&lands);
+    let w = sol.force[0].hypot(sol.force[1]);
+    let mut at = |f: f64| -> Result<([[f64; 2]; 2], [[f64; 2]; 2]), GeometryError> {
+        let h = model.mass_conserving_harmonic(x, y, f, Some(&warm))?;
+        factorizations += per_evaluation;
+        Ok((coefficient_group(h.stiffness, w), coefficient_group(h.damping, w)))
+    };
+    let per_frequency = freqs.iter().map(|&f| at(f)).collect::<Result<Vec<_>, _>>()?;
+    let (k, c) = match freqs.iter().position(|&f| f == 1.0) {
+        Some(i) => per_frequency[i],
+        None => at(1.0)?,
+    };
+    let stability = whirl_fixed_point(lund_stability(&k, &c), &mut |f| {
+        let (k, c) = at(f)?;
+        Ok(lund_stability(&k, &c))
+    })
+    .unwrap_or(Stability {
+        wfr: f64::NAN,
+        mcrit: f64::NAN,
+    });
+    let mut statics = sol.dimensionless();
+    statics.k = k;
+    statics.c = c;
+    statics.stability = stability;
+    let row = PointRow {
+        statics,
+        per_frequency,
+        stability: Vec::new(),
+        saturated: Vec::new(),
+        extras: jfo_extras(model, &lands),
+    };
+    Ok((row, factorizations))
+}
+
+/// Each land's cavity on the mid-plane row and the oil it carries out (HDF5 only), land `k`
+/// numbered from 1 in the bearing's order:
+///
+/// - `cavity_start_deg_k`, `cavity_end_deg_k`: the angle (deg, from x in the direction of
+///   rotation, within the land's own range, whose start lies in [0, 360)) of the first
+///   cavitated node of the row nearest the mid-plane, and of the first full-film node after
+///   it (the reformation), or the trailing edge where the cavity runs into it. Node angles,
+///   to one cell. Without a cavity on that row both are the trailing edge's angle.
+/// - `flow_out_k`: the flow leaving through the land's trailing edge into the next groove,
+///   liquid share only, in the group of `flow_in` (Q / (R C N L)).
+/// - `film_fraction_out_k`: that flow over the Couette flow of a full film through the same
+///   edge: the mean film fraction carried out (the oil a thermal model mixes); above 1 where a
+///   full film's pressure gradient pushes oil out.
+pub fn jfo_extras(model: &Model, lands: &[JfoSolution]) -> Vec<Extra> {
+    let mut extras = Vec::new();
+    let starts: Vec<f64> = match &model.bearing().layout {
+        Layout::Lands(l) => l.iter().map(|l| l.start).collect(),
+        _ => vec![0.0; lands.len()],
+    };
+    for (k, (s, start)) in lands.iter().zip(starts).enumerate() {
+        let grid = s.grid();
+        let (nt, nz, nft) = (grid.nt(), grid.nz(), grid.n_theta_faces());
+        let z = grid.z();
+        let mid = (0..nz)
+            .min_by(|&a, &b| z[a].abs().total_cmp(&z[b].abs()))
+            .unwrap_or(0);
+        let cavitated = s.cavitated_nodes();
+        let row: Vec<bool> = (0..nt).map(|i| cavitated[grid.idx(i, mid)]).collect();
+        let first = row.iter().position(|&c| c).unwrap_or(nt - 1);
+        let after = (first..nt).find(|&i| !row[i]).unwrap_or(nt - 1);
+        let shift = 360.0 * (start.to_degrees() / 360.0).floor();
+        let deg = |i: usize| grid.theta()[i].to_degrees() - shift;
+        let h = &s.film().face_t;
+        let last = nft - 1;
+        let full_couette: f64 = (0..nz)
+            .map(|j| 0.5 * grid.dz(j) * h[last + j * nft])
+            .sum::<f64>()
+            * grid.mirror();
+        let mut end_rows = vec![nz - 1];
+        if !grid.is_half() {
+            end_rows.push(0);
+        }
+        let end_rows_out: f64 = end_rows
+            .iter()
+            .map(|&j| 0.5 * grid.dz(j) * h[last + j * nft])
+            .sum::<f64>()
+            * grid.mirror();
+        let out = s.mass_balance().outflow + end_rows_out;
+        let n = k + 1;
+        extras.push(
+            Extra::new(
+                format!("cavity_start_deg_{n}"),
+                "deg",
+                format!("JFO: angle of the first cavitated node of land {n} on the row nearest the mid-plane (the trailing edge's angle without a cavity there)"),
+                deg(first),
+            )
+            .odd_if(true),
+        );
+        extras.push(
+            Extra::new(
+                format!("cavity_end_deg_{n}"),
+                "deg",
+                format!("JFO: angle of the first full-film node after the cavity of land {n} on the row nearest the mid-plane (reformation), or of its trailing edge"),
+                deg(after),
+            )
+            .odd_if(true),
+        );
+        extras.push(Extra::new(
+            format!("flow_out_{n}"),
+            "1",
+            format!("JFO: flow leaving land {n} through its trailing edge (liquid share), Q / (R C N L)"),
+            inlet_flow_group(out),
+        ));
+        extras.push(Extra::new(
+            format!("film_fraction_out_{n}"),
+            "1",
+            format!("JFO: flow leaving land {n} through its trailing edge over the Couette flow of a full film there (mean film fraction carried out)"),
+            out / full_couette,
+        ));
+    }
+    extras
 }

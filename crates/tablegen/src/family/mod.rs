@@ -30,6 +30,9 @@ use reynolds_core::Cavitation;
 pub struct SolveContext<'a> {
     pub grid: &'a GridSpec,
     pub cavitation: Cavitation,
+    /// The cavitation model: [`crate::config::CavitationModel::Jfo`] reaches only the
+    /// fixed-geometry journal family (the plan refuses it for the others).
+    pub cavitation_model: crate::config::CavitationModel,
     pub newton: &'a NewtonOptions,
     /// The distinct running speeds (rad/s) of a table over speed; empty otherwise.
     pub speeds_rad_s: &'a [f64],
