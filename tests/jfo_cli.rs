@@ -50,7 +50,10 @@ fn jfo_table_sweeps_and_info_reads_it() {
     let rows: Vec<Vec<String>> = lines.map(split_csv_line).collect();
     assert_eq!(rows.len(), 15, "5 points x 3 frequencies");
     assert!(rows.iter().all(|r| r[status] == "ok"));
-    let info = run(["info".as_ref(), out.join("lund_thomsen_ld05_jfo.h5").as_os_str()]);
+    let info = run([
+        "info".as_ref(),
+        out.join("lund_thomsen_ld05_jfo.h5").as_os_str(),
+    ]);
     info.expect_code(0);
     for text in [
         "jfo (mass-conserving",
@@ -60,7 +63,11 @@ fn jfo_table_sweeps_and_info_reads_it() {
         "film_fraction_out_1",
         "flow_out_2",
     ] {
-        assert!(info.stdout.contains(text), "info lacks {text:?}:\n{}", info.stdout);
+        assert!(
+            info.stdout.contains(text),
+            "info lacks {text:?}:\n{}",
+            info.stdout
+        );
     }
 }
 
@@ -68,7 +75,11 @@ fn jfo_table_sweeps_and_info_reads_it() {
 fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
     let three_lobe_at_rest = config("three_lobe_ld05.toml")
         .replacen("cavitation = \"reynolds\"", "cavitation = \"jfo\"", 1)
-        .replacen("frequency-ratio = [0.5, 1.0, 2.0]", "frequency-ratio = [0.0, 1.0]", 1);
+        .replacen(
+            "frequency-ratio = [0.5, 1.0, 2.0]",
+            "frequency-ratio = [0.0, 1.0]",
+            1,
+        );
     let cases = [
         (
             with_jfo("plain_ld1.toml"),
@@ -76,11 +87,17 @@ fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
         ),
         (
             with_jfo("tpjb_4pad_lbp.toml"),
-            vec!["solver.cavitation", "not yet for bearing.type = \"tilting-pad\""],
+            vec![
+                "solver.cavitation",
+                "not yet for bearing.type = \"tilting-pad\"",
+            ],
         ),
         (
             with_jfo("multirecess_orifice.toml"),
-            vec!["solver.cavitation", "not yet for bearing.type = \"multirecess\""],
+            vec![
+                "solver.cavitation",
+                "not yet for bearing.type = \"multirecess\"",
+            ],
         ),
         (
             with_jfo("active_tpjb_4pad_lbp.toml"),
@@ -88,7 +105,11 @@ fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
         ),
         (
             three_lobe_at_rest,
-            vec!["sweep.frequency-ratio", "0 with solver.cavitation = \"jfo\"", "positive"],
+            vec![
+                "sweep.frequency-ratio",
+                "0 with solver.cavitation = \"jfo\"",
+                "positive",
+            ],
         ),
     ];
     for (text, expect) in cases {
@@ -112,7 +133,11 @@ fn the_bundled_fixed_geometry_grooved_configs_run_with_jfo() {
         let text = coarse_grid(&text);
         let (r, _tmp) = sweep_text(&text);
         r.expect_code(0);
-        assert!(r.stdout.contains(", 0 failed"), "{name}: stdout:\n{}", r.stdout);
+        assert!(
+            r.stdout.contains(", 0 failed"),
+            "{name}: stdout:\n{}",
+            r.stdout
+        );
     }
 }
 

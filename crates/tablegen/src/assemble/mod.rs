@@ -351,7 +351,10 @@ fn attributes(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, String)> {
             "length_to_diameter".into(),
             format!("{}", plan.length_to_diameter()),
         ),
-        ("cavitation".into(), plan.cavitation_model.attribute(cavitation)),
+        (
+            "cavitation".into(),
+            plan.cavitation_model.attribute(cavitation),
+        ),
         ("friction_model".into(), FRICTION_MODEL.into()),
         (
             "grid".into(),

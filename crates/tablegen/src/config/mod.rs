@@ -35,7 +35,8 @@ pub mod tilting;
 
 pub use crate::actuation::{GainAxes, GainSet};
 pub use common::{
-    CavitationModel, FrequencyAxis, PointAxis, DEFAULT_GRID, MAX_NODES, MIN_AXIAL, MIN_CIRCUMFERENTIAL,
+    CavitationModel, FrequencyAxis, PointAxis, DEFAULT_GRID, MAX_NODES, MIN_AXIAL,
+    MIN_CIRCUMFERENTIAL,
 };
 pub use operating::{Operating, Rotation};
 

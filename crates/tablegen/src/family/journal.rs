@@ -129,9 +129,15 @@ fn jfo_row(
     let mut at = |f: f64| -> Result<([[f64; 2]; 2], [[f64; 2]; 2]), GeometryError> {
         let h = model.mass_conserving_harmonic(x, y, f, Some(&warm))?;
         factorizations += per_evaluation;
-        Ok((coefficient_group(h.stiffness, w), coefficient_group(h.damping, w)))
+        Ok((
+            coefficient_group(h.stiffness, w),
+            coefficient_group(h.damping, w),
+        ))
     };
-    let per_frequency = freqs.iter().map(|&f| at(f)).collect::<Result<Vec<_>, _>>()?;
+    let per_frequency = freqs
+        .iter()
+        .map(|&f| at(f))
+        .collect::<Result<Vec<_>, _>>()?;
     let (k, c) = match freqs.iter().position(|&f| f == 1.0) {
         Some(i) => per_frequency[i],
         None => at(1.0)?,
