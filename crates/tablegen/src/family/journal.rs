@@ -9,7 +9,10 @@
 //! synchronous ones, and the point's HDF5 values add each land's cavity and outflow
 //! ([`jfo_extras`]).
 
-use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
+use super::{
+    Coefficients, Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext,
+    Target,
+};
 use crate::config::CavitationModel;
 use crate::whirl::whirl_fixed_point;
 use bearing_geometry::groups::{coefficient_group, inlet_flow_group};
@@ -126,7 +129,7 @@ fn jfo_row(
     let per_evaluation = solves(&lands) + lands.len();
     let mut factorizations = sol.factorizations + solves(&cold) + solves(&lands);
     let w = sol.force[0].hypot(sol.force[1]);
-    let mut at = |f: f64| -> Result<([[f64; 2]; 2], [[f64; 2]; 2]), GeometryError> {
+    let mut at = |f: f64| -> Result<Coefficients, GeometryError> {
         let h = model.mass_conserving_harmonic(x, y, f, Some(&warm))?;
         factorizations += per_evaluation;
         Ok((
