@@ -38,7 +38,7 @@ const TWO_GROOVES: &str = "grooves = { count = 2, width-deg = 20.0, first-center
 const LOADED_LAND: &str = "partial-arc = { center-deg = 0.0, arc-deg = 160.0 }";
 
 /// Two equilibria found by Newton to its default tolerance (1e-10 relative) from the same
-/// start agree to this; the coefficients at them as well (measured: 3e-11 at worst).
+/// start agree to this; the coefficients at them as well (at 1e-11 the attitude at S = 0.5 fails by 3e-11).
 const SAME_POINT: f64 = 1e-9;
 
 /// The columns of a point that both models compute.
