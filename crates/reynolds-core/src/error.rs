@@ -19,6 +19,10 @@ pub enum ReynoldsError {
     /// The sparse Cholesky factorization failed (operator not positive definite).
     #[error("sparse Cholesky factorization failed: {0}")]
     Factorization(String),
+    /// A sparse LU factorization or its symbolic analysis failed (the mass-conserving
+    /// solver's non-symmetric matrices, `crate::jfo`).
+    #[error("sparse LU factorization failed: {0}")]
+    LuFactorization(String),
     /// Orifices and ports that do not fit the grid or are inconsistent.
     #[error("injection: {0}")]
     Injection(String),

@@ -213,9 +213,7 @@ impl Factor {
         }
         let values = general_values(pat, c, &diag, &own, &east, cav);
         let lu = Lu::try_new_with_symbolic(symbolic_lu.clone(), SparseColMatRef::new(sym, &values))
-            .map_err(|e| {
-                ReynoldsError::Factorization(format!("sparse LU (mass-conserving): {e:?}"))
-            })?;
+            .map_err(|e| ReynoldsError::LuFactorization(format!("mass-conserving film: {e:?}")))?;
         Ok(Factor::Lu(Box::new(lu)))
     }
 

@@ -82,8 +82,8 @@ impl JfoSolution {
         let lu =
             Lu::try_new_with_symbolic(self.symbolic.clone(), SparseColMatRef::new(sym, &values))
                 .map_err(|e| {
-                    ReynoldsError::Factorization(format!(
-                        "complex sparse LU (mass-conserving): {e:?}"
+                    ReynoldsError::LuFactorization(format!(
+                        "complex, mass-conserving harmonic response: {e:?}"
                     ))
                 })?;
         let mut rhs = Mat::<c64>::zeros(n, dh.len());

@@ -185,7 +185,7 @@ impl Jfo {
         let n = pat.node.len();
         let sym = SymbolicSparseColMatRef::new_checked(n, n, &pat.col_ptr, None, &pat.row_idx);
         let symbolic = SymbolicLu::try_new(sym)
-            .map_err(|e| ReynoldsError::Factorization(format!("symbolic LU: {e:?}")))?;
+            .map_err(|e| ReynoldsError::LuFactorization(format!("symbolic analysis: {e:?}")))?;
         Ok(Jfo {
             reynolds: reynolds.clone(),
             symbolic,
