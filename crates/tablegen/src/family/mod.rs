@@ -2,7 +2,7 @@
 //!
 //! A table combines four choices that do not know about each other (DESIGN.md): the
 //! geometry family (this module), the film model (isoviscous), the cavitation model
-//! ([`reynolds_core::Cavitation`]) and the actuation ([`crate::actuation`]). A family
+//! ([`crate::config::CavitationModel`]) and the actuation ([`crate::actuation`]). A family
 //! declares what the sweep needs through [`Family`]: its own equilibrium axes (after the
 //! point axes that every table has), its root attributes, whether its dimensionless
 //! coefficients hold for one running speed only, and how an equilibrium point is solved
