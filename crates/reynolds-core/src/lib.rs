@@ -32,6 +32,7 @@ pub mod grid;
 pub mod inject;
 pub mod integrate;
 pub mod polar;
+pub mod jfo;
 mod solve;
 pub mod thermal;
 

@@ -387,7 +387,10 @@ fn attributes_common(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, Str
             "length_to_diameter".into(),
             format!("{}", plan.length_to_diameter()),
         ),
-        ("cavitation".into(), cavitation.into()),
+        (
+            "cavitation".into(),
+            plan.cavitation_model.attribute(cavitation),
+        ),
         ("friction_model".into(), FRICTION_MODEL.into()),
         (
             "grid".into(),
