@@ -287,6 +287,9 @@ impl Film {
                 st.s[j] = st.s[j].clamp(PI, 2.0 * PI - 1.5 * d);
             }
             let dx = (0..n).fold(0.0f64, |a, q| a.max(rhs[(q, 0)].abs()));
+            if std::env::var("FRONT_TRACE").is_ok() {
+                eprintln!("  it {_it}: |R| {rn:.3e} |dp| {dx:.3e} |ds| {big:.3e} lam {lam:.2} pscale {pscale:.3e}");
+            }
             if rn < 1e-13 * pscale.max(1.0) && dx < 1e-12 * pscale && big < 1e-12 {
                 return st;
             }
@@ -294,13 +297,35 @@ impl Film {
         panic!("front Newton did not converge: eps {} nt {}", self.eps, self.nt);
     }
 
-    /// Start: the same rupture point on every row, pressures from the closure-free solve.
-    fn start(&self, s0: f64) -> State {
+    /// Start: the existing solver's Swift-Stieber solution on the same grid (first-order
+    /// boundary): on each row the boundary half a cell before the first cavitated node past
+    /// `pi`, its pressures.
+    fn start(&self) -> State {
+        use reynolds_core::grid::{Grid, Nodes};
+        use reynolds_core::{Cavitation, Edges, Reynolds};
+        let theta = Nodes::uniform(0.0, 2.0 * PI, self.nt).unwrap();
+        let grid = Grid::half(theta, Nodes::uniform(0.0, 1.0, self.nz).unwrap(), false).unwrap();
+        let solver = Reynolds::new(grid, self.a).unwrap();
+        let g = solver.grid();
+        let h = g.sample(&|t, _| self.h(t));
+        let sol = solver
+            .solve(&h, Cavitation::SwiftStieber, &Edges::ambient(), None)
+            .unwrap();
+        let d = self.dt();
         let nr = self.rows();
-        let s = vec![s0; nr];
+        let s: Vec<f64> = (0..nr)
+            .map(|j| {
+                let i = (1..self.nt - 1)
+                    .find(|&i| g.theta()[i] > PI && sol.cavitated[g.idx(i, j)])
+                    .unwrap_or(self.nt - 2);
+                (i as f64 - 0.5) * d
+            })
+            .collect();
         let k = self.labels(&s);
         State {
-            p: (0..nr).map(|j| vec![0.0; k[j]]).collect(),
+            p: (0..nr)
+                .map(|j| (1..=k[j]).map(|i| sol.p[g.idx(i, j)]).collect())
+                .collect(),
             s,
         }
     }
@@ -338,7 +363,7 @@ fn film_quantities(eps: f64, a: f64, nt: usize, nz: usize) -> [f64; 6] {
         nz,
     };
     let f0 = film(eps, 0.0);
-    let st = f0.solve(f0.start(1.15 * PI));
+    let st = f0.solve(f0.start());
     let fs = f0.force(&st);
     let h = 1e-5;
     let g = |e: f64, v: f64| {
@@ -356,28 +381,9 @@ fn film_quantities(eps: f64, a: f64, nt: usize, nz: usize) -> [f64; 6] {
     ]
 }
 
-#[test]
-#[ignore]
-fn front_2d_probe() {
-    let eps = 0.6;
-    let a = 1.0;
-    let grids = [(41, 11), (58, 15), (81, 21), (114, 29), (161, 41), (227, 58)];
-    let reference = film_quantities(eps, a, 321, 81);
-    eprintln!("reference 320 x 80: {reference:?}");
-    for (nt, nz) in grids {
-        let q = film_quantities(eps, a, nt, nz);
-        let e: Vec<String> = q
-            .iter()
-            .zip(&reference)
-            .map(|(x, y)| format!("{:+.3e}", (x - y) / y.abs()))
-            .collect();
-        eprintln!("{nt} x {nz}: {}", e.join(" "));
-    }
-}
-
 /// The existing solver on the same film: static force (half film) with the first-order or
 /// the second round's sub-cell boundary.
-fn solver_force(eps: f64, a: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 2] {
+fn solver_quantities(eps: f64, a: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 6] {
     use reynolds_core::grid::{Grid, Nodes};
     use reynolds_core::{Cavitation, Edges, LcpOptions, Reynolds};
     let theta = Nodes::uniform(0.0, 2.0 * PI, nt).unwrap();
@@ -392,24 +398,78 @@ fn solver_force(eps: f64, a: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 
         .solve_with(&h, Cavitation::SwiftStieber, &Edges::ambient(), None, &opts)
         .unwrap();
     let f = sol.force();
-    [f[0] / 2.0, f[1] / 2.0]
+    let dh = solver.grid().sample(&|t, _| t.cos());
+    let pert = sol.perturb(&[&dh]).unwrap();
+    let k = reynolds_core::integrate::force(solver.grid(), &pert[0].displacement);
+    let b = reynolds_core::integrate::force(solver.grid(), &pert[0].velocity);
+    [f[0], f[1], k[0], k[1], b[0], b[1]].map(|v| v / 2.0)
 }
 
 #[test]
 #[ignore]
 fn front_2d_sanity() {
-    for (nt, nz) in [(41, 11), (81, 21), (161, 41)] {
+    let env = |k: &str, d: usize| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+    let m = env("FRONT_NT", 0);
+    let grids: Vec<(usize, usize)> = if m > 0 { vec![(m, (m - 1) / 4 + 1)] } else { vec![(41, 11), (81, 21), (161, 41)] };
+    for (nt, nz) in grids {
         let f = Film { eps: 0.6, v: 0.0, a: 1.0, nt, nz };
         let t0 = std::time::Instant::now();
-        let st = f.solve(f.start(1.15 * PI));
+        let st = f.solve(f.start());
         let s_deg: Vec<String> = st.s.iter().map(|v| format!("{:.2}", v.to_degrees())).collect();
         eprintln!(
             "{nt} x {nz}: force {:?} ({:.2} s), solver first-order {:?}, sub-cell {:?}\n  s = {}",
             f.force(&st),
             t0.elapsed().as_secs_f64(),
-            solver_force(0.6, 1.0, nt, nz, false),
-            solver_force(0.6, 1.0, nt, nz, true),
+            &solver_quantities(0.6, 1.0, nt, nz, false)[..2],
+            &solver_quantities(0.6, 1.0, nt, nz, true)[..2],
             s_deg.join(" ")
         );
+    }
+}
+
+/// Least-squares slope of `-log(err)` against `log(nt - 1)`.
+fn fitted_order(n: &[usize], e: &[f64]) -> f64 {
+    let x: Vec<f64> = n.iter().map(|&v| ((v - 1) as f64).ln()).collect();
+    let y: Vec<f64> = e.iter().map(|v| -v.abs().ln()).collect();
+    let k = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / k, y.iter().sum::<f64>() / k);
+    let sxy: f64 = x.iter().zip(&y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
+    sxy / sxx
+}
+
+const NAMES: [&str; 6] = ["Fx", "Fy", "Kx", "Ky", "Bx", "By"];
+
+/// Grids of the study: 40 x 10 to 226 x 57 intervals (half length), steps of sqrt 2.
+const GRIDS: [(usize, usize); 6] = [(41, 11), (58, 15), (81, 21), (114, 29), (161, 41), (227, 58)];
+
+/// Errors of the cut-volume scheme and of the existing solver (first-order and second-round
+/// sub-cell boundary) against a 640 x 160 cut-volume reference, on [`GRIDS`]; env
+/// `FRONT_EPS`, `FRONT_A` choose the film (default 0.6, 1).
+#[test]
+#[ignore]
+fn front_2d_order_study() {
+    let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+    let (eps, a) = (env("FRONT_EPS", 0.6), env("FRONT_A", 1.0));
+    let reference = film_quantities(eps, a, 641, 161);
+    eprintln!("eps {eps} a {a}: reference 640 x 160: {reference:?}");
+    let ns: Vec<usize> = GRIDS.iter().map(|g| g.0).collect();
+    for method in 0..3 {
+        let mut errs = vec![Vec::new(); 6];
+        eprintln!("{}", ["cut volumes", "solver, first-order boundary", "solver, sub-cell (round 2)"][method]);
+        for (nt, nz) in GRIDS {
+            let q = match method {
+                0 => film_quantities(eps, a, nt, nz),
+                m => solver_quantities(eps, a, nt, nz, m == 2),
+            };
+            let e: Vec<f64> = q.iter().zip(&reference).map(|(x, y)| (x - y) / y.abs()).collect();
+            let txt: Vec<String> = e.iter().map(|v| format!("{v:+.2e}")).collect();
+            eprintln!("  {nt:>3} x {nz:>3}: {}", txt.join(" "));
+            for (c, v) in e.iter().enumerate() {
+                errs[c].push(*v);
+            }
+        }
+        let o: Vec<String> = (0..6).map(|c| format!("{} {:.2}", NAMES[c], fitted_order(&ns, &errs[c]))).collect();
+        eprintln!("  least-squares orders: {}", o.join(", "));
     }
 }
