@@ -1,24 +1,32 @@
-//! The cut-control-volume rupture scheme of rupture_front_1d.rs carried to a finite film, as a
-//! self-contained prototype (issue 11, part 3; docs/rupture-boundary.md, "Cut control volumes
-//! in 2-D"): one boundary unknown per circumferential row.
+//! The cut-control-volume rupture scheme of rupture_front_1d.rs carried to finite films, as a
+//! self-contained prototype (issue 11, part 3; docs/rupture-boundary.md, "Cut control
+//! volumes"): one boundary unknown per crossing of a circumferential row by the free
+//! boundary. All tests here are `#[ignore]`d studies that print their figures.
 //!
-//! Film `h = 1 + eps cos theta`, squeeze `v cos theta`, on `theta in [0, 2 pi]` (ambient at
-//! both ends), half length `zbar in [0, 1]` (mirror at 0, ambient at 1), axial coefficient
-//! `a = (D/L)^2`, uniform nodes. Row `j` (`zbar_j`, every row but the ambient end) has a
-//! rupture point `s_j`; its film nodes are `i = 1..k_j` with `theta_{k-1/2} < s_j <=
-//! theta_{k+1/2}`, node `k_j`'s volume cut to `[theta_{k-1/2}, s_j]` (width `w_j`) with the
-//! Couette flux `6 h(s_j) dz_j` at the boundary. The circumferential extent of node `(i, j)`
-//! is `d` (full), `w_j` (cut) or 0 (beyond the boundary); an axial face carries the flux of
-//! the two nodes it joins over the shorter of their extents (symmetric, and zero when a node
-//! joins, so that every balance is continuous at a switch). Closure per row:
-//! `p_{k_j} = q1/2 delta^2 + q2/6 delta^3 - d^2/24 q2 delta` (`delta = theta_k - s_j`), with
-//! `q1 = (6 h' + 12 hdot) / (h^3 (1 + a s'^2))` from the equation at the boundary
-//! (`p ~ c (theta - s(z))^2`, so `p_zz = 2 c s'^2` there) and `q2` the long bearing's divided
-//! by the same factor (an approximation: its 2-D terms are left out); `s'` by central
-//! differences of the rows (0 at the mirror, one-sided next to the end). Newton on `(p, s)`
-//! with the Jacobian columns of `s` by finite differences (labelling held), sparse LU.
+//! Film `h = 1 - x cos theta - y sin theta`, squeeze `hdot = -(x' cos theta + y' sin theta)`,
+//! on a pad `[theta_a, theta_b]` (ambient edges), half length `zbar in [0, 1]` (mirror at 0,
+//! ambient at 1), axial coefficient `a = (D/L)^2`, uniform nodes. A row `j` (every row but
+//! the ambient end) has its film on one interval: from the leading edge or a reformation
+//! point `l_j`, to the trailing edge or a rupture point `r_j`. Its film nodes are those whose
+//! control volume meets that interval; the volume of the node holding a crossing is cut there,
+//! and the flux through the crossing is the Couette flux `6 h dz_j` (`grad p = 0` on the free
+//! boundary). The circumferential segment of a node is its volume's part in the film; an axial
+//! face carries the flux of the two nodes it joins over the overlap of their segments
+//! (symmetric, and zero when a node joins with an empty segment, so that every balance is
+//! continuous at a switch). Closure per crossing: `p_k = q1/2 delta^2 + q2/6 delta^3 -
+//! d^2/24 q2 delta` (`delta = theta_k - s`), with `q1 = (6 h' + 12 hdot) / (h^3 (1 + a s'^2))`
+//! from the equation at the boundary (`p ~ c (theta - s(z))^2`, so `p_zz = 2 c s'^2` there)
+//! and `q2` the one-dimensional one divided by the same factor (an approximation: its 2-D
+//! terms are left out); `s'` by differences of the neighbouring rows' crossings of the same
+//! kind (0 at the mirror). Newton on `(p, s)`, the Jacobian columns of `s` by finite
+//! differences with the labelling held, sparse LU; after each step the labelling follows the
+//! crossings (a joining node takes its closure value). Force: control-volume sums, a cut
+//! volume weighted by `c (w^3/3 - d^2 w/12)` (`c = q1/2`, `w` its segment).
 //!
-//! The coefficients are the derivatives of the discrete force, by central differences.
+//! The coefficients are derivatives of the discrete force, by central differences.
+//! Supported topologies: rows with no crossing (full film, or no film at all), one rupture
+//! point, or one reformation point; the start (the existing solver's first-order solution on
+//! the same grid) decides them, and another topology panics.
 
 use faer::linalg::solvers::Solve;
 use faer::sparse::{SparseColMat, Triplet};
@@ -26,37 +34,55 @@ use faer::Mat;
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
+/// The film of one pad.
+#[derive(Clone, Copy)]
 struct Film {
-    eps: f64,
-    v: f64,
+    /// Journal position and velocity `(x, y, x', y')`.
+    q: [f64; 4],
     a: f64,
+    ta: f64,
+    tb: f64,
     nt: usize,
     nz: usize,
 }
 
-/// A discrete state: rupture point per row and the film pressures, row by row (`p[j][i-1]`
-/// for `i = 1..=k_j`).
+/// Crossings of one row (`None`: the film reaches that edge) and whether it has film at all.
+#[derive(Clone, Debug)]
+struct Row {
+    left: Option<f64>,
+    right: Option<f64>,
+    empty: bool,
+}
+
+/// A discrete state: the crossings per row and the pressures at every node of every row
+/// (meaningful on the film nodes).
 #[derive(Clone)]
 struct State {
-    s: Vec<f64>,
+    rows: Vec<Row>,
     p: Vec<Vec<f64>>,
 }
 
+/// One crossing unknown: row and side (false: left, true: right).
+type Crossing = (usize, bool);
+
 impl Film {
-    fn dt(&self) -> f64 {
-        2.0 * PI / (self.nt - 1) as f64
+    fn d(&self) -> f64 {
+        (self.tb - self.ta) / (self.nt - 1) as f64
     }
     fn dzn(&self) -> f64 {
         1.0 / (self.nz - 1) as f64
     }
-    fn rows(&self) -> usize {
+    fn nr(&self) -> usize {
         self.nz - 1
     }
+    fn th(&self, i: usize) -> f64 {
+        self.ta + i as f64 * self.d()
+    }
     fn h(&self, t: f64) -> f64 {
-        1.0 + self.eps * t.cos()
+        1.0 - self.q[0] * t.cos() - self.q[1] * t.sin()
     }
     fn hdot(&self, t: f64) -> f64 {
-        self.v * t.cos()
+        -(self.q[2] * t.cos() + self.q[3] * t.sin())
     }
     fn dz(&self, j: usize) -> f64 {
         if j == 0 {
@@ -65,198 +91,224 @@ impl Film {
             self.dzn()
         }
     }
-    fn last(&self, s: f64) -> usize {
-        ((s / self.dt() - 0.5).ceil() as usize).clamp(1, self.nt - 2)
+
+    /// Film nodes `lo..=hi` of a row (empty range for a row without film).
+    fn range(&self, r: &Row) -> (usize, usize) {
+        if r.empty {
+            return (1, 0);
+        }
+        let d = self.d();
+        let lo = r.left.map_or(1, |s| {
+            (((s - self.ta) / d + 0.5).floor() as usize).clamp(1, self.nt - 2)
+        });
+        let hi = r.right.map_or(self.nt - 2, |s| {
+            (((s - self.ta) / d - 0.5).ceil() as usize).clamp(1, self.nt - 2)
+        });
+        (lo, hi)
     }
 
-    /// Extent of node `i` of row `j` for labels `k` and points `s`.
-    fn extent(&self, i: usize, j: usize, k: &[usize], s: &[f64]) -> f64 {
-        let d = self.dt();
-        if j + 1 == self.nz {
-            return d;
+    /// Film segment `[lo, hi]` of node `i` in row `r` with range `(a, b)`; `None` off the
+    /// film. The cut ends are not clamped (finite differences in `s` stay smooth).
+    fn segment(&self, i: usize, r: &Row, range: (usize, usize)) -> Option<(f64, f64)> {
+        if i < range.0 || i > range.1 {
+            return None;
         }
-        if i < k[j] {
-            d
-        } else if i == k[j] {
-            s[j] - (k[j] as f64 - 0.5) * d
+        let (t, d) = (self.th(i), self.d());
+        let lo = match r.left {
+            Some(s) if i == range.0 => s,
+            _ => t - 0.5 * d,
+        };
+        let hi = match r.right {
+            Some(s) if i == range.1 => s,
+            _ => t + 0.5 * d,
+        };
+        Some((lo, hi))
+    }
+
+    fn crossings(&self, rows: &[Row]) -> Vec<Crossing> {
+        let mut c = Vec::new();
+        for (j, r) in rows.iter().enumerate() {
+            if r.left.is_some() {
+                c.push((j, false));
+            }
+            if r.right.is_some() {
+                c.push((j, true));
+            }
+        }
+        c
+    }
+
+    fn crossing(rows: &[Row], j: usize, right: bool) -> Option<f64> {
+        if right {
+            rows[j].right
         } else {
-            0.0
+            rows[j].left
         }
     }
 
-    fn slope(&self, j: usize, s: &[f64]) -> f64 {
-        let n = self.rows();
-        if j == 0 || n < 2 {
-            0.0
-        } else if j + 1 < n {
-            (s[j + 1] - s[j - 1]) / (2.0 * self.dzn())
-        } else {
-            (s[j] - s[j - 1]) / self.dzn()
+    /// `ds/dzbar` of a crossing from its neighbours of the same kind.
+    fn slope(&self, rows: &[Row], j: usize, right: bool) -> f64 {
+        if j == 0 {
+            return 0.0;
+        }
+        let s = Film::crossing(rows, j, right).unwrap();
+        let up = (j + 1 < self.nr())
+            .then(|| Film::crossing(rows, j + 1, right))
+            .flatten();
+        let dn = Film::crossing(rows, j - 1, right);
+        let dz = self.dzn();
+        match (dn, up) {
+            (Some(a), Some(b)) => (b - a) / (2.0 * dz),
+            (Some(a), None) => (s - a) / dz,
+            (None, Some(b)) => (b - s) / dz,
+            (None, None) => 0.0,
         }
     }
 
-    /// `q'(s)` and `q''(s)` of row `j`.
-    fn q_derivatives(&self, j: usize, s: &[f64]) -> (f64, f64) {
-        let t = s[j];
+    /// `q'(s)` and `q''(s)` at a crossing.
+    fn q_derivatives(&self, rows: &[Row], j: usize, right: bool) -> (f64, f64) {
+        let t = Film::crossing(rows, j, right).unwrap();
         let (sn, cs) = t.sin_cos();
+        let [x, y, xd, yd] = self.q;
         let h = self.h(t);
-        let (h1, h2) = (-self.eps * sn, -self.eps * cs);
-        let n1 = 6.0 * h1 + 12.0 * self.v * cs;
-        let n2 = 6.0 * h2 - 12.0 * self.v * sn;
-        let f = 1.0 + self.a * self.slope(j, s).powi(2);
+        let h1 = x * sn - y * cs;
+        let h2 = x * cs + y * sn;
+        let hd1 = xd * sn - yd * cs;
+        let n1 = 6.0 * h1 + 12.0 * self.hdot(t);
+        let n2 = 6.0 * h2 + 12.0 * hd1;
+        let f = 1.0 + self.a * self.slope(rows, j, right).powi(2);
         (
             n1 / h.powi(3) / f,
             (n2 / h.powi(3) - 6.0 * n1 * h1 / h.powi(4)) / f,
         )
     }
 
-    fn closure(&self, j: usize, s: &[f64], delta: f64) -> f64 {
-        let (q1, q2) = self.q_derivatives(j, s);
-        let d = self.dt();
+    fn closure(&self, rows: &[Row], j: usize, right: bool, delta: f64) -> f64 {
+        let (q1, q2) = self.q_derivatives(rows, j, right);
+        let d = self.d();
         0.5 * q1 * delta * delta + q2 * delta.powi(3) / 6.0 - d * d / 24.0 * q2 * delta
     }
 
-    /// Unknown numbering for labels `k`: offset of each row.
-    fn offsets(&self, k: &[usize]) -> Vec<usize> {
-        let mut o = vec![0; k.len() + 1];
-        for j in 0..k.len() {
-            o[j + 1] = o[j] + k[j];
-        }
-        o
-    }
-
-    /// Residuals `[balances; closures]` of `x = [p; s]` with labels `k`, and (when asked) the
-    /// linear part in `p`: `R = M p - b(s)`, `M` as `(row, col) -> value`.
+    /// Residuals `[balances; closures]` at pressures `p` and crossings `rows` with the ranges
+    /// `ranges` held, and, when asked, the coefficients of the pressures (`R` is linear in
+    /// them). Unknown numbering: the film nodes row by row, then [`Film::crossings`].
     fn residual(
         &self,
-        k: &[usize],
-        x: &[f64],
+        rows: &[Row],
+        ranges: &[(usize, usize)],
+        p: &[Vec<f64>],
         mut m: Option<&mut BTreeMap<(usize, usize), f64>>,
     ) -> Vec<f64> {
-        let (d, dzn, a) = (self.dt(), self.dzn(), self.a);
-        let nr = self.rows();
-        let off = self.offsets(k);
+        let (d, dzn, a, nt) = (self.d(), self.dzn(), self.a, self.nt);
+        let nr = self.nr();
+        let mut off = vec![0; nr + 1];
+        for j in 0..nr {
+            let (lo, hi) = ranges[j];
+            off[j + 1] = off[j] + (hi + 1).saturating_sub(lo);
+        }
         let n = off[nr];
-        let s = &x[n..];
-        let pv = |i: usize, j: usize| -> (f64, Option<usize>) {
-            if j + 1 == self.nz || i == 0 {
-                (0.0, None)
-            } else {
-                debug_assert!(i <= k[j]);
-                (x[off[j] + i - 1], Some(off[j] + i - 1))
+        let cross = self.crossings(rows);
+        let col = |i: usize, j: usize| -> Option<usize> {
+            if j + 1 == self.nz || i == 0 || i + 1 == nt {
+                return None;
             }
+            let (lo, hi) = ranges[j];
+            (i >= lo && i <= hi).then(|| off[j] + i - lo)
         };
-        let mut r = vec![0.0; n + nr];
-        let add = |m: &mut Option<&mut BTreeMap<(usize, usize), f64>>,
-                       row: usize,
-                       col: Option<usize>,
-                       v: f64| {
-            if let (Some(m), Some(c)) = (m.as_deref_mut(), col) {
+        let val = |i: usize, j: usize| col(i, j).map_or(0.0, |_| p[j][i]);
+        let mut r = vec![0.0; n + cross.len()];
+        let mut add = |row: usize, c: Option<usize>, v: f64| {
+            if let (Some(m), Some(c)) = (m.as_deref_mut(), c) {
                 *m.entry((row, c)).or_insert(0.0) += v;
             }
         };
         for j in 0..nr {
+            let (lo, hi) = ranges[j];
             let dzj = self.dz(j);
-            for i in 1..=k[j] {
-                let row = off[j] + i - 1;
-                let (pp, cp) = pv(i, j);
-                let ti = i as f64 * d;
-                let e = self.extent(i, j, k, s);
-                // West face.
-                let hw = self.h(ti - 0.5 * d);
-                let gw = hw.powi(3) * dzj / d;
-                let (pw, cw) = pv(i - 1, j);
-                let fw = 6.0 * hw * dzj - gw * (pp - pw);
-                add(&mut m, row, cp, gw);
-                add(&mut m, row, cw, -gw);
-                // East face or boundary.
-                let fe = if i < k[j] {
-                    let he = self.h(ti + 0.5 * d);
-                    let ge = he.powi(3) * dzj / d;
-                    let (pe, ce) = pv(i + 1, j);
-                    add(&mut m, row, cp, ge);
-                    add(&mut m, row, ce, -ge);
-                    6.0 * he * dzj - ge * (pe - pp)
+            for i in lo..=hi {
+                let row = off[j] + i - lo;
+                let cp = col(i, j);
+                let pp = p[j][i];
+                let t = self.th(i);
+                let (sl, sh) = self.segment(i, &rows[j], ranges[j]).unwrap();
+                let mut res = 0.0;
+                // West.
+                if i == lo && rows[j].left.is_some() {
+                    res -= 6.0 * self.h(sl) * dzj;
                 } else {
-                    6.0 * self.h(s[j]) * dzj
-                };
-                // Axial faces over the shorter extent.
-                let mut axial = 0.0;
-                let face = |jn: usize, axial: &mut f64, m: &mut Option<&mut BTreeMap<_, _>>| {
-                    let en = if jn + 1 == self.nz || i <= k[jn] {
-                        self.extent(i, jn, k, s)
-                    } else {
-                        0.0
-                    };
-                    let l = e.min(en);
-                    if l <= 0.0 {
-                        return;
-                    }
-                    let hf = self.h(ti - 0.5 * d + 0.5 * l);
-                    let g = a * hf.powi(3) * l / dzn;
-                    let (pn, cn) = pv(i, jn);
-                    *axial += g * (pp - pn);
-                    add(m, row, cp, g);
-                    add(m, row, cn, -g);
-                };
-                face(j + 1, &mut axial, &mut m);
-                if j > 0 {
-                    face(j - 1, &mut axial, &mut m);
+                    let hw = self.h(t - 0.5 * d);
+                    let g = hw.powi(3) * dzj / d;
+                    res -= 6.0 * hw * dzj - g * (pp - val(i - 1, j));
+                    add(row, cp, g);
+                    add(row, col(i - 1, j), -g);
                 }
-                let sq = 12.0 * self.hdot(ti - 0.5 * d + 0.5 * e) * e * dzj;
-                r[row] = fe - fw + axial + sq;
+                // East.
+                if i == hi && rows[j].right.is_some() {
+                    res += 6.0 * self.h(sh) * dzj;
+                } else {
+                    let he = self.h(t + 0.5 * d);
+                    let g = he.powi(3) * dzj / d;
+                    res += 6.0 * he * dzj - g * (val(i + 1, j) - pp);
+                    add(row, cp, g);
+                    add(row, col(i + 1, j), -g);
+                }
+                // Axial faces over the overlap of the segments.
+                for jn in [j + 1, j.wrapping_sub(1)] {
+                    if jn == usize::MAX {
+                        continue;
+                    }
+                    let other = if jn + 1 == self.nz {
+                        Some((t - 0.5 * d, t + 0.5 * d))
+                    } else {
+                        self.segment(i, &rows[jn], ranges[jn])
+                    };
+                    let Some((ol, oh)) = other else { continue };
+                    let (l0, l1) = (sl.max(ol), sh.min(oh));
+                    if l1 <= l0 {
+                        continue;
+                    }
+                    let hf = self.h(0.5 * (l0 + l1));
+                    let g = a * hf.powi(3) * (l1 - l0) / dzn;
+                    res += g * (pp - val(i, jn));
+                    add(row, cp, g);
+                    add(row, col(i, jn), -g);
+                }
+                res += 12.0 * self.hdot(0.5 * (sl + sh)) * (sh - sl) * dzj;
+                r[row] = res;
             }
-            // Closure.
-            let kj = k[j];
-            let (pk, ck) = pv(kj, j);
-            r[n + j] = pk - self.closure(j, s, kj as f64 * d - s[j]);
-            add(&mut m, n + j, ck, 1.0);
+        }
+        for (c, &(j, right)) in cross.iter().enumerate() {
+            let (lo, hi) = ranges[j];
+            let k = if right { hi } else { lo };
+            let s = Film::crossing(rows, j, right).unwrap();
+            r[n + c] = p[j][k] - self.closure(rows, j, right, self.th(k) - s);
+            add(n + c, col(k, j), 1.0);
         }
         r
     }
 
-    fn labels(&self, s: &[f64]) -> Vec<usize> {
-        s.iter().map(|&v| self.last(v)).collect()
-    }
-
-    fn pack(&self, st: &State) -> Vec<f64> {
-        let mut x: Vec<f64> = st.p.iter().flatten().copied().collect();
-        x.extend_from_slice(&st.s);
-        x
-    }
-
-    /// Newton on `(p, s)` from `st`; relabels after every step (a joining node takes its
-    /// row's closure value). Returns the converged state.
+    /// Newton on `(p, s)` from `st`.
     fn solve(&self, mut st: State) -> State {
-        let nr = self.rows();
-        let d = self.dt();
-        for _it in 0..60 {
-            let k = self.labels(&st.s);
-            // Relabel the pressures.
-            for j in 0..nr {
-                let old = st.p[j].len();
-                st.p[j].truncate(k[j]);
-                for i in old + 1..=k[j] {
-                    let v = self.closure(j, &st.s, i as f64 * d - st.s[j]);
-                    st.p[j].push(v);
-                }
-            }
-            let x = self.pack(&st);
-            let n = x.len() - nr;
+        let d = self.d();
+        let nr = self.nr();
+        let mut ranges: Vec<(usize, usize)> = st.rows.iter().map(|r| self.range(r)).collect();
+        for it in 0..60 {
+            let cross = self.crossings(&st.rows);
             let mut mm = BTreeMap::new();
-            let r = self.residual(&k, &x, Some(&mut mm));
+            let r = self.residual(&st.rows, &ranges, &st.p, Some(&mut mm));
+            let n = r.len() - cross.len();
             let rn = r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            let pscale = x[..n].iter().fold(1e-300f64, |a, b| a.max(b.abs()));
-            // Columns of s by finite differences.
+            let pscale = st.p.iter().flatten().fold(1e-300f64, |a, b| a.max(b.abs()));
             let step = 1e-7 * d;
-            for j in 0..nr {
-                let mut xp = x.clone();
-                xp[n + j] += step;
-                let rp = self.residual(&k, &xp, None);
+            for (c, &(j, right)) in cross.iter().enumerate() {
+                let mut rows = st.rows.clone();
+                let s = if right { rows[j].right.as_mut() } else { rows[j].left.as_mut() };
+                *s.unwrap() += step;
+                let rp = self.residual(&rows, &ranges, &st.p, None);
                 for (q, (a, b)) in rp.iter().zip(&r).enumerate() {
                     let v = (a - b) / step;
                     if v != 0.0 {
-                        mm.insert((q, n + j), v);
+                        mm.insert((q, n + c), v);
                     }
                 }
             }
@@ -264,46 +316,62 @@ impl Film {
                 .iter()
                 .map(|(&(row, col), &val)| Triplet { row, col, val })
                 .collect();
-            let jac = SparseColMat::<usize, f64>::try_new_from_triplets(n + nr, n + nr, &trip)
+            let size = n + cross.len();
+            let jac = SparseColMat::<usize, f64>::try_new_from_triplets(size, size, &trip)
                 .expect("jacobian");
             let lu = jac.sp_lu().expect("lu");
-            let mut rhs = Mat::<f64>::zeros(n + nr, 1);
-            for q in 0..n + nr {
-                rhs[(q, 0)] = -r[q];
+            let mut x = Mat::<f64>::zeros(size, 1);
+            for q in 0..size {
+                x[(q, 0)] = -r[q];
             }
-            lu.solve_in_place(rhs.as_mut());
-            // Limit the boundary steps to one cell.
-            let big = (0..nr).fold(0.0f64, |a, j| a.max(rhs[(n + j, 0)].abs()));
+            lu.solve_in_place(x.as_mut());
+            let big = (n..size).fold(0.0f64, |a, q| a.max(x[(q, 0)].abs()));
             let lam = if big > d { d / big } else { 1.0 };
             let mut q = 0;
             for j in 0..nr {
-                for v in st.p[j].iter_mut() {
-                    *v += lam * rhs[(q, 0)];
+                let (lo, hi) = ranges[j];
+                for i in lo..=hi {
+                    st.p[j][i] += lam * x[(q, 0)];
                     q += 1;
                 }
             }
-            for j in 0..nr {
-                st.s[j] += lam * rhs[(n + j, 0)];
-                st.s[j] = st.s[j].clamp(PI, 2.0 * PI - 1.5 * d);
+            for (c, &(j, right)) in cross.iter().enumerate() {
+                let s = if right { st.rows[j].right.as_mut() } else { st.rows[j].left.as_mut() };
+                let s = s.unwrap();
+                *s = (*s + lam * x[(n + c, 0)]).clamp(self.ta + 0.5 * d, self.tb - 0.5 * d);
             }
-            let dx = (0..n).fold(0.0f64, |a, q| a.max(rhs[(q, 0)].abs()));
+            let dp = (0..n).fold(0.0f64, |a, q| a.max(x[(q, 0)].abs()));
             if std::env::var("FRONT_TRACE").is_ok() {
-                eprintln!("  it {_it}: |R| {rn:.3e} |dp| {dx:.3e} |ds| {big:.3e} lam {lam:.2} pscale {pscale:.3e}");
+                eprintln!("  it {it}: |R| {rn:.3e} |dp| {dp:.3e} |ds| {big:.3e} lam {lam:.2}");
             }
-            if rn < 1e-13 * pscale.max(1.0) && dx < 1e-12 * pscale && big < 1e-12 {
+            // Relabel: joining nodes take their closure value.
+            let new: Vec<(usize, usize)> = st.rows.iter().map(|r| self.range(r)).collect();
+            for j in 0..nr {
+                let (lo, hi) = new[j];
+                for i in lo..=hi {
+                    if i < ranges[j].0 || i > ranges[j].1 {
+                        let right = i > ranges[j].1;
+                        let s = Film::crossing(&st.rows, j, right).unwrap();
+                        st.p[j][i] = self.closure(&st.rows, j, right, self.th(i) - s);
+                    }
+                }
+            }
+            let relabelled = new != ranges;
+            ranges = new;
+            if !relabelled && rn < 1e-13 * pscale.max(1.0) && dp < 1e-12 * pscale && big < 1e-12
+            {
                 return st;
             }
         }
-        panic!("front Newton did not converge: eps {} nt {}", self.eps, self.nt);
+        panic!("front Newton did not converge: {:?} nt {}", self.q, self.nt);
     }
 
     /// Start: the existing solver's Swift-Stieber solution on the same grid (first-order
-    /// boundary): on each row the boundary half a cell before the first cavitated node past
-    /// `pi`, its pressures.
+    /// boundary); a crossing half a cell outside each row's film nodes.
     fn start(&self) -> State {
         use reynolds_core::grid::{Grid, Nodes};
         use reynolds_core::{Cavitation, Edges, Reynolds};
-        let theta = Nodes::uniform(0.0, 2.0 * PI, self.nt).unwrap();
+        let theta = Nodes::uniform(self.ta, self.tb, self.nt).unwrap();
         let grid = Grid::half(theta, Nodes::uniform(0.0, 1.0, self.nz).unwrap(), false).unwrap();
         let solver = Reynolds::new(grid, self.a).unwrap();
         let g = solver.grid();
@@ -311,40 +379,56 @@ impl Film {
         let sol = solver
             .solve(&h, Cavitation::SwiftStieber, &Edges::ambient(), None)
             .unwrap();
-        let d = self.dt();
-        let nr = self.rows();
-        let s: Vec<f64> = (0..nr)
+        let d = self.d();
+        let (nt, nr) = (self.nt, self.nr());
+        let rows = (0..nr)
             .map(|j| {
-                let i = (1..self.nt - 1)
-                    .find(|&i| g.theta()[i] > PI && sol.cavitated[g.idx(i, j)])
-                    .unwrap_or(self.nt - 2);
-                (i as f64 - 0.5) * d
+                let film: Vec<usize> = (1..nt - 1)
+                    .filter(|&i| !sol.cavitated[g.idx(i, j)])
+                    .collect();
+                if film.is_empty() {
+                    return Row { left: None, right: None, empty: true };
+                }
+                let (lo, hi) = (film[0], film[film.len() - 1]);
+                assert_eq!(film.len(), hi - lo + 1, "row {j}: film in more than one run");
+                assert!(lo == 1 || hi == nt - 2, "row {j}: a cavity on both sides");
+                Row {
+                    left: (lo > 1).then(|| self.th(lo) - 0.5 * d),
+                    right: (hi < nt - 2).then(|| self.th(hi) + 0.5 * d),
+                    empty: false,
+                }
             })
             .collect();
-        let k = self.labels(&s);
-        State {
-            p: (0..nr)
-                .map(|j| (1..=k[j]).map(|i| sol.p[g.idx(i, j)]).collect())
-                .collect(),
-            s,
-        }
+        let p = (0..nr)
+            .map(|j| (0..nt).map(|i| sol.p[g.idx(i, j)]).collect())
+            .collect();
+        State { rows, p }
     }
 
     /// Force `[Fx, Fy] = -sum p (cos, sin) dA` over the (cut) volumes of the half film.
     fn force(&self, st: &State) -> [f64; 2] {
-        let d = self.dt();
+        let d = self.d();
         let mut f = [0.0, 0.0];
-        for j in 0..self.rows() {
-            let k = st.p[j].len();
-            let w = st.s[j] - (k as f64 - 0.5) * d;
-            let c = 0.5 * self.q_derivatives(j, &st.s).0;
-            for i in 1..=k {
-                let wt = if i == k {
-                    c * (w.powi(3) / 3.0 - d * d * w / 12.0)
+        for (j, r) in st.rows.iter().enumerate() {
+            let range = self.range(r);
+            for i in range.0..=range.1 {
+                let (sl, sh) = self.segment(i, r, range).unwrap();
+                let w = sh - sl;
+                let cut = if i == range.0 && r.left.is_some() {
+                    Some(false)
+                } else if i == range.1 && r.right.is_some() {
+                    Some(true)
                 } else {
-                    st.p[j][i - 1] * d
+                    None
+                };
+                let wt = match cut {
+                    Some(right) => {
+                        let c = 0.5 * self.q_derivatives(&st.rows, j, right).0;
+                        c * (w.powi(3) / 3.0 - d * d * w / 12.0)
+                    }
+                    None => st.p[j][i] * d,
                 } * self.dz(j);
-                let (sn, cs) = (i as f64 * d).sin_cos();
+                let (sn, cs) = self.th(i).sin_cos();
                 f[0] -= wt * cs;
                 f[1] -= wt * sn;
             }
@@ -353,81 +437,99 @@ impl Film {
     }
 }
 
-/// Static force, stiffness `dF/deps` and damping `dF/dv` (central differences, step 1e-5).
-fn film_quantities(eps: f64, a: f64, nt: usize, nz: usize) -> [f64; 6] {
-    let film = |e: f64, v: f64| Film {
-        eps: e,
-        v,
-        a,
-        nt,
-        nz,
-    };
-    let f0 = film(eps, 0.0);
-    let st = f0.solve(f0.start());
-    let fs = f0.force(&st);
-    let h = 1e-5;
-    let g = |e: f64, v: f64| {
-        let f = film(e, v);
-        f.force(&f.solve(st.clone()))
-    };
-    let (kp, km, bp, bm) = (g(eps + h, 0.0), g(eps - h, 0.0), g(eps, h), g(eps, -h));
-    [
-        fs[0],
-        fs[1],
-        (kp[0] - km[0]) / (2.0 * h),
-        (kp[1] - km[1]) / (2.0 * h),
-        (bp[0] - bm[0]) / (2.0 * h),
-        (bp[1] - bm[1]) / (2.0 * h),
-    ]
+/// A bearing: pads sharing a journal, `a = (D/L)^2`.
+#[derive(Clone)]
+struct Bearing {
+    pads: Vec<(f64, f64)>,
+    a: f64,
+    pos: [f64; 2],
 }
 
-/// The existing solver on the same film: static force (half film) with the first-order or
-/// the second round's sub-cell boundary.
-fn solver_quantities(eps: f64, a: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 6] {
-    use reynolds_core::grid::{Grid, Nodes};
-    use reynolds_core::{Cavitation, Edges, LcpOptions, Reynolds};
-    let theta = Nodes::uniform(0.0, 2.0 * PI, nt).unwrap();
-    let grid = Grid::half(theta, Nodes::uniform(0.0, 1.0, nz).unwrap(), false).unwrap();
-    let solver = Reynolds::new(grid, a).unwrap();
-    let h = solver.grid().sample(&|t, _| 1.0 + eps * t.cos());
-    let opts = LcpOptions {
-        subcell_rupture: subcell,
-        ..LcpOptions::default()
-    };
-    let sol = solver
-        .solve_with(&h, Cavitation::SwiftStieber, &Edges::ambient(), None, &opts)
-        .unwrap();
-    let f = sol.force();
-    let dh = solver.grid().sample(&|t, _| t.cos());
-    let pert = sol.perturb(&[&dh]).unwrap();
-    let k = reynolds_core::integrate::force(solver.grid(), &pert[0].displacement);
-    let b = reynolds_core::integrate::force(solver.grid(), &pert[0].velocity);
-    [f[0], f[1], k[0], k[1], b[0], b[1]].map(|v| v / 2.0)
-}
+/// Names of [`Bearing::quantities`].
+const NAMES: [&str; 10] = ["Fx", "Fy", "Kxx", "Kxy", "Kyx", "Kyy", "Bxx", "Bxy", "Byx", "Byy"];
 
-#[test]
-#[ignore]
-fn front_2d_sanity() {
-    let env = |k: &str, d: usize| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
-    let m = env("FRONT_NT", 0);
-    let grids: Vec<(usize, usize)> = if m > 0 { vec![(m, (m - 1) / 4 + 1)] } else { vec![(41, 11), (81, 21), (161, 41)] };
-    for (nt, nz) in grids {
-        let f = Film { eps: 0.6, v: 0.0, a: 1.0, nt, nz };
-        let t0 = std::time::Instant::now();
-        let st = f.solve(f.start());
-        let s_deg: Vec<String> = st.s.iter().map(|v| format!("{:.2}", v.to_degrees())).collect();
-        eprintln!(
-            "{nt} x {nz}: force {:?} ({:.2} s), solver first-order {:?}, sub-cell {:?}\n  s = {}",
-            f.force(&st),
-            t0.elapsed().as_secs_f64(),
-            &solver_quantities(0.6, 1.0, nt, nz, false)[..2],
-            &solver_quantities(0.6, 1.0, nt, nz, true)[..2],
-            s_deg.join(" ")
-        );
+impl Bearing {
+    fn film(&self, pad: usize, q: [f64; 4], nt: usize, nz: usize) -> Film {
+        Film {
+            q,
+            a: self.a,
+            ta: self.pads[pad].0,
+            tb: self.pads[pad].1,
+            nt,
+            nz,
+        }
+    }
+
+    /// Force (half film) and `K = -dF/dq`, `B = -dF/dq'` (central differences, step 1e-6)
+    /// with the cut-volume scheme.
+    fn quantities(&self, nt: usize, nz: usize) -> [f64; 10] {
+        let [x, y] = self.pos;
+        let mut out = [0.0; 10];
+        for pad in 0..self.pads.len() {
+            let f0 = self.film(pad, [x, y, 0.0, 0.0], nt, nz);
+            let st = f0.solve(f0.start());
+            let fs = f0.force(&st);
+            out[0] += fs[0];
+            out[1] += fs[1];
+            let hstep = 1e-6;
+            for c in 0..4 {
+                let mut qp = [x, y, 0.0, 0.0];
+                let mut qm = qp;
+                qp[c] += hstep;
+                qm[c] -= hstep;
+                let fp = self.film(pad, qp, nt, nz);
+                let fm = self.film(pad, qm, nt, nz);
+                let (a, b) = (fp.force(&fp.solve(st.clone())), fm.force(&fm.solve(st.clone())));
+                // K[i][c] (c < 2) or B[i][c - 2].
+                let base = if c < 2 { 2 + c } else { 6 + c - 2 };
+                for i in 0..2 {
+                    out[base + 2 * i] -= (a[i] - b[i]) / (2.0 * hstep);
+                }
+            }
+        }
+        out
+    }
+
+    /// The same quantities from the existing solver (first-order or second-round sub-cell
+    /// boundary): static force and its perturbation solves.
+    fn solver_quantities(&self, nt: usize, nz: usize, subcell: bool) -> [f64; 10] {
+        use reynolds_core::grid::{Grid, Nodes};
+        use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, Reynolds};
+        let [x, y] = self.pos;
+        let mut out = [0.0; 10];
+        for &(ta, tb) in &self.pads {
+            let theta = Nodes::uniform(ta, tb, nt).unwrap();
+            let grid = Grid::half(theta, Nodes::uniform(0.0, 1.0, nz).unwrap(), false).unwrap();
+            let solver = Reynolds::new(grid, self.a).unwrap();
+            let g = solver.grid();
+            let h = g.sample(&|t, _| 1.0 - x * t.cos() - y * t.sin());
+            let opts = LcpOptions {
+                subcell_rupture: subcell,
+                ..LcpOptions::default()
+            };
+            let sol = solver
+                .solve_with(&h, Cavitation::SwiftStieber, &Edges::ambient(), None, &opts)
+                .unwrap();
+            let f = sol.force();
+            out[0] += f[0] / 2.0;
+            out[1] += f[1] / 2.0;
+            let dx = g.sample(&|t, _| -t.cos());
+            let dy = g.sample(&|t, _| -t.sin());
+            let pert = sol.perturb(&[&dx, &dy]).unwrap();
+            for (c, pc) in pert.iter().enumerate() {
+                let k = integrate::force(g, &pc.displacement);
+                let b = integrate::force(g, &pc.velocity);
+                for i in 0..2 {
+                    out[2 + 2 * i + c] -= k[i] / 2.0;
+                    out[6 + 2 * i + c] -= b[i] / 2.0;
+                }
+            }
+        }
+        out
     }
 }
 
-/// Least-squares slope of `-log(err)` against `log(nt - 1)`.
+/// Least-squares slope of `-log|err|` against `log(nt - 1)`.
 fn fitted_order(n: &[usize], e: &[f64]) -> f64 {
     let x: Vec<f64> = n.iter().map(|&v| ((v - 1) as f64).ln()).collect();
     let y: Vec<f64> = e.iter().map(|v| -v.abs().ln()).collect();
@@ -438,38 +540,86 @@ fn fitted_order(n: &[usize], e: &[f64]) -> f64 {
     sxy / sxx
 }
 
-const NAMES: [&str; 6] = ["Fx", "Fy", "Kx", "Ky", "Bx", "By"];
+fn env(k: &str, d: f64) -> f64 {
+    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
+}
 
-/// Grids of the study: 40 x 10 to 226 x 57 intervals (half length), steps of sqrt 2.
-const GRIDS: [(usize, usize); 6] = [(41, 11), (58, 15), (81, 21), (114, 29), (161, 41), (227, 58)];
+/// The bearing of the study: `FRONT_CASE = long` (the long-bearing film on one pad over a
+/// turn, journal at `(-FRONT_EPS, 0)`) or `groove` (two 20-degree axial grooves at 90 and
+/// 270 deg, journal at eccentricity `FRONT_EPS` and attitude `FRONT_ATT` deg from the load
+/// line x); `FRONT_A = (D/L)^2`.
+fn bearing() -> Bearing {
+    let eps = env("FRONT_EPS", 0.6);
+    let a = env("FRONT_A", 1.0);
+    if std::env::var("FRONT_CASE").as_deref() == Ok("groove") {
+        let att = env("FRONT_ATT", 40.0).to_radians();
+        Bearing {
+            pads: vec![
+                (100f64.to_radians(), 260f64.to_radians()),
+                (280f64.to_radians(), 440f64.to_radians()),
+            ],
+            a,
+            pos: [eps * att.cos(), eps * att.sin()],
+        }
+    } else {
+        Bearing {
+            pads: vec![(0.0, 2.0 * PI)],
+            a,
+            pos: [-eps, 0.0],
+        }
+    }
+}
 
 /// Errors of the cut-volume scheme and of the existing solver (first-order and second-round
-/// sub-cell boundary) against a 640 x 160 cut-volume reference, on [`GRIDS`]; env
-/// `FRONT_EPS`, `FRONT_A` choose the film (default 0.6, 1).
+/// sub-cell boundary) against a fine cut-volume reference (`FRONT_REF` circumferential nodes
+/// per pad, default 481), on grids of 28 x 7 to 226 x 57 intervals per pad (half length;
+/// steps of sqrt 2), relative to the largest entry of each matrix (force: its norm), and the
+/// least-squares orders.
 #[test]
 #[ignore]
 fn front_2d_order_study() {
-    let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
-    let (eps, a) = (env("FRONT_EPS", 0.6), env("FRONT_A", 1.0));
-    let reference = film_quantities(eps, a, 641, 161);
-    eprintln!("eps {eps} a {a}: reference 640 x 160: {reference:?}");
-    let ns: Vec<usize> = GRIDS.iter().map(|g| g.0).collect();
+    let b = bearing();
+    let grids = [(29, 8), (41, 11), (57, 15), (81, 21), (113, 29), (161, 41), (227, 57)];
+    let nref = env("FRONT_REF", 481.0) as usize;
+    let t0 = std::time::Instant::now();
+    let reference = b.quantities(nref, (nref - 1) / 4 + 1);
+    eprintln!(
+        "pads {:?} a {} pos {:?}: reference {nref} nodes ({:.1} s): {reference:?}",
+        b.pads,
+        b.a,
+        b.pos,
+        t0.elapsed().as_secs_f64()
+    );
+    let scale = |c: usize| {
+        let m = |o: usize| (o..o + 4).fold(0.0f64, |s, q| s.max(reference[q].abs()));
+        match c {
+            0 | 1 => reference[0].hypot(reference[1]),
+            2..=5 => m(2),
+            _ => m(6),
+        }
+    };
+    let ns: Vec<usize> = grids.iter().map(|g| g.0).collect();
     for method in 0..3 {
-        let mut errs = vec![Vec::new(); 6];
-        eprintln!("{}", ["cut volumes", "solver, first-order boundary", "solver, sub-cell (round 2)"][method]);
-        for (nt, nz) in GRIDS {
+        let mut errs = vec![Vec::new(); 10];
+        eprintln!(
+            "{} (error / largest entry of its matrix)",
+            ["cut volumes", "solver, first-order boundary", "solver, sub-cell (round 2)"][method]
+        );
+        for (nt, nz) in grids {
             let q = match method {
-                0 => film_quantities(eps, a, nt, nz),
-                m => solver_quantities(eps, a, nt, nz, m == 2),
+                0 => b.quantities(nt, nz),
+                m => b.solver_quantities(nt, nz, m == 2),
             };
-            let e: Vec<f64> = q.iter().zip(&reference).map(|(x, y)| (x - y) / y.abs()).collect();
-            let txt: Vec<String> = e.iter().map(|v| format!("{v:+.2e}")).collect();
+            let e: Vec<f64> = (0..10).map(|c| (q[c] - reference[c]) / scale(c)).collect();
+            let txt: Vec<String> = e.iter().map(|v| format!("{v:+.1e}")).collect();
             eprintln!("  {nt:>3} x {nz:>3}: {}", txt.join(" "));
             for (c, v) in e.iter().enumerate() {
                 errs[c].push(*v);
             }
         }
-        let o: Vec<String> = (0..6).map(|c| format!("{} {:.2}", NAMES[c], fitted_order(&ns, &errs[c]))).collect();
+        let o: Vec<String> = (0..10)
+            .map(|c| format!("{} {:.2}", NAMES[c], fitted_order(&ns, &errs[c])))
+            .collect();
         eprintln!("  least-squares orders: {}", o.join(", "));
     }
 }
