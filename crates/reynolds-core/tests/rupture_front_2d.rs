@@ -281,7 +281,31 @@ impl Film {
             let (lo, hi) = ranges[j];
             let k = if right { hi } else { lo };
             let s = Film::crossing(rows, j, right).unwrap();
-            r[n + c] = p[j][k] - self.closure(rows, j, right, self.th(k) - s);
+            let delta = self.th(k) - s;
+            // The film nodes behind the crossing, in increasing theta, for a third difference.
+            let behind: Option<[usize; 4]> = if right {
+                (hi >= lo + 4).then(|| [k - 4, k - 3, k - 2, k - 1])
+            } else {
+                (hi >= lo + 4).then(|| [k + 1, k + 2, k + 3, k + 4])
+            };
+            match behind {
+                Some(nodes) if discrete_q2() => {
+                    // q'' from the third difference of the film pressures (the closure's
+                    // q2 terms vanish at a switch, so any q2 keeps it continuous).
+                    let (q1, _) = self.q_derivatives(rows, j, right);
+                    let w = [-1.0, 3.0, -3.0, 1.0];
+                    let q2: f64 = nodes.iter().zip(w).map(|(&i, wi)| wi * p[j][i]).sum::<f64>()
+                        / d.powi(3);
+                    let cq2 = delta.powi(3) / 6.0 - d * d / 24.0 * delta;
+                    r[n + c] = p[j][k] - 0.5 * q1 * delta * delta - cq2 * q2;
+                    for (&i, wi) in nodes.iter().zip(w) {
+                        add(n + c, col(i, j), -cq2 * wi / d.powi(3));
+                    }
+                }
+                _ => {
+                    r[n + c] = p[j][k] - self.closure(rows, j, right, delta);
+                }
+            }
             add(n + c, col(k, j), 1.0);
         }
         r
@@ -538,6 +562,11 @@ fn fitted_order(n: &[usize], e: &[f64]) -> f64 {
     let sxy: f64 = x.iter().zip(&y).map(|(a, b)| (a - mx) * (b - my)).sum();
     let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
     sxy / sxx
+}
+
+/// `FRONT_Q2=discrete`: the closure's `q''` from a third difference of the film pressures.
+fn discrete_q2() -> bool {
+    std::env::var("FRONT_Q2").as_deref() == Ok("discrete")
 }
 
 fn env(k: &str, d: f64) -> f64 {
