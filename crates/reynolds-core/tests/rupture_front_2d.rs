@@ -681,6 +681,31 @@ fn front_2d_order_study() {
             let e: Vec<f64> = (0..10).map(|c| (q[c] - reference[c]) / scale(c)).collect();
             let txt: Vec<String> = e.iter().map(|v| format!("{v:+.1e}")).collect();
             eprintln!("  {nt:>3} x {nz:>3}: {}", txt.join(" "));
+            if nt == 41 {
+                // The rule at 40 x 20 nodes (full length): within 1 % of the value or
+                // 0.1 % of the largest entry of its matrix.
+                let fails: Vec<String> = (2..10)
+                    .filter(|&c| {
+                        let err = (q[c] - reference[c]).abs();
+                        err > 0.01 * reference[c].abs() && err > 0.001 * scale(c)
+                    })
+                    .map(|c| {
+                        format!(
+                            "{} ({:+.2} % of its value)",
+                            NAMES[c],
+                            100.0 * (q[c] - reference[c]) / reference[c].abs()
+                        )
+                    })
+                    .collect();
+                eprintln!(
+                    "    40 x 20 rule fails: {}",
+                    if fails.is_empty() {
+                        "none".to_string()
+                    } else {
+                        fails.join(", ")
+                    }
+                );
+            }
             for (c, v) in e.iter().enumerate() {
                 errs[c].push(*v);
             }
