@@ -28,6 +28,10 @@
 //! point, or one reformation point; the start (the existing solver's first-order solution on
 //! the same grid) decides them, and another topology panics.
 
+// Rows and nodes are addressed by index in several arrays at once (pressures, ranges,
+// segments), as in the solver's assembly.
+#![allow(clippy::needless_range_loop)]
+
 use faer::linalg::solvers::Solve;
 use faer::sparse::{SparseColMat, Triplet};
 use faer::Mat;
