@@ -150,9 +150,10 @@ impl Film {
         }
     }
 
-    /// `ds/dzbar` of a crossing from its neighbours of the same kind.
+    /// `ds/dzbar` of a crossing from its neighbours of the same kind (`FRONT_SLOPE=0`: zero,
+    /// the one-dimensional closure, for comparison).
     fn slope(&self, rows: &[Row], j: usize, right: bool) -> f64 {
-        if j == 0 {
+        if j == 0 || std::env::var("FRONT_SLOPE").as_deref() == Ok("0") {
             return 0.0;
         }
         let s = Film::crossing(rows, j, right).unwrap();
@@ -272,7 +273,13 @@ impl Film {
                         continue;
                     }
                     let hf = self.h(0.5 * (l0 + l1));
-                    let g = a * hf.powi(3) * (l1 - l0) / dzn;
+                    let len = if harmonic_faces() {
+                        let (e1, e2) = (sh - sl, oh - ol);
+                        2.0 * e1 * e2 / (e1 + e2)
+                    } else {
+                        l1 - l0
+                    };
+                    let g = a * hf.powi(3) * len / dzn;
                     res += g * (pp - val(i, jn));
                     add(row, cp, g);
                     add(row, col(i, jn), -g);
@@ -590,6 +597,13 @@ fn fitted_order(n: &[usize], e: &[f64]) -> f64 {
     let sxy: f64 = x.iter().zip(&y).map(|(a, b)| (a - mx) * (b - my)).sum();
     let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
     sxy / sxx
+}
+
+/// `FRONT_AXIAL=harmonic`: an axial face's length is the harmonic mean of the two segments
+/// (between their overlap and their mean where the crossings of two rows differ; still zero
+/// when one is empty).
+fn harmonic_faces() -> bool {
+    std::env::var("FRONT_AXIAL").as_deref() == Ok("harmonic")
 }
 
 /// `FRONT_Q2=discrete`: the closure's `q''` from a third difference of the film pressures.
