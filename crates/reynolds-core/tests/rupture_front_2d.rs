@@ -1,7 +1,9 @@
 //! The cut-control-volume rupture scheme of rupture_front_1d.rs carried to finite films, as a
 //! self-contained prototype (issue 11, part 3; docs/rupture-boundary.md, "Cut control
 //! volumes"): one boundary unknown per crossing of a circumferential row by the free
-//! boundary. All tests here are `#[ignore]`d studies that print their figures.
+//! boundary. [`cut_volume_force_is_continuous_in_two_dimensions`] asserts the continuity of the
+//! force; [`front_2d_order_study`] (`#[ignore]`d, 1 to 4 minutes) prints the convergence study
+//! of docs/rupture-boundary.md.
 //!
 //! Film `h = 1 - x cos theta - y sin theta`, squeeze `hdot = -(x' cos theta + y' sin theta)`,
 //! on a pad `[theta_a, theta_b]` (ambient edges), half length `zbar in [0, 1]` (mirror at 0,
