@@ -37,6 +37,7 @@ pub use assembly::{Edges, Reynolds};
 pub use error::ReynoldsError;
 pub use inject::{Injection, Orifice, Port};
 pub use solve::{
-    factorizations_on_this_thread, with_subcell_rupture_default, Cavitation, DenseOrifice,
+    cut_volume_statistics_on_this_thread, factorizations_on_this_thread,
+    with_cut_volume_rupture_default, with_subcell_rupture_default, Cavitation, DenseOrifice,
     DenseSystem, LcpOptions, Perturbation, StaticSolution,
 };

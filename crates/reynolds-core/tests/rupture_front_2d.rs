@@ -554,6 +554,11 @@ impl Bearing {
     /// The same quantities from the existing solver (first-order or second-round sub-cell
     /// boundary): static force and its perturbation solves.
     fn solver_quantities(&self, nt: usize, nz: usize, subcell: bool) -> [f64; 10] {
+        self.solver_quantities_with(nt, nz, subcell, false)
+    }
+
+    /// [`Bearing::solver_quantities`] with the solver's cut-volume option (`cut`).
+    fn solver_quantities_with(&self, nt: usize, nz: usize, subcell: bool, cut: bool) -> [f64; 10] {
         use reynolds_core::grid::{Grid, Nodes};
         use reynolds_core::{integrate, Cavitation, Edges, LcpOptions, Reynolds};
         let [x, y] = self.pos;
@@ -566,11 +571,13 @@ impl Bearing {
             let h = g.sample(&|t, _| 1.0 - x * t.cos() - y * t.sin());
             let opts = LcpOptions {
                 subcell_rupture: subcell,
+                cut_volume_rupture: cut,
                 ..LcpOptions::default()
             };
             let sol = solver
                 .solve_with(&h, Cavitation::SwiftStieber, &Edges::ambient(), None, &opts)
                 .unwrap();
+            assert_eq!(sol.uses_cut_volumes(), cut, "cut-volume solve fell back");
             let f = sol.force();
             out[0] += f[0] / 2.0;
             out[1] += f[1] / 2.0;
@@ -841,4 +848,21 @@ fn solver_force(film: &Film, x: f64) -> [f64; 2] {
         .unwrap()
         .force();
     [f[0] / 2.0, f[1] / 2.0]
+}
+
+/// Probe: the solver's cut-volume option against the prototype on the same grids.
+#[test]
+#[ignore]
+fn solver_cut_volumes_match_the_prototype() {
+    let b = bearing();
+    for (nt, nz) in [(29, 8), (41, 11), (81, 21)] {
+        let proto = b.quantities(nt, nz);
+        let t0 = std::time::Instant::now();
+        let solver = b.solver_quantities_with(nt, nz, false, true);
+        let dt = t0.elapsed().as_secs_f64();
+        let txt: Vec<String> = (0..10)
+            .map(|c| format!("{} {:.6} / {:.6}", NAMES[c], proto[c], solver[c]))
+            .collect();
+        eprintln!("{nt} x {nz} ({dt:.3} s): {}", txt.join(", "));
+    }
 }

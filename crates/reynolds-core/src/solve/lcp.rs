@@ -3,7 +3,7 @@
 //! [`super`] docs), with injection eliminated by the Woodbury identity.
 
 use super::anderson::Anderson;
-use super::{rupture, Cavitation, LcpOptions, StaticSolution};
+use super::{front, rupture, Cavitation, LcpOptions, StaticSolution};
 
 /// Most solves of the ghost-value iteration of a settled Swift-Stieber solution, and the
 /// change of the pressures (relative to the largest) at which it stops: well below the
@@ -118,7 +118,11 @@ impl Reynolds {
                         changed,
                     });
                 }
-                if settled && opts.subcell_rupture && prob.lumped.is_none() {
+                let cut_volumes = settled
+                    && opts.cut_volume_rupture
+                    && prob.lumped.is_none()
+                    && cavitation == Cavitation::SwiftStieber;
+                if settled && opts.subcell_rupture && !cut_volumes && prob.lumped.is_none() {
                     self.ghost_correct(&mut prob, &active, &llt);
                 }
                 let mut p = prob.p;
@@ -127,6 +131,16 @@ impl Reynolds {
                         if a {
                             p[self.pattern.node[u]] = 0.0;
                         }
+                    }
+                }
+                let mut front_state = None;
+                if cut_volumes {
+                    let cav = node_flags(&self.pattern, &active);
+                    if let Some((fr, nodal, set)) = front::solve(&self.pattern, h, &p, &cav)? {
+                        factorizations += fr.iterations;
+                        p = nodal;
+                        active = set;
+                        front_state = Some(std::sync::Arc::new(fr));
                     }
                 }
                 // Unsettled, the last iterate: pressures of the current set (negative free
@@ -151,6 +165,7 @@ impl Reynolds {
                 sol.set_injection(woodbury);
                 sol.coarse_factorizations = coarse_factorizations;
                 sol.subcell = opts.subcell_rupture;
+                sol.front = front_state;
                 return Ok(sol);
             }
             active = next;
@@ -432,6 +447,7 @@ impl Reynolds {
             woodbury: None,
             port_pressures: Vec::new(),
             orifice_flows: Vec::new(),
+            front: None,
         }
     }
 
@@ -462,6 +478,7 @@ impl Reynolds {
         let lcp = LcpOptions {
             return_unsettled: true,
             subcell_rupture: false,
+            cut_volume_rupture: false,
             ..*opts
         };
         let sc = c.solver.solve_injected(

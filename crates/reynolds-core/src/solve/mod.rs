@@ -18,6 +18,7 @@
 
 mod anderson;
 mod dense;
+mod front;
 #[cfg(test)]
 mod injection_tests;
 mod lcp;
@@ -25,6 +26,7 @@ mod perturb;
 mod rupture;
 
 pub use dense::{DenseOrifice, DenseSystem};
+pub use front::cut_volume_statistics_on_this_thread;
 pub use lcp::factorizations_on_this_thread;
 
 pub use perturb::Perturbation;
@@ -63,6 +65,16 @@ pub struct LcpOptions {
     /// docs/rupture-boundary.md). Applies to settled solutions without injection. Off by
     /// default (see [`with_subcell_rupture_default`]).
     pub subcell_rupture: bool,
+    /// The cut-control-volume rupture boundary (the `front` module, docs/rupture-boundary.md
+    /// "Cut control volumes"): the crossings of the free boundary with the rows are unknowns
+    /// beside the pressures, solved by a bordered Newton from the settled first-order
+    /// solution; the perturbation solves are the exact derivatives of that discrete problem,
+    /// and the cut volumes' weights are carried as nodal values of [`StaticSolution::p`].
+    /// Applies to settled solutions without injection on uniform non-periodic grids with the
+    /// simple topology (else the first-order solution is kept, counted by
+    /// [`cut_volume_statistics_on_this_thread`]); takes precedence over `subcell_rupture`. Off
+    /// by default (see [`with_cut_volume_rupture_default`]).
+    pub cut_volume_rupture: bool,
 }
 
 impl Default for LcpOptions {
@@ -72,6 +84,7 @@ impl Default for LcpOptions {
             tol: 1e-10,
             return_unsettled: false,
             subcell_rupture: SUBCELL_DEFAULT.with(|c| c.get()),
+            cut_volume_rupture: CUT_VOLUME_DEFAULT.with(|c| c.get()),
         }
     }
 }
@@ -79,6 +92,22 @@ impl Default for LcpOptions {
 thread_local! {
     /// [`LcpOptions::subcell_rupture`] of [`LcpOptions::default`] on this thread.
     static SUBCELL_DEFAULT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    /// [`LcpOptions::cut_volume_rupture`] of [`LcpOptions::default`] on this thread.
+    static CUT_VOLUME_DEFAULT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Run `f` with [`LcpOptions::default`] asking for the cut-volume rupture boundary (`on`) or
+/// not on this thread (as [`with_subcell_rupture_default`]); the previous default is restored
+/// afterwards. Off by default.
+pub fn with_cut_volume_rupture_default<R>(on: bool, f: impl FnOnce() -> R) -> R {
+    struct Restore(bool);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            CUT_VOLUME_DEFAULT.with(|c| c.set(self.0));
+        }
+    }
+    let _restore = Restore(CUT_VOLUME_DEFAULT.with(|c| c.replace(on)));
+    f()
 }
 
 /// Run `f` with [`LcpOptions::default`] asking for the sub-cell rupture boundary (`on`) or
@@ -133,6 +162,9 @@ pub struct StaticSolution {
     pub port_pressures: Vec<f64>,
     /// Static orifice flows into the film (solver flow units, whole film), one per orifice.
     pub orifice_flows: Vec<f64>,
+    /// The converged cut-volume state ([`LcpOptions::cut_volume_rupture`]) with the factors
+    /// its perturbation solves use.
+    front: Option<Arc<front::Front>>,
 }
 
 impl StaticSolution {
@@ -163,9 +195,16 @@ impl StaticSolution {
         rupture::points(&self.pattern, &self.rupture_cuts())
     }
 
+    /// Whether this solution uses the cut-volume rupture boundary
+    /// ([`LcpOptions::cut_volume_rupture`]; false where it fell back).
+    pub fn uses_cut_volumes(&self) -> bool {
+        self.front.is_some()
+    }
+
     /// The cut faces the perturbation solves use (see [`StaticSolution::rupture_points`]).
     fn rupture_cuts(&self) -> Vec<rupture::Cut> {
-        if self.cavitation != Cavitation::SwiftStieber
+        if self.front.is_some()
+            || self.cavitation != Cavitation::SwiftStieber
             || !self.subcell
             || !self.settled
             || self.woodbury.is_some()

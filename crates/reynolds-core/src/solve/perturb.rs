@@ -37,6 +37,19 @@ impl StaticSolution {
     /// puts inside the film carry the linear profile's value.
     pub fn perturb(&self, dh: &[&Field]) -> Result<Vec<Perturbation>, ReynoldsError> {
         let pat = &*self.pattern;
+        if let Some(fr) = &self.front {
+            return dh
+                .iter()
+                .map(|d| {
+                    pat.check_field(d, "film derivative")?;
+                    let (displacement, velocity) = fr.perturb(pat, &self.film, d);
+                    Ok(Perturbation {
+                        displacement,
+                        velocity,
+                    })
+                })
+                .collect();
+        }
         let n = pat.node.len();
         let k = dh.len();
         let cuts = self.rupture_cuts();
