@@ -24,7 +24,30 @@ mod common;
 
 use bearing_geometry::{GridSpec, JournalBearing, Model};
 use common::{max_abs, Checks};
-use reynolds_core::{with_subcell_rupture_default, Cavitation};
+use reynolds_core::{
+    cut_volume_statistics_on_this_thread, with_cut_volume_rupture_default,
+    with_subcell_rupture_default, Cavitation,
+};
+
+/// The rupture boundary of a solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Method {
+    /// The first cavitated node (the default).
+    FirstOrder,
+    /// The second round's sub-cell ghost values (`LcpOptions::subcell_rupture`).
+    Subcell,
+    /// Cut control volumes (`LcpOptions::cut_volume_rupture`).
+    CutVolume,
+}
+
+/// [`Method`] of the order study's second mode (`LS_METHOD=cut`: cut volumes; otherwise
+/// the sub-cell boundary).
+fn study_method() -> Method {
+    match std::env::var("LS_METHOD").as_deref() {
+        Ok("cut") => Method::CutVolume,
+        _ => Method::Subcell,
+    }
+}
 
 /// Observed order to reach: the scheme is second order; 1.8 allows for the pre-asymptotic
 /// range (the figure).
@@ -45,11 +68,25 @@ const NAMES: [&str; 12] = [
 /// The quantities of one equilibrium, in the order of [`NAMES`], with the sub-cell rupture
 /// boundary or without (`subcell`).
 fn quantities(ld: f64, s: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 12] {
+    let method = if subcell {
+        Method::Subcell
+    } else {
+        Method::FirstOrder
+    };
+    quantities_with(ld, s, nt, nz, method)
+}
+
+/// [`quantities`] with any [`Method`].
+fn quantities_with(ld: f64, s: f64, nt: usize, nz: usize, method: Method) -> [f64; 12] {
     let b = JournalBearing::grooved(ld, 2, 20.0, 90.0, 0.0, 0.0, 0.5).expect("bearing");
     let m = Model::new(&b, &GridSpec::uniform(nt, nz), Cavitation::SwiftStieber).expect("model");
-    let d = with_subcell_rupture_default(subcell, || m.at_sommerfeld(s, &Default::default()))
-        .expect("equilibrium")
-        .dimensionless();
+    let d = with_subcell_rupture_default(method == Method::Subcell, || {
+        with_cut_volume_rupture_default(method == Method::CutVolume, || {
+            m.at_sommerfeld(s, &Default::default())
+        })
+    })
+    .expect("equilibrium")
+    .dimensionless();
     [
         d.eccentricity,
         d.attitude_deg,
@@ -67,9 +104,9 @@ fn quantities(ld: f64, s: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 12]
 }
 
 /// [`quantities`], NaN (and a message) where the equilibrium fails.
-fn try_quantities(ld: f64, s: f64, nt: usize, nz: usize, subcell: bool) -> [f64; 12] {
-    std::panic::catch_unwind(|| quantities(ld, s, nt, nz, subcell)).unwrap_or_else(|_| {
-        eprintln!("FAILED: L/D {ld} S {s} {nt} x {nz} sub-cell {subcell}");
+fn try_quantities(ld: f64, s: f64, nt: usize, nz: usize, method: Method) -> [f64; 12] {
+    std::panic::catch_unwind(|| quantities_with(ld, s, nt, nz, method)).unwrap_or_else(|_| {
+        eprintln!("FAILED: L/D {ld} S {s} {nt} x {nz} {method:?}");
         [f64::NAN; 12]
     })
 }
@@ -357,12 +394,21 @@ fn ls_slope(pts: &[(f64, f64)]) -> f64 {
 /// Per quantity: the least-squares order over [`LS_GRIDS`] against the reference (NaN when
 /// fewer than 3 errors are usable) and the number of grids used, and the 40 x 20 error
 /// (relative to the reference value, and relative to the matrix's largest entry).
-fn ls_study(ld: f64, s: f64, subcell: bool, reference: &[f64; 12], mid: &[f64; 12]) {
+fn ls_study(ld: f64, s: f64, method: Method, reference: &[f64; 12], mid: &[f64; 12]) {
+    let before = cut_volume_statistics_on_this_thread();
     let f: Vec<[f64; 12]> = LS_GRIDS
         .iter()
-        .map(|&(nt, nz)| try_quantities(ld, s, nt, nz, subcell))
+        .map(|&(nt, nz)| try_quantities(ld, s, nt, nz, method))
         .collect();
-    let mut line = format!("LS L/D {ld} S {s} sub-cell {subcell:5}:");
+    let after = cut_volume_statistics_on_this_thread();
+    let stats: Vec<u64> = after.iter().zip(&before).map(|(a, b)| a - b).collect();
+    let mut line = format!("LS L/D {ld} S {s} {method:?}:");
+    if method == Method::CutVolume {
+        line += &format!(
+            " [cut-volume solves {}, fallbacks grid {} topology {} newton {}]",
+            stats[0], stats[1], stats[2], stats[3]
+        );
+    }
     let mut coarse = String::from("    40x20 err % (of value / of matrix max):");
     for q in 0..12 {
         let sc = scale(reference, q);
@@ -385,7 +431,7 @@ fn ls_study(ld: f64, s: f64, subcell: bool, reference: &[f64; 12], mid: &[f64; 1
                 .map(|fh| format!("{:+.2e}", (fh[q] - reference[q]) / sc))
                 .collect();
             eprintln!(
-                "  L/D {ld} S {s} {} sub-cell {subcell} err/scale: {} (ref err {:.1e})",
+                "  L/D {ld} S {s} {} {method:?} err/scale: {} (ref err {:.1e})",
                 NAMES[q],
                 e.join(" "),
                 ref_err / sc
@@ -433,16 +479,26 @@ fn least_squares_order_study() {
         for chunk in &chunks {
             sc.spawn(move || {
                 for &(ld, s) in chunk {
-                    let r = quantities(ld, s, LS_REF.0, LS_REF.1, true);
-                    let m = quantities(ld, s, LS_MID.0, LS_MID.1, true);
-                    eprintln!("REF L/D {ld} S {s}: {r:?}\nMID {m:?}");
-                    let modes: &[bool] = if std::env::var("LS_SUBCELL_ONLY").is_ok() {
-                        &[true]
-                    } else {
-                        &[false, true]
+                    let method = study_method();
+                    // `LS_REF_NT=n`: an n x n/2 reference and an n/2 x n/4 middle grid (for
+                    // the reference's error estimate) instead of 640 x 320 and 320 x 160.
+                    let (rg, mg) = match std::env::var("LS_REF_NT") {
+                        Ok(v) => {
+                            let n: usize = v.parse().expect("LS_REF_NT");
+                            ((n, n / 2), (n / 2, n / 4))
+                        }
+                        Err(_) => (LS_REF, LS_MID),
                     };
-                    for &subcell in modes {
-                        ls_study(ld, s, subcell, &r, &m);
+                    let r = quantities_with(ld, s, rg.0, rg.1, method);
+                    let m = quantities_with(ld, s, mg.0, mg.1, method);
+                    eprintln!("REF L/D {ld} S {s} {method:?}: {r:?}\nMID {m:?}");
+                    let modes = if std::env::var("LS_SUBCELL_ONLY").is_ok() {
+                        vec![method]
+                    } else {
+                        vec![Method::FirstOrder, method]
+                    };
+                    for mode in modes {
+                        ls_study(ld, s, mode, &r, &m);
                     }
                 }
             });
@@ -500,4 +556,38 @@ fn subcell_damping_asymmetry_shrinks_with_the_grid() {
         }
     }
     checks.finish("sub-cell damping asymmetry");
+}
+
+/// Probe: one equilibrium per grid with the cut-volume boundary (L/D 1 S 0.108 and L/D 0.5
+/// S 0.151), its quantities, fallbacks and time beside the first-order boundary.
+#[test]
+#[ignore]
+fn cut_volume_equilibrium_probe() {
+    for (ld, s) in [(1.0, 0.108), (0.5, 0.151)] {
+        let grids: Vec<(usize, usize)> = match std::env::var("PROBE_NT") {
+            Ok(v) => v
+                .split(',')
+                .map(|x| x.parse::<usize>().expect("PROBE_NT"))
+                .map(|n| (n, n / 2))
+                .collect(),
+            Err(_) => vec![(20, 10), (40, 20), (80, 40)],
+        };
+        for (nt, nz) in grids {
+            for method in [Method::FirstOrder, Method::CutVolume] {
+                let before = cut_volume_statistics_on_this_thread();
+                let t0 = std::time::Instant::now();
+                let q = try_quantities(ld, s, nt, nz, method);
+                let dt = t0.elapsed().as_secs_f64() * 1e3;
+                let after = cut_volume_statistics_on_this_thread();
+                let st: Vec<u64> = after.iter().zip(&before).map(|(a, b)| a - b).collect();
+                let txt: Vec<String> = (0..12)
+                    .map(|k| format!("{}={:.5}", NAMES[k], q[k]))
+                    .collect();
+                eprintln!(
+                    "L/D {ld} S {s} {nt}x{nz} {method:?} ({dt:.1} ms, stats {st:?}): {}",
+                    txt.join(" ")
+                );
+            }
+        }
+    }
 }

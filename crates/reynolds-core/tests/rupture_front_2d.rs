@@ -850,19 +850,49 @@ fn solver_force(film: &Film, x: f64) -> [f64; 2] {
     [f[0] / 2.0, f[1] / 2.0]
 }
 
-/// Probe: the solver's cut-volume option against the prototype on the same grids.
+/// The solver's cut-volume option (`LcpOptions::cut_volume_rupture`, `solve/front.rs`)
+/// solves the prototype's discrete problem: on the two-groove bearing (L/D 1, eccentricity
+/// 0.7, attitude 40 deg) at 28 x 7, 40 x 10 and 80 x 20 intervals, force, K and B agree with
+/// the prototype's within [`SOLVER_PROTOTYPE_TOL`] of the largest entry of their matrix, and
+/// the difference shrinks with the grid (it comes from the film: the prototype evaluates `h`
+/// exactly, the solver interpolates the sampled `Field` quadratically along the rows;
+/// measured 3.7e-6, 1.4e-6 and 1.7e-7 of the largest entry).
+const SOLVER_PROTOTYPE_TOL: f64 = 1e-4;
 #[test]
-#[ignore]
 fn solver_cut_volumes_match_the_prototype() {
-    let b = bearing();
+    let att = 40f64.to_radians();
+    let b = Bearing {
+        pads: vec![
+            (100f64.to_radians(), 260f64.to_radians()),
+            (280f64.to_radians(), 440f64.to_radians()),
+        ],
+        a: 1.0,
+        pos: [0.7 * att.cos(), 0.7 * att.sin()],
+    };
+    let mut worst = Vec::new();
     for (nt, nz) in [(29, 8), (41, 11), (81, 21)] {
         let proto = b.quantities(nt, nz);
-        let t0 = std::time::Instant::now();
         let solver = b.solver_quantities_with(nt, nz, false, true);
-        let dt = t0.elapsed().as_secs_f64();
+        let scale = |c: usize| match c {
+            0 | 1 => proto[0].hypot(proto[1]),
+            2..=5 => (2..6).fold(0.0f64, |s, q| s.max(proto[q].abs())),
+            _ => (6..10).fold(0.0f64, |s, q| s.max(proto[q].abs())),
+        };
+        let w = (0..10)
+            .map(|c| (solver[c] - proto[c]).abs() / scale(c))
+            .fold(0.0f64, f64::max);
         let txt: Vec<String> = (0..10)
             .map(|c| format!("{} {:.6} / {:.6}", NAMES[c], proto[c], solver[c]))
             .collect();
-        eprintln!("{nt} x {nz} ({dt:.3} s): {}", txt.join(", "));
+        eprintln!("{nt} x {nz}: worst {w:.2e}: {}", txt.join(", "));
+        assert!(
+            w < SOLVER_PROTOTYPE_TOL,
+            "{nt} x {nz}: solver and prototype differ by {w:.2e}"
+        );
+        worst.push(w);
     }
+    assert!(
+        worst[2] < worst[0] / 4.0,
+        "the difference does not shrink with the grid: {worst:?}"
+    );
 }
