@@ -690,21 +690,35 @@ fn front_2d_order_study() {
         }
     };
     let ns: Vec<usize> = grids.iter().map(|g| g.0).collect();
-    for method in 0..3 {
+    // `FRONT_METHODS=0,3`: the methods to run (default 0, 1, 2, 3).
+    let methods: Vec<usize> = std::env::var("FRONT_METHODS")
+        .map(|v| {
+            v.split(',')
+                .map(|x| x.parse().expect("FRONT_METHODS"))
+                .collect()
+        })
+        .unwrap_or_else(|_| vec![0, 1, 2, 3]);
+    for method in methods {
         let mut errs = vec![Vec::new(); 10];
         eprintln!(
             "{} (error / largest entry of its matrix)",
             [
                 "cut volumes",
                 "solver, first-order boundary",
-                "solver, sub-cell (round 2)"
+                "solver, sub-cell (round 2)",
+                "solver, cut volumes (LcpOptions::cut_volume_rupture)"
             ][method]
         );
         for (nt, nz) in grids {
+            let t0 = std::time::Instant::now();
             let q = match method {
                 0 => b.quantities(nt, nz),
+                3 => b.solver_quantities_with(nt, nz, false, true),
                 m => b.solver_quantities(nt, nz, m == 2),
             };
+            if method == 3 {
+                eprintln!("    ({:.1} ms)", t0.elapsed().as_secs_f64() * 1e3);
+            }
             let e: Vec<f64> = (0..10).map(|c| (q[c] - reference[c]) / scale(c)).collect();
             let txt: Vec<String> = e.iter().map(|v| format!("{v:+.1e}")).collect();
             eprintln!("  {nt:>3} x {nz:>3}: {}", txt.join(" "));

@@ -374,8 +374,7 @@ impl<'a> Ctx<'a> {
         let n = pat.node.len();
         let cross = self.crossings(rows);
         let mut r = vec![0.0; n + cross.len()];
-        for u in 0..n {
-            let m = pat.node[u];
+        for (u, &m) in pat.node.iter().enumerate() {
             let (i, j) = (m % self.nt, m / self.nt);
             if self.is_row(j) && i >= ranges[j].0 && i <= ranges[j].1 {
                 r[u] = self.balance(i, j, rows, ranges, p);
@@ -392,8 +391,7 @@ impl<'a> Ctx<'a> {
     fn nodal(&self, rows: &[Row], ranges: &[(usize, usize)], p: &[f64]) -> Vec<f64> {
         let pat = self.pat;
         let mut v = p.to_vec();
-        for (u, &m) in pat.node.iter().enumerate() {
-            let _ = u;
+        for &m in &pat.node {
             let (i, j) = (m % self.nt, m / self.nt);
             let on = self.is_row(j) && i >= ranges[j].0 && i <= ranges[j].1;
             if !on {
@@ -648,7 +646,6 @@ fn factor(
             }
         }
     }
-    let _ = n;
     Ok(DenseLu::new(ns, s).map(|schur| Factors {
         llt,
         bcols,
@@ -689,6 +686,10 @@ fn start(ctx: &Ctx, cavitated: &[bool]) -> Option<Vec<Row>> {
         .collect()
 }
 
+/// A converged cut-volume solve: the state, the nodal values (the returned pressure field)
+/// and the cavitated (off-film) flag per unknown.
+pub(super) type Solved = (Front, Vec<f64>, Vec<bool>);
+
 /// Solve the cut-volume problem of film `h` from the settled first-order pressures `p0`
 /// (full field, Dirichlet values on the edges) and cavitated flags per node. `Ok(None)`:
 /// fall back (counted).
@@ -697,7 +698,7 @@ pub(super) fn solve(
     h: &Field,
     p0: &[f64],
     cavitated: &[bool],
-) -> Result<Option<(Front, Vec<f64>, Vec<bool>)>, ReynoldsError> {
+) -> Result<Option<Solved>, ReynoldsError> {
     let g = &pat.grid;
     let nt = g.nt();
     let ctx = Ctx::new(pat, h, None);
@@ -876,7 +877,6 @@ impl Front {
             let xs = xd.iter().fold(0.0f64, |a, b| a.max(b.abs())).max(1e-300);
             (S_STEP * ctx0.d / xs).min(e)
         };
-        let sd = sd.min(e);
         let disp = {
             let (pa, ra) = moved(&xd, 1.0, sd);
             let (pb, rb) = moved(&xd, -1.0, sd);
