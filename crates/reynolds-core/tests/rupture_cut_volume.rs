@@ -107,3 +107,51 @@ fn default_solve_does_not_use_cut_volumes() {
     assert!(!LcpOptions::default().cut_volume_rupture);
     assert!(!sol.uses_cut_volumes());
 }
+
+/// Cost of one static solve and its two perturbation solves on the loaded land (L/D 1,
+/// eccentricity 0.7, attitude 40 deg) at 40 x 20 and 80 x 40 nodes per land (half grids),
+/// cold start, default against the cut-volume option, alternating, with the factorizations
+/// per solve. Printed (timing on a shared machine).
+#[test]
+#[ignore]
+fn cost_per_static_solve() {
+    let (x, y) = (
+        0.7 * 40f64.to_radians().cos(),
+        0.7 * 40f64.to_radians().sin(),
+    );
+    for (nt, nz) in [(41, 11), (81, 21)] {
+        let s = solver(nt, nz);
+        let g = s.grid();
+        let h = g.sample(&|t, _| 1.0 - x * t.cos() - y * t.sin());
+        let dx = g.sample(&|t, _| -t.cos());
+        let dy = g.sample(&|t, _| -t.sin());
+        let reps = 40;
+        let mut ms = [0.0; 2];
+        let mut facs = [0u64; 2];
+        for _ in 0..reps {
+            for (k, on) in [false, true].into_iter().enumerate() {
+                let o = LcpOptions {
+                    cut_volume_rupture: on,
+                    ..LcpOptions::default()
+                };
+                let f0 = reynolds_core::factorizations_on_this_thread();
+                let t0 = std::time::Instant::now();
+                let sol = s
+                    .solve_with(&h, Cavitation::SwiftStieber, &Edges::ambient(), None, &o)
+                    .unwrap();
+                let pert = sol.perturb(&[&dx, &dy]).unwrap();
+                ms[k] += t0.elapsed().as_secs_f64() * 1e3 / reps as f64;
+                facs[k] += reynolds_core::factorizations_on_this_thread() - f0;
+                assert_eq!(sol.uses_cut_volumes(), on);
+                assert_eq!(pert.len(), 2);
+            }
+        }
+        eprintln!(
+            "{nt} x {nz} (half grid): default {:.3} ms, {:.1} factorizations; cut volumes {:.3} ms, {:.1} factorizations",
+            ms[0],
+            facs[0] as f64 / reps as f64,
+            ms[1],
+            facs[1] as f64 / reps as f64
+        );
+    }
+}
