@@ -14,7 +14,9 @@
 //! - [`lcp`]: the static solve (Gumbel, or the Swift-Stieber active-set iteration started
 //!   from a coarse grid's set);
 //! - [`perturb`]: Lund's perturbation solves and the port responses of an injected film;
-//! - [`dense`]: the perturbation problem as dense matrices, for independent checks.
+//! - [`dense`]: the perturbation problem as dense matrices, for independent checks (it does
+//!   not mirror the cut-volume boundary of [`front`]);
+//! - [`front`]: the cut-control-volume rupture boundary ([`LcpOptions::cut_volume_rupture`]).
 
 mod anderson;
 mod dense;
