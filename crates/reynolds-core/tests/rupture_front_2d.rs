@@ -910,3 +910,20 @@ fn solver_cut_volumes_match_the_prototype() {
         "the difference does not shrink with the grid: {worst:?}"
     );
 }
+
+/// Probe: the solver's cut-volume coefficients at a fixed position (`bearing()`) on grids of
+/// `n` nodes per land and `n/4 + 1` half rows (the bearing model's `GridSpec` for `n x n/2`),
+/// `n` from `FRONT_N0` to `FRONT_N0 + 8`: a smooth error varies slowly with `n`.
+#[test]
+#[ignore]
+fn solver_cut_volumes_along_node_counts() {
+    let b = bearing();
+    let n0 = env("FRONT_N0", 76.0) as usize;
+    for n in n0..=n0 + 8 {
+        let q = b.solver_quantities_with(n, n / 4 + 1, false, true);
+        let txt: Vec<String> = (2..10)
+            .map(|c| format!("{} {:.6}", NAMES[c], q[c]))
+            .collect();
+        eprintln!("{n} x {}: {}", n / 4 + 1, txt.join(", "));
+    }
+}
