@@ -2,7 +2,10 @@
 //! (issue 11, part 3; `reynolds_core` module `solve::rupture`, docs/rupture-boundary.md).
 //!
 //! The sub-cell boundary is off by default (`reynolds_core::LcpOptions::subcell_rupture`);
-//! these tests switch it on through `reynolds_core::with_subcell_rupture_default`.
+//! these tests switch it on through `reynolds_core::with_subcell_rupture_default`. The
+//! cut-volume boundary (`LcpOptions::cut_volume_rupture`, off by default) is measured by the
+//! ignored [`least_squares_order_study`] with `LS_METHOD=cut` and by
+//! [`cut_volume_equilibrium_probe`].
 //!
 //! Two-axial-groove bearings (20-degree grooves centred at 90 and 270 deg, ambient groove
 //! pressure, the bearing of Lund & Thomsen 1978), heavily loaded (S <= 0.2), equilibrium for
