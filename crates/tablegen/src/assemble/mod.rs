@@ -273,12 +273,65 @@ fn dimensional_quantities(plan: &Plan, r: &Rows) -> Vec<Quantity> {
     q
 }
 
-/// HDF5-only values: names from the first computed point.
-fn extras(r: &Rows) -> Vec<Quantity> {
+/// HDF5-only values: names from the first computed point, less `taken` (names that are
+/// columns of their own, see [`family_values`]).
+fn extras(r: &Rows, taken: &[String]) -> Vec<Quantity> {
     match r.rows.iter().find_map(|x| x.as_ref().ok()) {
-        Some(first) => extras_named(r, first),
+        Some(first) => extras_named(r, first)
+            .into_iter()
+            .filter(|q| !taken.contains(&q.name))
+            .collect(),
         None => Vec::new(),
     }
+}
+
+/// A point's extra named `name`: its `k`-th where the points' lists agree, else by name
+/// (a family whose points carry different extras: rows at rest beside running ones).
+fn extra_of<'a>(p: &'a PointRow, k: usize, name: &str) -> Option<&'a crate::family::Extra> {
+    match p.extras.get(k) {
+        Some(e) if e.name == name => Some(e),
+        _ => p.extras.iter().find(|e| e.name == name),
+    }
+}
+
+/// The value of a point's extra in row `a` of the point.
+fn extra_value(e: &crate::family::Extra, a: usize) -> f64 {
+    if e.per_row.is_empty() {
+        e.value
+    } else {
+        e.per_row.get(a).copied().unwrap_or(f64::NAN)
+    }
+}
+
+/// Extras that give a column of the table its values where a point has them (the physical
+/// values of a multirecess row at rest in a table over a speed axis through 0, whose
+/// dimensional columns are otherwise the groups' inverses): each point's extra of a
+/// quantity's name replaces that quantity's values in its rows, and an extra named as an
+/// axis holds the axis's value (the load of a speed x load point). Returns the names
+/// taken, which are then no extras of their own.
+fn family_values(r: &Rows, axes: &[Axis], quantities: &mut [Quantity]) -> Vec<String> {
+    let mut taken: Vec<String> = Vec::new();
+    for p in r.rows.iter().filter_map(|x| x.as_ref().ok()) {
+        for e in &p.extras {
+            let named = |n: &str| n == e.name;
+            let column = axes.iter().any(|a| named(&a.name))
+                || quantities.iter().any(|q| named(&q.name));
+            if column && !taken.contains(&e.name) {
+                taken.push(e.name.clone());
+            }
+        }
+    }
+    for q in quantities.iter_mut().filter(|q| taken.contains(&q.name)) {
+        for (i, row) in r.rows.iter().enumerate() {
+            let Ok(p) = row else { continue };
+            if let Some(e) = p.extras.iter().find(|e| e.name == q.name) {
+                for a in 0..r.nf {
+                    q.values[i * r.nf + a] = extra_value(e, a);
+                }
+            }
+        }
+    }
+    taken
 }
 
 /// HDF5-only values, named from `first`.
@@ -292,14 +345,9 @@ fn extras_named(r: &Rows, first: &PointRow) -> Vec<Quantity> {
             unit: e.unit.clone(),
             description: e.description.clone(),
             values: if e.per_row.is_empty() {
-                r.per_point(&|_, p| p.extras.get(k).map(|e| e.value).unwrap_or(f64::NAN))
+                r.per_point(&|_, p| extra_of(p, k, &e.name).map_or(f64::NAN, |e| e.value))
             } else {
-                r.per_row(&|_, a, p| {
-                    p.extras
-                        .get(k)
-                        .and_then(|e| e.per_row.get(a).copied())
-                        .unwrap_or(f64::NAN)
-                })
+                r.per_row(&|_, a, p| extra_of(p, k, &e.name).map_or(f64::NAN, |e| extra_value(e, a)))
             },
         })
         .collect()
@@ -511,9 +559,10 @@ pub fn build_table(plan: &Plan, rows: &[Result<PointRow, String>]) -> Table {
     let mut quantities = dimensionless(plan, &r);
     quantities.extend(frequency_ratios(plan, &r));
     quantities.extend(dimensional_quantities(plan, &r));
+    let taken = family_values(&r, &axes, &mut quantities);
     // Last: the HDF5-only values, named from the first computed point (a shard that
     // computed none has none; merge fills them in).
-    quantities.extend(extras(&r));
+    quantities.extend(extras(&r, &taken));
     let mut csv_columns = csv_columns(&axes, &quantities, n_point_axes);
     // The family's own CSV columns (names from the first computed point), last.
     if let Some(first) = rows.iter().find_map(|x| x.as_ref().ok()) {

@@ -290,6 +290,8 @@ impl FrequencyAxis {
     pub fn ratios(&self, speed_rpm: Option<f64>) -> Vec<f64> {
         match (self, speed_rpm) {
             (FrequencyAxis::Ratio(v), _) => v.clone(),
+            // No ratio at rest (a multirecess journal at speed 0 of a speed axis).
+            (FrequencyAxis::Hertz(v), Some(n)) if n == 0.0 => vec![f64::NAN; v.len()],
             (FrequencyAxis::Hertz(v), Some(n)) => v.iter().map(|f| f * 60.0 / n).collect(),
             (FrequencyAxis::Hertz(v), None) => vec![f64::NAN; v.len()],
         }
@@ -332,8 +334,13 @@ pub fn check_length_to_diameter(bearing: &toml::Table) -> Result<(), ConfigError
     Ok(())
 }
 
-/// The point axes: eccentricity, Sommerfeld, or speed x load.
-pub fn points(s: &RawSweep, op: Option<&Operating>) -> Result<PointAxis, ConfigError> {
+/// The point axes: eccentricity, Sommerfeld, or speed x load. `runs_at_rest`: the family
+/// runs with the journal at rest (a speed axis may hold 0).
+pub fn points(
+    s: &RawSweep,
+    op: Option<&Operating>,
+    runs_at_rest: bool,
+) -> Result<PointAxis, ConfigError> {
     match (&s.eccentricity, &s.sommerfeld, &s.load_n) {
         (Some(_), Some(_), _) => Err(rule(
             "sweep",
@@ -361,7 +368,7 @@ pub fn points(s: &RawSweep, op: Option<&Operating>) -> Result<PointAxis, ConfigE
             ranges::SOMMERFELD.check_all("sweep.sommerfeld", &values)?;
             Ok(PointAxis::Sommerfeld(values))
         }
-        (None, None, Some(w)) => speed_load(s, w, op),
+        (None, None, Some(w)) => speed_load(s, w, op, runs_at_rest),
     }
 }
 
@@ -375,7 +382,12 @@ fn no_speed_axis(s: &RawSweep) -> Result<(), ConfigError> {
     Ok(())
 }
 
-fn speed_load(s: &RawSweep, w: &[f64], op: Option<&Operating>) -> Result<PointAxis, ConfigError> {
+fn speed_load(
+    s: &RawSweep,
+    w: &[f64],
+    op: Option<&Operating>,
+    runs_at_rest: bool,
+) -> Result<PointAxis, ConfigError> {
     let Some(op) = op else {
         return Err(rule(
             "sweep.load-n",
@@ -392,8 +404,23 @@ fn speed_load(s: &RawSweep, w: &[f64], op: Option<&Operating>) -> Result<PointAx
             ))
         }
         (Some(v), None) => {
-            let values = axis("sweep.speed-rpm", v, Range::Positive)?;
-            ranges::SPEED_RPM.check_all("sweep.speed-rpm", &values)?;
+            let key = "sweep.speed-rpm";
+            let values = if runs_at_rest && v.contains(&0.0) {
+                // 0 is the journal at rest (a multirecess bearing: hydrostatic there).
+                let values = axis(key, v, Range::NonNegative)?;
+                let running: Vec<f64> = values.iter().copied().filter(|&n| n != 0.0).collect();
+                ranges::SPEED_RPM.check_all(key, &running)?;
+                values
+            } else if v.contains(&0.0) {
+                return Err(rule(
+                    key,
+                    "values must be positive: only a multirecess bearing runs at rest (speed 0) on a speed axis",
+                ));
+            } else {
+                let values = axis(key, v, Range::Positive)?;
+                ranges::SPEED_RPM.check_all(key, &values)?;
+                values
+            };
             values
         }
         (None, Some(n)) => vec![n],
@@ -412,6 +439,7 @@ pub fn frequency(
     s: &RawSweep,
     op: Option<&Operating>,
     points: &PointAxis,
+    at_rest: bool,
 ) -> Result<FrequencyAxis, ConfigError> {
     match (&s.frequency_ratio, &s.frequency_hz) {
         (Some(_), Some(_)) => Err(rule(
@@ -426,8 +454,11 @@ pub fn frequency(
         }
         (None, None) => Ok(FrequencyAxis::Ratio(vec![1.0])),
         (None, Some(f)) => {
+            // At rest (operating.speed-rpm = 0, a family that runs at rest) the excitation
+            // frequency is physical with no ratio.
             let has_speed = matches!(points, PointAxis::SpeedLoad { .. })
-                || op.is_some_and(|o| o.speed_rpm.is_some());
+                || op.is_some_and(|o| o.speed_rpm.is_some())
+                || at_rest;
             if !has_speed {
                 return Err(rule(
                     "sweep.frequency-hz",

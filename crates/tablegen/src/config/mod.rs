@@ -323,8 +323,9 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
     let operating = operating::read(raw)?;
     let (bearing_kind, family) = family_of(raw, operating.as_ref())?;
     operating::check_family_keys(raw, family.as_ref())?;
-    let points = common::points(&raw.sweep, operating.as_ref())?;
-    let frequency = common::frequency(&raw.sweep, operating.as_ref(), &points)?;
+    let points = common::points(&raw.sweep, operating.as_ref(), family.runs_at_rest())?;
+    let at_rest = operating::at_rest(raw);
+    let frequency = common::frequency(&raw.sweep, operating.as_ref(), &points, at_rest)?;
     let gains = match &raw.active_pockets {
         Some(_) => active_recess::gains(&raw.sweep)?,
         None => active::gains(raw, family.as_ref())?,

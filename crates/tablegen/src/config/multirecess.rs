@@ -108,15 +108,13 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     if let Some(k) = ro.bulk_modulus_pa {
         ranges::BULK_MODULUS_PA.check("operating.bulk-modulus-pa", k)?;
     }
-    if s.raw
-        .sweep
-        .speed_rpm
-        .as_ref()
-        .is_some_and(|v| v.contains(&0.0))
-    {
+    // A speed axis through 0: hydrostatic rows at 0, hybrid rows above (the supply off
+    // and active pockets refuse it in their own rules).
+    let speeds_include_rest = (s.raw.sweep.speed_rpm.as_ref()).is_some_and(|v| v.contains(&0.0));
+    if speeds_include_rest && s.raw.active_pockets.is_some() {
         return Err(rule(
             "sweep.speed-rpm",
-            "0 (the journal at rest) cannot share a speed axis with running speeds yet: a row's coefficients are dimensionless (B = b C Omega / W, 0 at rest) and the physical ones of a journal at rest have no column over a speed axis; tabulate the journal at rest in a table of its own (operating.speed-rpm = 0, over sweep.eccentricity)",
+            "0 (the journal at rest) is not available with active pockets: they need a running journal",
         ));
     }
     if at_rest {
@@ -140,11 +138,17 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     if mirrored {
         bearing.first_center = -bearing.first_center;
     }
+    // The base model at the first running speed of an axis (its rows then equal those of a
+    // table at that speed alone), at rest only where no speed runs.
+    let first_running = (s.raw.sweep.speed_rpm.as_ref())
+        .and_then(|v| v.iter().copied().find(|&n| n != 0.0));
     let speed_rpm = if at_rest {
         Some(0.0)
     } else {
-        op.speed_rpm.or_else(|| s.first_speed())
+        op.speed_rpm.or(first_running).or_else(|| s.first_speed())
     };
+    // The excitation frequencies (Hz) of rows at rest, where the ratio has no meaning.
+    let rest_frequency_hz = s.raw.sweep.frequency_hz.clone().unwrap_or_default();
     let base = MrOperating {
         diameter_m: op.diameter_m,
         length_m: op.length_m,
@@ -164,6 +168,8 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
         supply_pressure_pa: supply_axis,
         design_supply_pa: design_pa,
         at_rest,
+        speeds_include_rest,
+        rest_frequency_hz,
         mirrored,
         description,
     }))
@@ -403,12 +409,11 @@ fn rest_rules(s: &Section) -> Result<(), ConfigError> {
         ("sweep.sommerfeld", sw.sommerfeld.is_some()),
         ("sweep.load-n", sw.load_n.is_some()),
         ("sweep.frequency-ratio", sw.frequency_ratio.is_some()),
-        ("sweep.frequency-hz", sw.frequency_hz.is_some()),
     ] {
         if given {
             return Err(rule(
                 key,
-                "not available at rest (operating.speed-rpm = 0): a hydrostatic table is over sweep.eccentricity, with the static (zero-frequency) coefficients",
+                "not available at rest (operating.speed-rpm = 0): a hydrostatic table is over sweep.eccentricity, with the coefficients at zero frequency or at the excitation frequencies of sweep.frequency-hz",
             ));
         }
     }

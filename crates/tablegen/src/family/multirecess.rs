@@ -49,6 +49,12 @@ use std::f64::consts::PI;
 /// Root attribute of a table with the supply off (a supply pressure of 0).
 const SUPPLY_OFF: &str = "rows with supply_pressure 0 (or operating.supply-pressure-pa = 0): the supply off, the supply line at ambient pressure and the restrictors in place. A recess the converging film pressurizes returns oil to the line through its restrictor: recess_flow_<k>_m3_per_s < 0; a recess the film would draw below ambient sits at ambient (the cavitation pressure) to the deep-film model's resolution (about 3e-4 mu Omega (R/C)^2 for a 60 deg recess) and its restrictor flow is that pressure's back flow (Swift-Stieber conserves no flow at ambient pressure: the lands draw from such a recess as from a groove at ambient). supply_flow_m3_per_s and flow_in are the net flow from the supply (<= 0: returned), pumping_power_w = 0";
 
+/// The groups of a row at rest (root attribute `at_rest`).
+const REST_GROUPS: &str = "sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in = Q / (R C N L) is undefined (written NaN; the supply flow is flow_in_m3_per_s); K = k C / W, hmin, pmax, eccentricity and attitude keep their definitions";
+
+/// The coefficients of rows at rest over `sweep.frequency-hz` (root attribute `at_rest`).
+const REST_FREQUENCIES: &str = "the coefficients at each row's excitation frequency frequency_hz (recess compressibility makes them depend on it; kxx .. kyy = k C / W of that frequency); freq_ratio = excitation / running speed is undefined (written NaN); wfr and mcrit are Lund's stability of the zero-frequency coefficients";
+
 /// Attitude step (rad) at which the search for the attitude of a prescribed eccentricity
 /// stops.
 const ATTITUDE_TOL: f64 = 1e-10;
@@ -69,6 +75,11 @@ pub struct Multirecess {
     pub design_supply_pa: f64,
     /// Journal at rest (`operating.speed-rpm = 0`).
     pub at_rest: bool,
+    /// A speed axis (`sweep.speed-rpm`) through 0: rows at rest beside running ones.
+    pub speeds_include_rest: bool,
+    /// The excitation frequencies (Hz, `sweep.frequency-hz`) of the rows at rest (empty:
+    /// one row per point, at zero frequency).
+    pub rest_frequency_hz: Vec<f64>,
     /// Solved as the mirror image (`rotation = "y-to-x"`).
     pub mirrored: bool,
     /// Active pockets (`[active]`): servo valves on opposed recess pairs.
@@ -144,9 +155,25 @@ impl Family for Multirecess {
             a.push(("supply_off".into(), SUPPLY_OFF.into()));
         }
         if self.at_rest {
+            let coefficients = if self.rest_frequency_hz.is_empty() {
+                "the zero-frequency coefficients"
+            } else {
+                REST_FREQUENCIES
+            };
             a.push((
                 "at_rest".into(),
-                "journal at rest (speed-rpm = 0): sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in = Q / (R C N L) is undefined (written NaN; the supply flow is flow_in_m3_per_s); the physical columns (load_n, kxx_n_per_m .., cxx_n_s_per_m ..) hold the zero-frequency coefficients".into(),
+                format!("journal at rest (speed-rpm = 0): {REST_GROUPS}; the physical columns (load_n, kxx_n_per_m .., cxx_n_s_per_m ..) hold {coefficients}"),
+            ));
+        }
+        if self.speeds_include_rest {
+            let coefficients = if self.rest_frequency_hz.is_empty() {
+                "the zero-frequency coefficients (every freq_ratio of such a row is an excitation at 0 Hz)"
+            } else {
+                REST_FREQUENCIES
+            };
+            a.push((
+                "at_rest".into(),
+                format!("rows with speed_rpm = 0: the journal at rest (hydrostatic), the other rows hybrid. In those rows {REST_GROUPS}; the physical columns (kxx_n_per_m .., cxx_n_s_per_m .., hmin_m, pmax_pa, friction_power_w, flow_in_m3_per_s, eccentricity_m) hold the bearing's values, with {coefficients}"),
             ));
         }
         a
@@ -206,6 +233,10 @@ impl PointSolver for MultirecessSolver<'_> {
         let k = self.speeds.iter().position(|&w| w == omega).unwrap_or(0);
         let (ps, model) = &self.models[k][point.family_index];
         let sol = match point.target {
+            // At rest a speed x load point has no Sommerfeld number: its load is the axis's.
+            Target::Sommerfeld(_) if omega == 0.0 && point.load_n.is_some() => {
+                model.equilibrium(point.load_n.unwrap_or(f64::NAN), self.ctx.newton)?
+            }
             Target::Sommerfeld(s) => {
                 let load = self.family.table_operating.load_n(rpm(omega), s);
                 model.equilibrium(load, self.ctx.newton)?
@@ -224,7 +255,7 @@ impl PointSolver for MultirecessSolver<'_> {
             }
             row
         } else {
-            rest_row(self.family, model, &sol)?
+            rest_row(self.family, model, &sol, point.frequency_ratio.len())?
         };
         row.extras.extend(recess_extras(self.family, &sol, *ps));
         Ok((row, sol.factorizations + sol.coarse_factorizations))
@@ -422,16 +453,34 @@ fn running_row(
     Ok(row)
 }
 
-/// The row of a journal at rest (see the module doc).
+/// The row of a journal at rest (see the module doc): the coefficients at zero frequency,
+/// or per row at the excitation frequencies `rest_frequency_hz` (`rows` of them).
 fn rest_row(
     family: &Multirecess,
     model: &MultirecessModel,
     sol: &MultirecessSolution,
+    rows: usize,
 ) -> Result<PointRow, GeometryError> {
     let w = load_of(sol)?;
     let sc = scales(model, w);
     let co = model.coefficients(sol, 0.0)?;
     let (kp, bp) = (co.stiffness_n_per_m, co.damping_n_s_per_m);
+    // Per row: the coefficients at each excitation frequency (none: zero frequency only).
+    let per_hz = if family.rest_frequency_hz.is_empty() {
+        Vec::new()
+    } else {
+        if family.rest_frequency_hz.len() != rows {
+            return Err(GeometryError::Invalid(format!(
+                "{rows} rows at rest for {} excitation frequencies",
+                family.rest_frequency_hz.len()
+            )));
+        }
+        family
+            .rest_frequency_hz
+            .iter()
+            .map(|&f| model.coefficients(sol, 2.0 * PI * f))
+            .collect::<Result<Vec<_>, _>>()?
+    };
     let physical = lund_stability(&kp, &bp);
     let mut d = statics(family, sol, &sc);
     d.k = kp.map(|r| r.map(|v| v / sc.stiffness()));
@@ -444,6 +493,13 @@ fn rest_row(
         }
     };
     let mut row = PointRow::statics_only(d);
+    row.per_frequency = per_hz
+        .iter()
+        .map(|co| {
+            let k = co.stiffness_n_per_m.map(|r| r.map(|v| v / sc.stiffness()));
+            (k, [[0.0; 2]; 2])
+        })
+        .collect();
     let c = sc.clearance_m;
     let values = [
         ("load_n", "N", "static load W of the point (along x)", w),
@@ -475,14 +531,22 @@ fn rest_row(
             .push(Extra::new(name.into(), unit, desc.into(), v));
     }
     for &(name, desc, i, j, damping) in crate::assemble::dimensional::COEFFICIENTS {
-        let (unit, v) = if damping {
-            ("N s/m", bp[i][j])
-        } else {
-            ("N/m", kp[i][j])
+        let unit = if damping { "N s/m" } else { "N/m" };
+        let pick = |co: &bearing_geometry::multirecess::Coefficients| {
+            if damping {
+                co.damping_n_s_per_m[i][j]
+            } else {
+                co.stiffness_n_per_m[i][j]
+            }
         };
-        let desc = format!("{desc} at zero frequency");
-        row.extras
-            .push(Extra::new(name.into(), unit, desc, v).odd_if(i != j));
+        let e = if per_hz.is_empty() {
+            let v = if damping { bp[i][j] } else { kp[i][j] };
+            Extra::new(name.into(), unit, format!("{desc} at zero frequency"), v)
+        } else {
+            let desc = format!("{desc} at the row's excitation frequency");
+            Extra::rows(name.into(), unit, desc, per_hz.iter().map(pick).collect())
+        };
+        row.extras.push(e.odd_if(i != j));
     }
     Ok(row)
 }
