@@ -213,3 +213,50 @@ fn turning_the_other_way_mirrors_the_table_and_the_recesses() {
         }
     }
 }
+
+/// The bundled table over a speed axis through 0: exit 0, the rows at rest with physical
+/// coefficients that change with the frequency (compressibility) and NaN where a group
+/// divides by the speed; a speed axis through 0 of another family exits 2 naming the key.
+#[test]
+fn a_speed_axis_through_zero_is_hydrostatic_at_zero() {
+    let text = config("multirecess_rest_and_running.toml");
+    let (r, tmp) = sweep_text(&text, "multirecess_rest_and_running");
+    r.expect_code(0);
+    let rows = rows(&tmp.path().join("out/multirecess_rest_and_running.csv"));
+    let rest: Vec<_> = rows
+        .iter()
+        .filter(|r| value(r, "speed_rpm") == 0.0)
+        .collect();
+    assert_eq!(rest.len(), 6);
+    for r in &rest {
+        assert_eq!(r["status"], "ok");
+        assert!(value(r, "freq_ratio").is_nan() && value(r, "flow_in").is_nan());
+        for c in [
+            "kxx_n_per_m",
+            "kyy_n_per_m",
+            "cxx_n_s_per_m",
+            "cyy_n_s_per_m",
+        ] {
+            assert!(value(r, c) > 0.0, "{c}");
+        }
+        // K = k C / W of the row's frequency (W the load the film carries: the axis load to
+        // the Newton tolerance).
+        let k = value(r, "kxx") * value(r, "load_n") / 1.0e-4;
+        close(k, value(r, "kxx_n_per_m"), NEWTON, "kxx vs kxx_n_per_m");
+    }
+    // 500 Hz against 0 Hz of the first load: the trapped recess oil stiffens the bearing.
+    assert!(value(rest[2], "kxx_n_per_m") > 1.5 * value(rest[0], "kxx_n_per_m"));
+    for r in rows.iter().filter(|r| value(r, "speed_rpm") > 0.0) {
+        assert!(value(r, "freq_ratio").is_finite() && value(r, "flow_in") > 0.0);
+    }
+    let other = config("grooved_ld05_speed_load.toml");
+    let from = other
+        .lines()
+        .find(|l| l.starts_with("speed-rpm = ["))
+        .expect("a speed axis")
+        .to_string();
+    let (r, tmp) = sweep_text(&other.replace(&from, "speed-rpm = [0.0, 1000.0]"), "bad");
+    r.expect_code(2)
+        .expect_stderr(&["sweep.speed-rpm", "only a multirecess bearing runs at rest"]);
+    assert!(!tmp.path().join("out").exists() || file_names(&tmp.path().join("out")).is_empty());
+}

@@ -31,8 +31,8 @@ pub mod error;
 pub mod grid;
 pub mod inject;
 pub mod integrate;
-pub mod polar;
 pub mod jfo;
+pub mod polar;
 mod solve;
 pub mod thermal;
 

@@ -182,14 +182,16 @@ fn bad_input_names_the_key_and_the_rule() {
             "needs a running journal",
         ),
         (
-            "a speed axis through 0",
-            edited("speed-rpm = 3000.0\n", "").replacen(
-                "eccentricity = [0.2]",
-                "load-n = [1000.0]\nspeed-rpm = [0.0, 3000.0]",
-                1,
-            ),
-            "sweep.speed-rpm",
-            "at rest",
+            "a speed axis through 0 with the supply off",
+            edited("speed-rpm = 3000.0\n", "")
+                .replacen(
+                    "eccentricity = [0.2]",
+                    "load-n = [1000.0]\nspeed-rpm = [0.0, 3000.0]",
+                    1,
+                )
+                .replacen("supply-pressure-pa = 2.0e6", "supply-pressure-pa = 0.0", 1),
+            "operating.supply-pressure-pa",
+            "needs a running journal",
         ),
         (
             "centred journal",

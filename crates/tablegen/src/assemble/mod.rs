@@ -314,8 +314,8 @@ fn family_values(r: &Rows, axes: &[Axis], quantities: &mut [Quantity]) -> Vec<St
     for p in r.rows.iter().filter_map(|x| x.as_ref().ok()) {
         for e in &p.extras {
             let named = |n: &str| n == e.name;
-            let column = axes.iter().any(|a| named(&a.name))
-                || quantities.iter().any(|q| named(&q.name));
+            let column =
+                axes.iter().any(|a| named(&a.name)) || quantities.iter().any(|q| named(&q.name));
             if column && !taken.contains(&e.name) {
                 taken.push(e.name.clone());
             }
@@ -347,7 +347,9 @@ fn extras_named(r: &Rows, first: &PointRow) -> Vec<Quantity> {
             values: if e.per_row.is_empty() {
                 r.per_point(&|_, p| extra_of(p, k, &e.name).map_or(f64::NAN, |e| e.value))
             } else {
-                r.per_row(&|_, a, p| extra_of(p, k, &e.name).map_or(f64::NAN, |e| extra_value(e, a)))
+                r.per_row(&|_, a, p| {
+                    extra_of(p, k, &e.name).map_or(f64::NAN, |e| extra_value(e, a))
+                })
             },
         })
         .collect()

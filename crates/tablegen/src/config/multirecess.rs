@@ -111,6 +111,15 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     // A speed axis through 0: hydrostatic rows at 0, hybrid rows above (the supply off
     // and active pockets refuse it in their own rules).
     let speeds_include_rest = (s.raw.sweep.speed_rpm.as_ref()).is_some_and(|v| v.contains(&0.0));
+    // Checked before a model is built at the first speed (whose error would name no key).
+    if let Some(v) = &s.raw.sweep.speed_rpm {
+        if let Some(n) = v.iter().find(|&&n| !(n >= 0.0) || !n.is_finite()) {
+            return Err(rule(
+                "sweep.speed-rpm",
+                format!("values must be positive (or 0: the journal at rest) and finite, got {n}"),
+            ));
+        }
+    }
     if speeds_include_rest && s.raw.active_pockets.is_some() {
         return Err(rule(
             "sweep.speed-rpm",
@@ -140,8 +149,8 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     }
     // The base model at the first running speed of an axis (its rows then equal those of a
     // table at that speed alone), at rest only where no speed runs.
-    let first_running = (s.raw.sweep.speed_rpm.as_ref())
-        .and_then(|v| v.iter().copied().find(|&n| n != 0.0));
+    let first_running =
+        (s.raw.sweep.speed_rpm.as_ref()).and_then(|v| v.iter().copied().find(|&n| n != 0.0));
     let speed_rpm = if at_rest {
         Some(0.0)
     } else {
