@@ -291,7 +291,7 @@ impl FrequencyAxis {
         match (self, speed_rpm) {
             (FrequencyAxis::Ratio(v), _) => v.clone(),
             // No ratio at rest (a multirecess journal at speed 0 of a speed axis).
-            (FrequencyAxis::Hertz(v), Some(n)) if n == 0.0 => vec![f64::NAN; v.len()],
+            (FrequencyAxis::Hertz(v), Some(0.0)) => vec![f64::NAN; v.len()],
             (FrequencyAxis::Hertz(v), Some(n)) => v.iter().map(|f| f * 60.0 / n).collect(),
             (FrequencyAxis::Hertz(v), None) => vec![f64::NAN; v.len()],
         }

@@ -4,9 +4,10 @@
 //! `sweep.supply-pressure-pa`), the lubricant density and bulk modulus.
 //!
 //! The bearing is physical throughout: `[operating]` is required, with `speed-rpm = 0` for a
-//! purely hydrostatic bearing (journal at rest: a table over `sweep.eccentricity` only, see
-//! [`crate::family::multirecess`]) or a running speed (`operating.speed-rpm`, or
-//! `sweep.speed-rpm` with `load-n`).
+//! purely hydrostatic bearing (journal at rest: a table over `sweep.eccentricity`, with
+//! `sweep.frequency-hz` as its only frequency axis, see [`crate::family::multirecess`]) or a
+//! running speed (`operating.speed-rpm`, or `sweep.speed-rpm` with `load-n`, where 0 is a
+//! point at rest beside the running ones).
 
 use super::common::{self, Range};
 use super::ranges::{self, Bounds};

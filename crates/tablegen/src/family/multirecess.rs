@@ -20,7 +20,11 @@
 //! physical values are columns of their own, with the names the dimensional columns of a
 //! running table have (`load_n`, `kxx_n_per_m` .., `cxx_n_s_per_m` .., `hmin_m`, `pmax_pa`,
 //! `friction_power_w`, `flow_in_m3_per_s`, `eccentricity_m`): the coefficients at zero
-//! frequency. `K = k C / W`, `hmin`, `pmax`, eccentricity and attitude keep their
+//! frequency, or with `sweep.frequency-hz` per row at each excitation frequency
+//! ([`Extra::rows`]; `freq_ratio` is then NaN, undefined without a running speed).
+//! A speed axis through 0 has such rows at speed 0 beside the running ones (their
+//! dimensional columns take these extras' values: `assemble::family_values`).
+//! `K = k C / W`, `hmin`, `pmax`, eccentricity and attitude keep their
 //! definitions. Lund's stability at rest: no threshold (`wfr = 0`, `mcrit = inf`) where the
 //! physical coefficients have none; otherwise the whirl frequency ratio is infinite and the
 //! row fails.
