@@ -4,9 +4,10 @@
 //! `sweep.supply-pressure-pa`), the lubricant density and bulk modulus.
 //!
 //! The bearing is physical throughout: `[operating]` is required, with `speed-rpm = 0` for a
-//! purely hydrostatic bearing (journal at rest: a table over `sweep.eccentricity` only, see
-//! [`crate::family::multirecess`]) or a running speed (`operating.speed-rpm`, or
-//! `sweep.speed-rpm` with `load-n`).
+//! purely hydrostatic bearing (journal at rest: a table over `sweep.eccentricity`, with
+//! `sweep.frequency-hz` as its only frequency axis, see [`crate::family::multirecess`]) or a
+//! running speed (`operating.speed-rpm`, or `sweep.speed-rpm` with `load-n`, where 0 is a
+//! point at rest beside the running ones).
 
 use super::common::{self, Range};
 use super::ranges::{self, Bounds};
@@ -108,15 +109,22 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     if let Some(k) = ro.bulk_modulus_pa {
         ranges::BULK_MODULUS_PA.check("operating.bulk-modulus-pa", k)?;
     }
-    if s.raw
-        .sweep
-        .speed_rpm
-        .as_ref()
-        .is_some_and(|v| v.contains(&0.0))
-    {
+    // A speed axis through 0: hydrostatic rows at 0, hybrid rows above (the supply off
+    // and active pockets refuse it in their own rules).
+    let speeds_include_rest = (s.raw.sweep.speed_rpm.as_ref()).is_some_and(|v| v.contains(&0.0));
+    // Checked before a model is built at the first speed (whose error would name no key).
+    if let Some(v) = &s.raw.sweep.speed_rpm {
+        if let Some(n) = v.iter().find(|&&n| !(n >= 0.0) || !n.is_finite()) {
+            return Err(rule(
+                "sweep.speed-rpm",
+                format!("values must be positive (or 0: the journal at rest) and finite, got {n}"),
+            ));
+        }
+    }
+    if speeds_include_rest && s.raw.active_pockets.is_some() {
         return Err(rule(
             "sweep.speed-rpm",
-            "0 (the journal at rest) cannot share a speed axis with running speeds yet: a row's coefficients are dimensionless (B = b C Omega / W, 0 at rest) and the physical ones of a journal at rest have no column over a speed axis; tabulate the journal at rest in a table of its own (operating.speed-rpm = 0, over sweep.eccentricity)",
+            "0 (the journal at rest) is not available with active pockets: they need a running journal",
         ));
     }
     if at_rest {
@@ -140,11 +148,17 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
     if mirrored {
         bearing.first_center = -bearing.first_center;
     }
+    // The base model at the first running speed of an axis (its rows then equal those of a
+    // table at that speed alone), at rest only where no speed runs.
+    let first_running =
+        (s.raw.sweep.speed_rpm.as_ref()).and_then(|v| v.iter().copied().find(|&n| n != 0.0));
     let speed_rpm = if at_rest {
         Some(0.0)
     } else {
-        op.speed_rpm.or_else(|| s.first_speed())
+        op.speed_rpm.or(first_running).or_else(|| s.first_speed())
     };
+    // The excitation frequencies (Hz) of rows at rest, where the ratio has no meaning.
+    let rest_frequency_hz = s.raw.sweep.frequency_hz.clone().unwrap_or_default();
     let base = MrOperating {
         diameter_m: op.diameter_m,
         length_m: op.length_m,
@@ -164,6 +178,8 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
         supply_pressure_pa: supply_axis,
         design_supply_pa: design_pa,
         at_rest,
+        speeds_include_rest,
+        rest_frequency_hz,
         mirrored,
         description,
     }))
@@ -403,12 +419,11 @@ fn rest_rules(s: &Section) -> Result<(), ConfigError> {
         ("sweep.sommerfeld", sw.sommerfeld.is_some()),
         ("sweep.load-n", sw.load_n.is_some()),
         ("sweep.frequency-ratio", sw.frequency_ratio.is_some()),
-        ("sweep.frequency-hz", sw.frequency_hz.is_some()),
     ] {
         if given {
             return Err(rule(
                 key,
-                "not available at rest (operating.speed-rpm = 0): a hydrostatic table is over sweep.eccentricity, with the static (zero-frequency) coefficients",
+                "not available at rest (operating.speed-rpm = 0): a hydrostatic table is over sweep.eccentricity, with the coefficients at zero frequency or at the excitation frequencies of sweep.frequency-hz",
             ));
         }
     }
