@@ -73,12 +73,7 @@ fn describe(name: &str) -> String {
 /// values) are a prefix of those of a shard that did ([`crate::merge`] fills in the rest).
 pub fn annotate(table: &mut Table, refinement: &Refinement, est: &Estimates, nf: usize) {
     let nf = nf.max(1);
-    let n_extras = est
-        .errors
-        .iter()
-        .flatten()
-        .next()
-        .map_or(0, |e| e.extras.len());
+    let n_extras = family_extras(table);
     let mut known = Vec::new();
     let names: Vec<String> = table.quantities.iter().map(|q| q.name.clone()).collect();
     for (k, name) in STATIC_NAMES.iter().enumerate() {
@@ -118,8 +113,14 @@ pub fn annotate(table: &mut Table, refinement: &Refinement, est: &Estimates, nf:
         .map(|q| q.name.clone())
         .collect();
     for (k, name) in extra_names.iter().enumerate() {
+        // By name: points may carry different extras (rows at rest beside running ones,
+        // whose extras also supply columns of the table: assemble::family_values).
         let v = per_row(table, est, nf, &|e, _| {
-            e.extras.get(k).map_or(f64::NAN, |x| x.1)
+            match e.extras.get(k) {
+                Some(x) if x.0 == *name => Some(x.1),
+                _ => e.extras.iter().find(|x| x.0 == *name).map(|x| x.1),
+            }
+            .unwrap_or(f64::NAN)
         });
         extras.push(quantity(
             format!("{ERR_PREFIX}{name}"),
@@ -135,6 +136,38 @@ pub fn annotate(table: &mut Table, refinement: &Refinement, est: &Estimates, nf:
     table
         .attributes
         .push((ERROR_ESTIMATE_ATTRIBUTE.into(), RULE.into()));
+}
+
+/// The number of the family's HDF5-only values at the end of `table`'s quantities: those
+/// after the last of the quantities every journal table has (the dimensionless and
+/// dimensional columns). Counted on the table, not on a point's extras: a point's extras
+/// may also supply columns of the table (a multirecess row at rest gives its physical
+/// coefficients so), and those are no HDF5-only values.
+fn family_extras(table: &Table) -> usize {
+    use crate::assemble::{columns, dimensional};
+    let standard = |n: &str| {
+        columns::STATIC_COLUMNS.iter().any(|c| c.name == n)
+            || columns::COEFF_COLUMNS.iter().any(|c| c.name == n)
+            || dimensional::STATIC.iter().any(|c| c.name == n)
+            || dimensional::COEFFICIENTS.iter().any(|c| c.0 == n)
+            || [
+                "sommerfeld",
+                "eccentricity",
+                "freq_ratio",
+                "frequency_hz",
+                "load_n",
+                "speed_rpm",
+                "wfr",
+                "mcrit",
+            ]
+            .contains(&n)
+    };
+    table
+        .quantities
+        .iter()
+        .rev()
+        .take_while(|q| !standard(&q.name))
+        .count()
 }
 
 /// `"129 x 65"`.
