@@ -88,6 +88,32 @@ impl Dimensionless {
 
 /// Couette flow of the end rows' half volumes (ambient pressure, full film) through a pad's
 /// trailing edge, whole film.
+/// Add one domain's force, its stiffness and damping from the perturbation pressures
+/// (`(displacement, velocity)` per journal coordinate x, y), friction and peak pressure to
+/// `out`: the same for a Swift-Stieber and a mass-conserving film.
+fn add_film<'a>(
+    out: &mut PointSolution,
+    grid: &Grid,
+    force: [f64; 2],
+    perturbations: impl Iterator<Item = (&'a [f64], &'a [f64])>,
+    film: &Field,
+    p: &[f64],
+) {
+    out.force[0] += force[0];
+    out.force[1] += force[1];
+    for (j, (displacement, velocity)) in perturbations.enumerate() {
+        // k_ij = -dF_i/dq_j = sum (dp/dq_j) n_i dA, n = (cos, sin).
+        let fd = integrate::force(grid, displacement);
+        let fv = integrate::force(grid, velocity);
+        for i in 0..2 {
+            out.stiffness[i][j] -= fd[i];
+            out.damping[i][j] -= fv[i];
+        }
+    }
+    out.friction += integrate::friction(grid, film, p);
+    out.peak_pressure = out.peak_pressure.max(integrate::peak(p));
+}
+
 fn end_rows_couette_out(grid: &Grid, h: &Field) -> f64 {
     let (nz, nft) = (grid.nz(), grid.n_theta_faces());
     let last = nft - 1;
@@ -177,21 +203,12 @@ impl Model {
         };
         for s in &sols {
             let grid = s.grid();
-            let fs = s.force();
-            out.force[0] += fs[0];
-            out.force[1] += fs[1];
             let [dhx, dhy] = journal_derivatives(grid);
             let pert = s.perturb(&[&dhx, &dhy])?;
-            for (j, pj) in pert.iter().enumerate() {
-                let fd = integrate::force(grid, &pj.displacement);
-                let fv = integrate::force(grid, &pj.velocity);
-                for i in 0..2 {
-                    out.stiffness[i][j] -= fd[i];
-                    out.damping[i][j] -= fv[i];
-                }
-            }
-            out.friction += integrate::friction(grid, s.film(), &s.p);
-            out.peak_pressure = out.peak_pressure.max(integrate::peak(&s.p));
+            let fields = pert
+                .iter()
+                .map(|pj| (&pj.displacement[..], &pj.velocity[..]));
+            add_film(&mut out, grid, s.force(), fields, s.film(), &s.p);
             // The flow the groove supplies through the leading edge, every row (the end rows'
             // half volumes carry Couette flow at ambient pressure), as for Swift-Stieber; what
             // does not leave through the trailing edge leaves through the ends.
@@ -257,22 +274,12 @@ impl Model {
         s: &StaticSolution,
     ) -> Result<(), GeometryError> {
         let grid = s.grid();
-        let fs = s.force();
-        out.force[0] += fs[0];
-        out.force[1] += fs[1];
         let [dhx, dhy] = journal_derivatives(grid);
         let pert = s.perturb(&[&dhx, &dhy])?;
-        for (j, pj) in pert.iter().enumerate() {
-            // k_ij = -dF_i/dq_j = sum (dp/dq_j) n_i dA, n = (cos, sin).
-            let fd = integrate::force(grid, &pj.displacement);
-            let fv = integrate::force(grid, &pj.velocity);
-            for i in 0..2 {
-                out.stiffness[i][j] -= fd[i];
-                out.damping[i][j] -= fv[i];
-            }
-        }
-        out.friction += integrate::friction(grid, s.film(), &s.p);
-        out.peak_pressure = out.peak_pressure.max(integrate::peak(&s.p));
+        let fields = pert
+            .iter()
+            .map(|pj| (&pj.displacement[..], &pj.velocity[..]));
+        add_film(out, grid, s.force(), fields, s.film(), &s.p);
         let [lo, hi] = integrate::side_flow(grid, s.film(), &s.p, d.solver.axial_coeff());
         out.flow_side += lo + hi;
         out.flow_in += self.inflow(s, out.x, out.y);
