@@ -512,21 +512,20 @@ pub fn check_cavitation(
     if model != CavitationModel::Jfo {
         return Ok(());
     }
-    let Some(journal) = crate::family::journal::Journal::of(family) else {
-        let what = if family.active().is_some() {
-            "active lubrication ([active])".to_string()
+    if let Err(why) = family.mass_conserving() {
+        let why = if why.is_empty() {
+            let what = if family.active().is_some() {
+                "active lubrication ([active])".to_string()
+            } else {
+                format!("bearing.type = \"{kind}\"")
+            };
+            format!("is implemented for fixed-geometry journal bearings only (type = \"plain\" with grooves or a partial arc, \"lobed\"), not yet for {what}; use \"reynolds\"")
         } else {
-            format!("bearing.type = \"{kind}\"")
+            why
         };
         return Err(rule(
             "solver.cavitation",
-            format!("\"jfo\" (mass-conserving) is implemented for fixed-geometry journal bearings only (type = \"plain\" with grooves or a partial arc, \"lobed\"), not yet for {what}; use \"reynolds\""),
-        ));
-    };
-    if !matches!(journal.bearing.layout, bearing_geometry::Layout::Lands(_)) {
-        return Err(rule(
-            "solver.cavitation",
-            "\"jfo\" (mass-conserving) needs an oil supply, and an ungrooved 360-degree film has none: with ambient ends its only steady mass-conserving state is a dry film; give bearing.grooves or bearing.partial-arc, or use \"reynolds\"",
+            format!("\"jfo\" (mass-conserving) {why}"),
         ));
     }
     let key = match frequency {

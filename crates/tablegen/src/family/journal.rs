@@ -60,6 +60,13 @@ impl Family for Journal {
         self.bearing.length_to_diameter
     }
 
+    fn mass_conserving(&self) -> Result<(), String> {
+        if !matches!(self.bearing.layout, Layout::Lands(_)) {
+            return Err("needs an oil supply, and an ungrooved 360-degree film has none: with ambient ends its only steady mass-conserving state is a dry film; give bearing.grooves or bearing.partial-arc, or use \"reynolds\"".into());
+        }
+        Ok(())
+    }
+
     fn film_domains(&self, _n_speeds: usize) -> FilmDomains {
         let per_model = match &self.bearing.layout {
             Layout::Lands(lands) => lands.len(),

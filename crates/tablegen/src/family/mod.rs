@@ -118,6 +118,13 @@ pub trait Family: Send + Sync + std::fmt::Debug {
     fn row_template(&self) -> Option<PointRow> {
         None
     }
+    /// Whether the family's solver takes mass-conserving (JFO) cavitation
+    /// (`solver.cavitation = "jfo"`). `Err` with the reason when it does not: a sentence that
+    /// completes "\"jfo\" (mass-conserving) ...", or an empty one for "not implemented yet
+    /// for this bearing type" (the default; a family that implements JFO overrides this).
+    fn mass_conserving(&self) -> Result<(), String> {
+        Err(String::new())
+    }
     /// The film domains its solver will build for a table over `n_speeds` running speeds
     /// (0: not a table over speed).
     fn film_domains(&self, n_speeds: usize) -> FilmDomains;
