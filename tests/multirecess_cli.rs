@@ -260,3 +260,76 @@ fn a_speed_axis_through_zero_is_hydrostatic_at_zero() {
         .expect_stderr(&["sweep.speed-rpm", "only a multirecess bearing runs at rest"]);
     assert!(!tmp.path().join("out").exists() || file_names(&tmp.path().join("out")).is_empty());
 }
+
+/// The value of `key = [[...], ...]` in an exported ROSS TOML: the rows of the matrix.
+fn ross_matrix(text: &str, key: &str) -> Vec<Vec<f64>> {
+    let line = text
+        .lines()
+        .find(|l| l.starts_with(&format!("{key} = ")))
+        .unwrap_or_else(|| panic!("no {key} in the export"));
+    let body = line.split_once(" = ").unwrap().1.trim();
+    body.trim_start_matches("[[")
+        .trim_end_matches("]]")
+        .split("], [")
+        .map(|row| row.split(", ").map(|v| v.parse().unwrap()).collect())
+        .collect()
+}
+
+/// The ROSS export of a table over a speed axis through 0 (issue 12): the speed 0 is kept
+/// (the rows at rest carry physical coefficients at their excitation frequencies), and the
+/// exported coefficients at rest are the table's, in ROSS's frame (kxx_ross = kyy_table,
+/// cxx_ross = cyy_table). A table over freq_ratio refuses speed 0, naming why.
+#[test]
+fn a_table_through_rest_exports_to_ross_with_its_rows_at_rest() {
+    let text = config("multirecess_rest_and_running.toml");
+    let (r, tmp) = sweep_text(&text, "multirecess_rest_and_running");
+    r.expect_code(0);
+    let table = tmp.path().join("out/multirecess_rest_and_running.h5");
+    let out = tmp.path().join("ross.toml");
+    let args = |load: &str, out: &Path| {
+        vec![
+            "export".into(),
+            "ross".into(),
+            table.clone().into_os_string(),
+            "--load-n".into(),
+            load.into(),
+            "-o".into(),
+            out.as_os_str().to_owned(),
+        ]
+    };
+    run(args("2000", &out)).expect_code(0);
+    let ross = fs::read_to_string(&out).unwrap();
+    assert!(ross.contains("speed = [0.0, "), "{ross}");
+    let csv = rows(&tmp.path().join("out/multirecess_rest_and_running.csv"));
+    let rest: Vec<_> = csv
+        .iter()
+        .filter(|r| value(r, "speed_rpm") == 0.0 && value(r, "load_n") == 2000.0)
+        .collect();
+    assert_eq!(rest.len(), 3);
+    let kxx = ross_matrix(&ross, "kxx");
+    let cxx = ross_matrix(&ross, "cxx");
+    for (fi, r) in rest.iter().enumerate() {
+        close(kxx[0][fi], value(r, "kyy_n_per_m"), 1e-12, "kxx at rest");
+        close(cxx[0][fi], value(r, "cyy_n_s_per_m"), 1e-12, "cxx at rest");
+    }
+    let other = tmp.path().join("ross_ratio.toml");
+    let grooved = config("grooved_ld05_speed_load.toml")
+        .replace("frequency-hz = [50.0]", "frequency-ratio = [0.5, 1.0]");
+    let (r, gtmp) = sweep_text(&grooved, "grooved_ld05_speed_load");
+    r.expect_code(0);
+    run([
+        "export".as_ref(),
+        "ross".as_ref(),
+        gtmp.path()
+            .join("out/grooved_ld05_speed_load.h5")
+            .as_os_str(),
+        "--speed-rpm".as_ref(),
+        "0,1000".as_ref(),
+        "--load-n".as_ref(),
+        "2000".as_ref(),
+        "-o".as_ref(),
+        other.as_os_str(),
+    ])
+    .expect_code(2)
+    .expect_stderr(&["speed 0 rpm", "freq_ratio"]);
+}

@@ -631,6 +631,12 @@ fn brief(v: &[f64]) -> String {
 /// How the coefficients depend on frequency, for the file's comment and the summary.
 fn frequency_text(export: &ross::RossBearing, table: &GridTable) -> (String, String) {
     match (&export.frequency_rad_s, export.freq_ratio) {
+        (Some(f), _) if table.axis(ross::FREQUENCY_HZ).is_some() => (
+            "coefficients: len(speed) x len(frequency), each at its excitation frequency (the \
+             table's frequency_hz axis)"
+                .to_string(),
+            format!("  frequencies {} rad/s", brief(f)),
+        ),
         (Some(f), _) => (
             "coefficients: len(speed) x len(frequency), each at freq_ratio = frequency / speed"
                 .to_string(),
@@ -712,7 +718,12 @@ fn ross_comment(
     let _ = writeln!(comment, "Sommerfeld numbers: {}", list(&export.sommerfeld));
     let _ = writeln!(
         comment,
-        "units: speed and frequency rad/s, k N/m, c N s/m; k = K W / C, c = B W / (C Omega)"
+        "units: speed and frequency rad/s, k N/m, c N s/m; k = K W / C, c = B W / (C Omega){}",
+        if export.speed_rpm.contains(&0.0) {
+            " (at speed 0, the journal at rest, the table's physical coefficients)"
+        } else {
+            ""
+        }
     );
     let _ = writeln!(
         comment,

@@ -141,7 +141,10 @@ fn frequency_plan(
     }
 }
 
-/// The sorted speeds of a request (the `speed_rpm` values by default).
+/// The sorted speeds of a request (the `speed_rpm` values by default). Speed 0 (the
+/// journal at rest: a hydrostatic bearing) is allowed only for a table over
+/// `frequency_hz`, whose rows at rest carry physical coefficients at their excitation
+/// frequency; a `freq_ratio` has no frequency at rest.
 fn request_speeds(table: &GridTable, req: &SpeedLoadRequest) -> Result<Vec<f64>, RossError> {
     let mut speeds = if req.speeds_rpm.is_empty() {
         table
@@ -151,10 +154,19 @@ fn request_speeds(table: &GridTable, req: &SpeedLoadRequest) -> Result<Vec<f64>,
     } else {
         req.speeds_rpm.clone()
     };
-    if let Some(v) = speeds.iter().find(|v| !(**v > 0.0) || !v.is_finite()) {
+    let at_rest_allowed = table.axis(FREQUENCY_HZ).is_some();
+    if let Some(v) = speeds.iter().find(|v| !(**v >= 0.0) || !v.is_finite()) {
         return Err(RossError::BadSpeeds(format!(
-            "speeds must be positive and finite, got {v} rpm"
+            "speeds must be finite and >= 0, got {v} rpm"
         )));
+    }
+    if !at_rest_allowed && speeds.contains(&0.0) {
+        return Err(RossError::BadSpeeds(
+            "speed 0 rpm: this table's excitation axis is freq_ratio (excitation / running \
+             speed), which has no value at rest; give positive speeds (--speed-rpm), or sweep \
+             the config over sweep.frequency-hz"
+                .into(),
+        ));
     }
     speeds.sort_by(f64::total_cmp);
     if let Some(w) = speeds.windows(2).find(|w| w[0] == w[1]) {
