@@ -66,19 +66,19 @@ pub struct TiltingPadSolution {
 /// One pad's film solution and linearization (see `TiltingPadModel::pad_block`).
 pub(super) struct PadBlock {
     /// The pad's lumped port responses, when asked for and the pad has orifices.
-    port: Option<PadPort>,
+    pub(super) port: Option<PadPort>,
     /// The coordinates the pad's film depends on (global numbering).
-    dofs: Vec<usize>,
+    pub(super) dofs: Vec<usize>,
     /// Generalized forces, film stiffness and damping over `dofs`.
     pub(super) q: Vec<f64>,
     pub(super) k: DMatrix<f64>,
-    b: DMatrix<f64>,
-    friction: f64,
-    peak: f64,
-    flow_in: f64,
-    flow_side: f64,
+    pub(super) b: DMatrix<f64>,
+    pub(super) friction: f64,
+    pub(super) peak: f64,
+    pub(super) flow_in: f64,
+    pub(super) flow_side: f64,
     pub(super) factorizations: usize,
-    settled: bool,
+    pub(super) settled: bool,
     pub(super) active: Vec<bool>,
 }
 
@@ -238,6 +238,9 @@ impl TiltingPadModel {
         };
         if state == FilmState::Diverging {
             return Ok(unloaded_block(grid, &h, der.dofs));
+        }
+        if let (Some(jfo), FilmState::Loaded) = (&self.jfo, state) {
+            return super::jfo::jfo_block(&jfo[i], &h, der, warm);
         }
         // A uniform film: no static pressure for any cavitation model; its linearization is
         // the full film's, Couette and squeeze terms on every node (see `uniform_film`).

@@ -180,15 +180,15 @@ impl TiltingPadModel {
         let mut fact = 0;
         for tilted in [true, false] {
             let r = self.coupled(target, self.start_near(e0, tilted), opts, &mut fact);
-            if r.is_ok() {
-                return r;
+            if let Ok(s) = r {
+                return self.hold_pressure_free(s);
             }
         }
         if let Ok(s) = self.by_continuation(target, &|e| self.start_near(e, false), opts, &mut fact)
         {
-            return Ok(s);
+            return self.hold_pressure_free(s);
         }
-        fallback(nested(&mut fact))
+        fallback(nested(&mut fact)).and_then(|s| self.hold_pressure_free(s))
     }
 }
 

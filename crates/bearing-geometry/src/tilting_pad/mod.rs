@@ -11,6 +11,8 @@
 //! - [`equilibrium`]: journal and pads in static equilibrium (the coupled Newton iteration
 //!   in `coupled`, the pads' unloaded state in `transition`);
 //! - [`reduction`]: the pad coordinates condensed per frequency;
+//! - [`jfo`]: mass-conserving (JFO) pad films, their harmonic linearization and cavities
+//!   (docs/jfo-tilting-pad.md);
 //! - [`direct`]: an independent dense check of the actuation's superposition.
 
 pub mod bearing;
@@ -20,6 +22,7 @@ mod coupled;
 pub mod direct;
 pub mod equilibrium;
 mod injected;
+pub mod jfo;
 pub mod kinematics;
 mod legacy;
 pub mod model;

@@ -21,6 +21,10 @@ pub struct TiltingPadModel {
     pub(super) cavitation: Cavitation,
     pub(super) dynamics: Vec<PadDynamics>,
     pub(super) dofs: Coordinates,
+    /// Per pad, the mass-conserving (JFO) solver sharing its Reynolds solver's pattern (a
+    /// model built with [`TiltingPadModel::new_mass_conserving`]; `None`: Swift-Stieber or
+    /// Gumbel by `cavitation`).
+    pub(super) jfo: Option<Vec<reynolds_core::jfo::Jfo>>,
 }
 
 impl TiltingPadModel {
@@ -64,6 +68,7 @@ impl TiltingPadModel {
             injection,
             cavitation,
             dofs: Coordinates::of(bearing),
+            jfo: None,
         })
     }
 
