@@ -86,13 +86,6 @@ fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
             vec!["solver.cavitation", "ungrooved 360-degree", "supply"],
         ),
         (
-            with_jfo("tpjb_4pad_lbp.toml"),
-            vec![
-                "solver.cavitation",
-                "not yet for bearing.type = \"tilting-pad\"",
-            ],
-        ),
-        (
             with_jfo("multirecess_orifice.toml"),
             vec![
                 "solver.cavitation",
@@ -101,7 +94,7 @@ fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
         ),
         (
             with_jfo("active_tpjb_4pad_lbp.toml"),
-            vec!["solver.cavitation", "not yet for active lubrication"],
+            vec!["solver.cavitation", "not implemented yet for active lubrication ([active])"],
         ),
         (
             three_lobe_at_rest,

@@ -2,15 +2,25 @@
 //! coefficients reduced over the pad coordinates at each excitation frequency; with
 //! `[active]`, the actuation of [`crate::actuation`] on its pads. Grooved and lobed bearings
 //! with `[active]` come here too, their lands as locked pads (the actuation acts on pads).
+//!
+//! With `solver.cavitation = "jfo"` (passive bearings only) the pads' films are
+//! mass-conserving with flooded leading edges ([`TiltingPadModel::new_mass_conserving`],
+//! docs/jfo-tilting-pad.md): each row holds the reduction of the harmonic film impedance at
+//! its excitation frequency (the cavity's storage included), and the point's HDF5 values add
+//! each pad's cavity and outflow ([`jfo_extras`]).
 
 use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
+use crate::config::CavitationModel;
 use crate::table::Axis;
 use crate::whirl::whirl_fixed_point;
 use bearing_geometry::groups;
 use bearing_geometry::stability::{lund_stability, Stability};
+use bearing_geometry::tilting_pad::jfo::{couette_out, trailing_outflow};
 use bearing_geometry::{
-    Dimensionless, GeometryError, Pivot, TiltingPadBearing, TiltingPadModel, TiltingPadSolution,
+    Dimensionless, GeometryError, Pivot, Reduced, TiltingPadBearing, TiltingPadModel,
+    TiltingPadSolution,
 };
+use reynolds_core::jfo::JfoSolution;
 
 /// The mirror image y -> -y of a bearing's pads (each pad keeps its number): a pad from `a`
 /// to `b` with its pivot at `p` becomes one from `-b` to `-a` with its pivot at `-p`.
@@ -71,7 +81,10 @@ impl TiltingPad {
             if let (Some(ph), Some(w)) = (&mut b.physical, speed_rad_s) {
                 ph.speed_rad_s = w;
             }
-            let m = TiltingPadModel::new(&b, ctx.grid, ctx.cavitation)?;
+            let m = match ctx.cavitation_model {
+                CavitationModel::Jfo => TiltingPadModel::new_mass_conserving(&b, ctx.grid)?,
+                CavitationModel::Pressure(c) => TiltingPadModel::new(&b, ctx.grid, c)?,
+            };
             if self.supply_pressure_pa.is_empty() {
                 models.push(m);
             } else {
@@ -112,6 +125,13 @@ impl Family for TiltingPad {
 
     fn active(&self) -> Option<&bearing_geometry::ActiveLubrication> {
         self.bearing.active.as_ref()
+    }
+
+    fn mass_conserving(&self) -> Result<(), String> {
+        if self.bearing.active.is_some() {
+            return Err("is not implemented yet for active lubrication ([active]); use \"reynolds\"".into());
+        }
+        Ok(())
     }
 
     fn equilibrium_axes(&self) -> Vec<Axis> {
@@ -203,7 +223,13 @@ impl PointSolver for TiltingSolver<'_> {
             Target::Eccentricity(e) => model.at_eccentricity(e, newton)?,
             Target::Sommerfeld(s) => model.at_sommerfeld(s, newton)?,
         };
-        let mut row = tilting_row(model, &sol, &point.frequency_ratio);
+        if model.is_mass_conserving() {
+            let (row, f) = jfo_row(model, &sol, &point.frequency_ratio)?;
+            return Ok((row, sol.factorizations + f));
+        }
+        let mut row = tilting_row(model, &sol, &point.frequency_ratio, &mut |f| {
+            Ok(sol.reduced(f))
+        })?;
         if sol.ports.is_some() {
             crate::actuation::active_rows(
                 model,
@@ -223,24 +249,30 @@ fn odd(coordinate: &str) -> bool {
     coordinate == "y" || coordinate.starts_with("tilt")
 }
 
-/// The table row of a tilting-pad equilibrium: reduced coefficients per frequency, the
-/// synchronous ones as the headline, Lund's stability at the whirl frequency found by
-/// fixed-point iteration (PHYSICS.md), and the full matrices and pad states for HDF5.
-fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64]) -> PointRow {
+/// The table row of a tilting-pad equilibrium: reduced coefficients per frequency (`reduced`
+/// at each frequency ratio), the synchronous ones as the headline, Lund's stability at the
+/// whirl frequency found by fixed-point iteration (PHYSICS.md), and the full matrices and pad
+/// states for HDF5.
+fn tilting_row(
+    model: &TiltingPadModel,
+    sol: &TiltingPadSolution,
+    freqs: &[f64],
+    reduced: &mut dyn FnMut(f64) -> Result<Reduced, GeometryError>,
+) -> Result<PointRow, GeometryError> {
     let w = sol.load();
     let scale = |m: [[f64; 2]; 2]| m.map(|r| r.map(|v| v / w));
     let per_frequency = freqs
         .iter()
         .map(|&f| {
-            let r = sol.reduced(f);
-            (scale(r.k), scale(r.b))
+            let r = reduced(f)?;
+            Ok((scale(r.k), scale(r.b)))
         })
-        .collect();
-    let sync = sol.reduced(1.0);
+        .collect::<Result<Vec<_>, GeometryError>>()?;
+    let sync = reduced(1.0)?;
     let (k, c) = (scale(sync.k), scale(sync.b));
     // Whirl frequency ratio: the coefficients at w = wfr Omega, to a fixed point.
     let stability = whirl_fixed_point(lund_stability(&k, &c), &mut |f| {
-        let r = sol.reduced(f);
+        let r = reduced(f)?;
         Ok(lund_stability(&scale(r.k), &scale(r.b)))
     })
     .unwrap_or(Stability {
@@ -330,11 +362,99 @@ fn tilting_row(model: &TiltingPadModel, sol: &TiltingPadSolution, freqs: &[f64])
             }
         }
     }
-    PointRow {
+    Ok(PointRow {
         statics,
         per_frequency,
         stability: Vec::new(),
         saturated: Vec::new(),
         extras,
+    })
+}
+
+/// The table row of a mass-conserving equilibrium `sol`: [`tilting_row`] with the reduction
+/// of the harmonic film impedance at each frequency ratio (positive: the plan refuses 0),
+/// the synchronous one as the headline and at the whirl iterations, and each pad's cavity and
+/// outflow ([`jfo_extras`]). Returns the factorizations beyond the equilibrium's: the pads'
+/// JFO solves at the equilibrium and one complex LU per loaded pad per evaluation.
+fn jfo_row(
+    model: &TiltingPadModel,
+    sol: &TiltingPadSolution,
+    freqs: &[f64],
+) -> Result<(PointRow, usize), GeometryError> {
+    let films = model.mass_conserving_films(sol)?;
+    let mut factorizations: usize = films
+        .iter()
+        .map(|f| f.iterations + f.cold_start_factorizations)
+        .sum();
+    let loaded = sol.unloaded.iter().filter(|&&u| !u).count();
+    let mut row = tilting_row(model, sol, freqs, &mut |f| {
+        factorizations += loaded;
+        Ok(model.mass_conserving_harmonic(sol, &films, f)?.reduced(f))
+    })?;
+    row.extras.extend(jfo_extras(model.bearing(), &films));
+    Ok((row, factorizations))
+}
+
+/// Each pad's cavity on the mid-plane row and the oil it carries out (HDF5 only), pad `k`
+/// numbered from 1 in the bearing's order, as for the lands of the journal family
+/// (docs/jfo.md, "Tables"):
+///
+/// - `cavity_start_deg_k`, `cavity_end_deg_k`: the angle (deg, from x in the direction of
+///   rotation, in the pad's own range, whose start lies in [0, 360)) of the first cavitated
+///   node of the row nearest the mid-plane, and of the first full-film node after it (the
+///   reformation), or the trailing edge where the cavity runs into it. Node angles, to one
+///   cell. Without a cavity on that row both are the trailing edge's angle.
+/// - `flow_out_k`: the flow leaving through the pad's trailing edge, liquid share only, in the
+///   group of `flow_in` (Q / (R C N L)).
+/// - `film_fraction_out_k`: that flow over the Couette flow of a full film through the same
+///   edge: the mean film fraction carried out (the oil a thermal model mixes).
+pub fn jfo_extras(bearing: &TiltingPadBearing, films: &[JfoSolution]) -> Vec<Extra> {
+    let mut extras = Vec::new();
+    for (k, (s, pad)) in films.iter().zip(&bearing.pads).enumerate() {
+        let grid = s.grid();
+        let (nt, nz) = (grid.nt(), grid.nz());
+        let z = grid.z();
+        let mid = (0..nz)
+            .min_by(|&a, &b| z[a].abs().total_cmp(&z[b].abs()))
+            .unwrap_or(0);
+        let cavitated = s.cavitated_nodes();
+        let row: Vec<bool> = (0..nt).map(|i| cavitated[grid.idx(i, mid)]).collect();
+        let first = row.iter().position(|&c| c).unwrap_or(nt - 1);
+        let after = (first..nt).find(|&i| !row[i]).unwrap_or(nt - 1);
+        let shift = 360.0 * (pad.start.to_degrees() / 360.0).floor();
+        let deg = |i: usize| grid.theta()[i].to_degrees() - shift;
+        let out = trailing_outflow(s);
+        let n = k + 1;
+        extras.push(
+            Extra::new(
+                format!("cavity_start_deg_{n}"),
+                "deg",
+                format!("JFO: angle of the first cavitated node of pad {n} on the row nearest the mid-plane (the trailing edge's angle without a cavity there)"),
+                deg(first),
+            )
+            .odd_if(true),
+        );
+        extras.push(
+            Extra::new(
+                format!("cavity_end_deg_{n}"),
+                "deg",
+                format!("JFO: angle of the first full-film node after the cavity of pad {n} on the row nearest the mid-plane (reformation), or of its trailing edge"),
+                deg(after),
+            )
+            .odd_if(true),
+        );
+        extras.push(Extra::new(
+            format!("flow_out_{n}"),
+            "1",
+            format!("JFO: flow leaving pad {n} through its trailing edge (liquid share), Q / (R C N L)"),
+            groups::inlet_flow_group(out),
+        ));
+        extras.push(Extra::new(
+            format!("film_fraction_out_{n}"),
+            "1",
+            format!("JFO: flow leaving pad {n} through its trailing edge over the Couette flow of a full film there (mean film fraction carried out)"),
+            out / couette_out(grid, s.film(), false),
+        ));
     }
+    extras
 }
