@@ -287,3 +287,59 @@ impl TiltingPadModel {
         Ok(out)
     }
 }
+
+impl TiltingPadModel {
+    /// The generalized JFO film forces `Q_q = sum p dh/dq dA` at state `u` with the
+    /// coordinates moving at `rate` (`dq/dtau`), every pad solved cold (its film rate
+    /// `sum_r dh/dq_r rate_r`, quasi-static squeeze term): the nonlinear forces whose central
+    /// differences in `u` and `rate` the film stiffness and damping of
+    /// [`TiltingPadModel::at_state`] are (docs/jfo-tilting-pad.md, "Validation").
+    pub fn mass_conserving_forces(
+        &self,
+        u: &[f64],
+        rate: &[f64],
+    ) -> Result<Vec<f64>, GeometryError> {
+        let jfo = self.jfo_solvers()?;
+        let nd = self.dofs.len();
+        if u.len() != nd || rate.len() != nd {
+            return Err(GeometryError::Invalid(format!(
+                "state and rate need {nd} coordinates, got {} and {}",
+                u.len(),
+                rate.len()
+            )));
+        }
+        let (tilts, radial) = self.dofs.unpack(u);
+        let mut q = vec![0.0; nd];
+        for (i, pad) in self.bearing.pads.iter().enumerate() {
+            let grid = jfo[i].grid();
+            let h = pad.film(grid, u[0], u[1], tilts[i], radial[i]);
+            let der = self.dofs.pad_derivatives(i, pad, grid);
+            let combine = |get: fn(&Field) -> &Vec<f64>| -> Vec<f64> {
+                let mut v = vec![0.0; get(&der.fields[0]).len()];
+                for (f, &k) in der.fields.iter().zip(&der.dofs) {
+                    for (a, b) in v.iter_mut().zip(get(f)) {
+                        *a += rate[k] * b;
+                    }
+                }
+                v
+            };
+            let hdot = Field {
+                node: combine(|f| &f.node),
+                face_t: combine(|f| &f.face_t),
+                face_z: combine(|f| &f.face_z),
+            };
+            let s = jfo[i].solve(
+                &h,
+                Some(&hdot),
+                &Edges::ambient(),
+                &Supply::flooded(),
+                None,
+                &JfoOptions::default(),
+            )?;
+            for (f, &k) in der.fields.iter().zip(&der.dofs) {
+                q[k] += integrate::weighted_field(grid, &s.p, f);
+            }
+        }
+        Ok(q)
+    }
+}
