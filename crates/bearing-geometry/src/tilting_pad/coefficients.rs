@@ -237,7 +237,11 @@ impl TiltingPadModel {
             _ => pad.film(grid, x, y, tilt, radial),
         };
         if state == FilmState::Diverging {
-            return Ok(unloaded_block(grid, &h, der.dofs));
+            let mut blk = unloaded_block(grid, &h, der.dofs);
+            if self.jfo.is_some() {
+                blk.flow_side = super::jfo::diverging_side_flow(grid, &h);
+            }
+            return Ok(blk);
         }
         if let (Some(jfo), FilmState::Loaded) = (&self.jfo, state) {
             return super::jfo::jfo_block(&jfo[i], &h, der, warm);

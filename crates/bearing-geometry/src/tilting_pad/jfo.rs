@@ -198,6 +198,22 @@ pub fn trailing_outflow(s: &JfoSolution) -> f64 {
     s.mass_balance().outflow + couette_out(s.grid(), s.film(), true)
 }
 
+/// The side flow of a JFO film that diverges over the whole pad (no pressure anywhere): the
+/// balanced rows carry their leading edge's Couette flow through the cavity unchanged
+/// (`theta h` constant), so only the end rows (full film at ambient pressure) differ between
+/// what enters and what leaves: `sum (h_lead - h_trail) dz / 2` over them.
+pub(super) fn diverging_side_flow(grid: &Grid, h: &Field) -> f64 {
+    let (nz, nft) = (grid.nz(), grid.n_theta_faces());
+    let mut rows = vec![nz - 1];
+    if !grid.is_half() {
+        rows.push(0);
+    }
+    rows.iter()
+        .map(|&j| 0.5 * grid.dz(j) * (h.face_t[j * nft] - h.face_t[nft - 1 + j * nft]))
+        .sum::<f64>()
+        * grid.mirror()
+}
+
 /// Couette flow of a full film through the trailing edge: of the end rows only (`ends`), or
 /// of every row.
 pub fn couette_out(grid: &Grid, h: &Field, ends: bool) -> f64 {
