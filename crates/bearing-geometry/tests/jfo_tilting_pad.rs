@@ -132,6 +132,28 @@ fn five_pad_lbp_equals_swift_stieber_where_no_film_re_forms() {
                 assert!(peak > 0.0 && !j.unloaded[i], "S {s}: pad {}", i + 1);
             }
         }
+        // No film re-forms, so the cavity's storage does not reach the pressure: the harmonic
+        // response of each pressure-carrying film equals its quasi-static one (the shortcut
+        // of `mass_conserving_harmonic` for films factored by the Cholesky path).
+        for f in films.iter().filter(|f| f.p.iter().any(|&v| v > 0.0)) {
+            let gr = f.grid();
+            let dh = [
+                gr.sample_theta(&|t: f64| -t.cos()),
+                gr.sample_theta(&|t: f64| -t.sin()),
+            ];
+            let refs: Vec<_> = dh.iter().collect();
+            let qs = f.perturb(&refs).unwrap();
+            for w in [0.5, 2.0] {
+                let hr = f.harmonic(&refs, w).unwrap();
+                for (q, h) in qs.iter().zip(&hr) {
+                    let big = q.displacement.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    for (k, c) in h.pressure.iter().enumerate() {
+                        let d = (c.re - q.displacement[k]).hypot(c.im - w * q.velocity[k]);
+                        assert!(d < 1e-12 * big, "S {s}, w {w}: {:e}", d / big);
+                    }
+                }
+            }
+        }
         // The same discrete problem: both models at the JFO equilibrium's state.
         let u = state(&j);
         let lcp = LcpOptions::default();

@@ -78,7 +78,8 @@ impl TiltingPadModel {
     /// the same state). Its [`TiltingPadSolution::reduced`] at `omega` condenses the pads
     /// with them. Pads that are not loaded keep their quasi-static blocks (none for a
     /// diverging film, the full uniform film's at the transition). One complex sparse LU per
-    /// loaded pad.
+    /// loaded pad whose film re-forms inside it (factored by LU); the others' harmonic blocks
+    /// are their quasi-static ones, exactly (`quasi_static_block`).
     pub fn mass_conserving_harmonic(
         &self,
         sol: &TiltingPadSolution,
@@ -101,7 +102,11 @@ impl TiltingPadModel {
                 FilmState::Loaded => {
                     let s = &films[i];
                     let der = self.dofs.pad_derivatives(i, pad, s.grid());
-                    let (kp, bp) = harmonic_block(s, &der.fields, omega)?;
+                    let (kp, bp) = if s.factored_by_lu() {
+                        harmonic_block(s, &der.fields, omega)?
+                    } else {
+                        quasi_static_block(s, &der.fields)?
+                    };
                     (kp, bp, der.dofs)
                 }
                 _ => {
@@ -232,6 +237,28 @@ pub fn couette_out(grid: &Grid, h: &Field, ends: bool) -> f64 {
         .map(|&j| 0.5 * grid.dz(j) * h.face_t[last + j * nft])
         .sum::<f64>()
         * grid.mirror()
+}
+
+/// The quasi-static stiffness and damping of one pad's film over its coordinates (film
+/// derivatives `fields`), on the film's stored factorization. They are its harmonic ones at
+/// every frequency when no film re-forms inside the pad (the film was factored by the
+/// Cholesky path: no full node is fed by a cavitated one, so the full rows, which carry the
+/// pressure, do not see the cavity's storage; docs/jfo.md, "Linearization").
+fn quasi_static_block(
+    s: &JfoSolution,
+    fields: &[Field],
+) -> Result<(DMatrix<f64>, DMatrix<f64>), GeometryError> {
+    let grid = s.grid();
+    let refs: Vec<&Field> = fields.iter().collect();
+    let pert = s.perturb(&refs)?;
+    let n = fields.len();
+    let k = DMatrix::from_fn(n, n, |a, c| {
+        -integrate::weighted_field(grid, &pert[c].displacement, &fields[a])
+    });
+    let b = DMatrix::from_fn(n, n, |a, c| {
+        -integrate::weighted_field(grid, &pert[c].velocity, &fields[a])
+    });
+    Ok((k, b))
 }
 
 /// The harmonic stiffness `Re Z` and damping `Im Z / omega` of one pad's film over its

@@ -375,7 +375,8 @@ fn tilting_row(
 /// of the harmonic film impedance at each frequency ratio (positive: the plan refuses 0),
 /// the synchronous one as the headline and at the whirl iterations, and each pad's cavity and
 /// outflow ([`jfo_extras`]). Returns the factorizations beyond the equilibrium's: the pads'
-/// JFO solves at the equilibrium and one complex LU per loaded pad per evaluation.
+/// JFO solves at the equilibrium and one complex LU per evaluation for each loaded pad whose
+/// film re-forms inside it.
 fn jfo_row(
     model: &TiltingPadModel,
     sol: &TiltingPadSolution,
@@ -386,7 +387,13 @@ fn jfo_row(
         .iter()
         .map(|f| f.iterations + f.cold_start_factorizations)
         .sum();
-    let loaded = sol.unloaded.iter().filter(|&&u| !u).count();
+    // One complex LU per evaluation for each loaded pad whose film re-forms inside it (the
+    // others' harmonic blocks are their quasi-static ones).
+    let loaded = films
+        .iter()
+        .zip(&sol.unloaded)
+        .filter(|(f, &u)| !u && f.factored_by_lu())
+        .count();
     let mut row = tilting_row(model, sol, freqs, &mut |f| {
         factorizations += loaded;
         Ok(model.mass_conserving_harmonic(sol, &films, f)?.reduced(f))
