@@ -94,7 +94,10 @@ fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
         ),
         (
             with_jfo("active_tpjb_4pad_lbp.toml"),
-            vec!["solver.cavitation", "not implemented yet for active lubrication ([active])"],
+            vec![
+                "solver.cavitation",
+                "not implemented yet for active lubrication ([active])",
+            ],
         ),
         (
             three_lobe_at_rest,

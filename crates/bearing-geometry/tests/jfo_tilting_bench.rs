@@ -47,7 +47,10 @@ fn points(m: &TiltingPadModel, reps: usize, coefficients: bool) -> (f64, f64) {
         }
     }
     let n = (reps * SOMMERFELD.len()) as f64;
-    (t0.elapsed().as_secs_f64() / n, fact as f64 / SOMMERFELD.len() as f64)
+    (
+        t0.elapsed().as_secs_f64() / n,
+        fact as f64 / SOMMERFELD.len() as f64,
+    )
 }
 
 #[test]

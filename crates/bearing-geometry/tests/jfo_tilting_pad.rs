@@ -118,7 +118,11 @@ fn five_pad_lbp_equals_swift_stieber_where_no_film_re_forms() {
         // 180 deg), which the journal recedes from, is cavitated from its first interior node
         // to its trailing edge and carries nothing.
         for (i, f) in films.iter().enumerate() {
-            assert!(cavity_runs_to_trailing_edge(f), "S {s}: pad {} re-forms", i + 1);
+            assert!(
+                cavity_runs_to_trailing_edge(f),
+                "S {s}: pad {} re-forms",
+                i + 1
+            );
             assert!(!f.factored_by_lu(), "S {s}: pad {}", i + 1);
             let peak = f.p.iter().fold(0.0f64, |m, v| m.max(*v));
             if i == 2 && s < 2.0 {
@@ -167,7 +171,10 @@ fn five_pad_lbp_equals_swift_stieber_where_no_film_re_forms() {
             .iter()
             .zip(&sj.generalized_force)
             .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
-        assert!(dk < 1e-12 * scale && db < 1e-12 * scale, "S {s}: {dk:e} {db:e}");
+        assert!(
+            dk < 1e-12 * scale && db < 1e-12 * scale,
+            "S {s}: {dk:e} {db:e}"
+        );
         assert!(dq < 1e-12 * sa.load(), "S {s}: forces {dq:e}");
         for (x, y) in [
             (sa.friction, sj.friction),
@@ -178,17 +185,35 @@ fn five_pad_lbp_equals_swift_stieber_where_no_film_re_forms() {
         }
         // The equilibria, to the Newton tolerance (the top pad's tilt excepted: Swift-Stieber
         // leaves it anywhere in its pressure-free band, JFO holds it at g = 0).
-        assert!((a.x - j.x).abs() < 1e-8 && (a.y - j.y).abs() < 1e-8, "S {s}");
+        assert!(
+            (a.x - j.x).abs() < 1e-8 && (a.y - j.y).abs() < 1e-8,
+            "S {s}"
+        );
         for i in [0, 1, 3, 4] {
-            assert!((a.tilts[i] - j.tilts[i]).abs() < 1e-7, "S {s}: tilt {}", i + 1);
+            assert!(
+                (a.tilts[i] - j.tilts[i]).abs() < 1e-7,
+                "S {s}: tilt {}",
+                i + 1
+            );
         }
         for w in [0.5, 1.0, 2.0] {
-            let h = jf.mass_conserving_harmonic(&j, &films, w).unwrap().reduced(w);
+            let h = jf
+                .mass_conserving_harmonic(&j, &films, w)
+                .unwrap()
+                .reduced(w);
             let (d, sc) = reduced_diff(&a.reduced(w), &h);
-            assert!(d < 1e-8 * sc, "S {s}, w {w}: JFO vs Swift-Stieber {:e}", d / sc);
+            assert!(
+                d < 1e-8 * sc,
+                "S {s}, w {w}: JFO vs Swift-Stieber {:e}",
+                d / sc
+            );
             // No film re-forms: the cavity's storage does not reach the pressure.
             let (d, sc) = reduced_diff(&j.reduced(w), &h);
-            assert!(d < 1e-12 * sc, "S {s}, w {w}: harmonic vs quasi-static {:e}", d / sc);
+            assert!(
+                d < 1e-12 * sc,
+                "S {s}, w {w}: harmonic vs quasi-static {:e}",
+                d / sc
+            );
         }
     }
 }
@@ -210,7 +235,10 @@ fn column(f: &dyn Fn(&[f64]) -> Vec<f64>, x: &[f64], r: usize, h: f64) -> Vec<f6
     xp[r] += h;
     xm[r] -= h;
     let (fp, fm) = (f(&xp), f(&xm));
-    fp.iter().zip(&fm).map(|(a, b)| -(a - b) / (2.0 * h)).collect()
+    fp.iter()
+        .zip(&fm)
+        .map(|(a, b)| -(a - b) / (2.0 * h))
+        .collect()
 }
 
 /// (b), (c): flexible pivots and pad inertia; the top pad tilted beyond its just-diverging
@@ -232,7 +260,7 @@ fn film_matrices_equal_central_differences_with_a_film_re_forming_inside_a_pad()
     let jf = TiltingPadModel::new_mass_conserving(&b, &g).unwrap();
     let ss = TiltingPadModel::new(&b, &g, Cavitation::SwiftStieber).unwrap();
     let eq = jf.at_sommerfeld(0.5, &opts(1e-10)).unwrap();
-    assert_eq!(jf.pad_residual(&eq, eq.load()) < 1e-9, true);
+    assert!(jf.pad_residual(&eq, eq.load()) < 1e-9);
     // Tilt the top pad (index 2, receding) to t = 0.15: its film rises from the leading edge
     // to its largest gap and falls below the leading edge's before the trailing edge.
     let mut u = state(&eq);
@@ -248,7 +276,10 @@ fn film_matrices_equal_central_differences_with_a_film_re_forming_inside_a_pad()
     let row = mid_row(top);
     let first = row.iter().position(|&c| c).unwrap();
     let reformed = (first..row.len() - 1).find(|&i| !row[i]);
-    assert!(reformed.is_some() && top.factored_by_lu(), "no reformation: {row:?}");
+    assert!(
+        reformed.is_some() && top.factored_by_lu(),
+        "no reformation: {row:?}"
+    );
     // The top pad's radial film force (its flexible pivot's coordinate).
     let r2 = k2 + 1;
     println!(
@@ -261,7 +292,10 @@ fn film_matrices_equal_central_differences_with_a_film_re_forming_inside_a_pad()
     // The models differ there: Swift-Stieber's pressure starts where the film converges.
     let (sa, _) = ss.at_state(&u, None, &lcp).unwrap();
     let diff = (sa.generalized_force[r2] - sol.generalized_force[r2]).abs();
-    println!("Swift-Stieber radial force {:.3e} W", sa.generalized_force[r2] / eq.load());
+    println!(
+        "Swift-Stieber radial force {:.3e} W",
+        sa.generalized_force[r2] / eq.load()
+    );
     assert!(diff > 0.05 * sol.generalized_force[r2].abs(), "{diff:e}");
     // Every film stiffness and damping entry against central differences.
     let n = u.len();
@@ -287,7 +321,10 @@ fn film_matrices_equal_central_differences_with_a_film_re_forming_inside_a_pad()
                 .max((cb[q] - sol.film_damping[(q, r)]).abs());
         }
     }
-    println!("film matrices vs central differences: {:.2e}", worst / scale);
+    println!(
+        "film matrices vs central differences: {:.2e}",
+        worst / scale
+    );
     assert!(worst < 1e-7 * scale, "{:e}", worst / scale);
     // The reduced coefficients of the differenced matrices are the model's.
     let mut fd = sol.clone();
@@ -342,7 +379,11 @@ fn rebalanced_force(m: &TiltingPadModel, u0: &[f64], x: f64, y: f64, w: f64) -> 
     }
     let q0 = q(&u);
     for &k in &carrying {
-        assert!(q0[k].abs() < 1e-12 * w, "pad coordinate {k}: {:e}", q0[k] / w);
+        assert!(
+            q0[k].abs() < 1e-12 * w,
+            "pad coordinate {k}: {:e}",
+            q0[k] / w
+        );
     }
     [q0[0], q0[1]]
 }
@@ -357,9 +398,8 @@ fn rebalanced_force(m: &TiltingPadModel, u0: &[f64], x: f64, y: f64, w: f64) -> 
 /// root, 0.09 W away in force at the same journal position.
 #[test]
 fn reduced_stiffness_equals_central_differences_with_pads_re_balanced() {
-    let b =
-        TiltingPadBearing::equal_pads(0.5, 5, 60.0, 0.65, 0.0, 36.0, Pivot::Rigid, 0.0, 0.0)
-            .unwrap();
+    let b = TiltingPadBearing::equal_pads(0.5, 5, 60.0, 0.65, 0.0, 36.0, Pivot::Rigid, 0.0, 0.0)
+        .unwrap();
     let g = GridSpec::uniform(24, 12);
     let jf = TiltingPadModel::new_mass_conserving(&b, &g).unwrap();
     let ss = TiltingPadModel::new(&b, &g, Cavitation::SwiftStieber).unwrap();
@@ -372,7 +412,10 @@ fn reduced_stiffness_equals_central_differences_with_pads_re_balanced() {
     let films = jf.mass_conserving_films(&j).unwrap();
     assert_mass_balance(&films, "5 pads, offset 0.65");
     let (d, sc) = reduced_diff(&a.reduced(1.0), &j.reduced(1.0));
-    println!("JFO vs Swift-Stieber reduced coefficients: {:.2e} of the largest", d / sc);
+    println!(
+        "JFO vs Swift-Stieber reduced coefficients: {:.2e} of the largest",
+        d / sc
+    );
     assert!(d > 1e-2 * sc, "the models should differ here: {:e}", d / sc);
     let u0 = state(&j);
     let k = j.reduced(0.0).k;

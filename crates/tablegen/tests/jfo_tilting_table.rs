@@ -55,31 +55,31 @@ fn five_pad_lbp_jfo_table_equals_swift_stieber() {
     let n = s.len();
     assert_eq!(n, 15, "5 points x 3 frequencies");
     let coefficients = ["kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy"];
-    for row in 0..n {
+    for (row, &sr) in s.iter().enumerate() {
         let scale = coefficients
             .iter()
             .map(|c| col(&r, c)[row].abs())
             .fold(0.0f64, f64::max);
         for name in coefficients {
-            let what = format!("{name}, S {}, row {row}", s[row]);
+            let what = format!("{name}, S {}, row {row}", sr);
             assert_close(col(&j, name)[row], col(&r, name)[row], scale, &what);
         }
         for name in ["eccentricity", "hmin", "pmax"] {
             let (a, b) = (col(&j, name)[row], col(&r, name)[row]);
-            assert_close(a, b, b.abs().max(1.0), &format!("{name}, S {}", s[row]));
+            assert_close(a, b, b.abs().max(1.0), &format!("{name}, S {}", sr));
         }
         // A pad's tilt is fixed by its moment to the tolerance over its tilt stiffness,
         // looser than the journal (measured 3.3e-8 at S 0.1).
         for name in ["tilt_1", "tilt_2", "tilt_4", "tilt_5"] {
             let (a, b) = (col(&j, name)[row], col(&r, name)[row]);
-            assert!((a - b).abs() < 1e-7, "{name}, S {}: {a} vs {b}", s[row]);
+            assert!((a - b).abs() < 1e-7, "{name}, S {}: {a} vs {b}", sr);
         }
         let att = (col(&j, "attitude_deg")[row] - col(&r, "attitude_deg")[row]).abs();
-        assert!(att < 1e-6, "attitude, S {}: {att:e} deg", s[row]);
-        if s[row] >= 1.0 {
+        assert!(att < 1e-6, "attitude, S {}: {att:e} deg", sr);
+        if sr >= 1.0 {
             for name in ["friction", "flow_in", "tilt_3"] {
                 let (a, b) = (col(&j, name)[row], col(&r, name)[row]);
-                assert_close(a, b, b.abs().max(1.0), &format!("{name}, S {}", s[row]));
+                assert_close(a, b, b.abs().max(1.0), &format!("{name}, S {}", sr));
             }
         }
     }
@@ -89,7 +89,7 @@ fn five_pad_lbp_jfo_table_equals_swift_stieber() {
 fn five_pad_lbp_jfo_table_has_the_pads_cavities_and_outflows() {
     let j = sweep(&config("jfo"));
     let s = col(&j, "sommerfeld");
-    for row in 0..s.len() {
+    for (row, &sr) in s.iter().enumerate() {
         let flow_in = col(&j, "flow_in")[row];
         let flow_side = col(&j, "flow_side")[row];
         let mut out = 0.0;
@@ -100,18 +100,22 @@ fn five_pad_lbp_jfo_table_has_the_pads_cavities_and_outflows() {
         }
         // What enters the pads leaves through their trailing edges or their ends.
         let lhs = flow_in * (1.0 - flow_side);
-        assert!((lhs - out).abs() < 1e-10 * lhs, "S {}: {lhs} vs {out}", s[row]);
+        assert!((lhs - out).abs() < 1e-10 * lhs, "S {}: {lhs} vs {out}", sr);
         let start = col(&j, "cavity_start_deg_3")[row];
         let end = col(&j, "cavity_end_deg_3")[row];
         // The top pad spans 150 to 210 deg; from S = 1 on it is cavitated from its first
         // interior node (150 + 60/29 deg) to its trailing edge, carrying the leading edge's
         // oil through at h_lead / h < 1.
-        if s[row] <= 1.0 {
-            assert!((start - (150.0 + 60.0 / 29.0)).abs() < 1e-9, "S {}: {start}", s[row]);
-            assert!((end - 210.0).abs() < 1e-9, "S {}: {end}", s[row]);
+        if sr <= 1.0 {
+            assert!(
+                (start - (150.0 + 60.0 / 29.0)).abs() < 1e-9,
+                "S {}: {start}",
+                sr
+            );
+            assert!((end - 210.0).abs() < 1e-9, "S {}: {end}", sr);
             assert_eq!(col(&j, "unloaded_3")[row], 1.0);
             let f = col(&j, "film_fraction_out_3")[row];
-            assert!(f < 1.0, "S {}: {f}", s[row]);
+            assert!(f < 1.0, "S {}: {f}", sr);
         }
     }
 }

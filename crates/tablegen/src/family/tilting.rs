@@ -129,7 +129,9 @@ impl Family for TiltingPad {
 
     fn mass_conserving(&self) -> Result<(), String> {
         if self.bearing.active.is_some() {
-            return Err("is not implemented yet for active lubrication ([active]); use \"reynolds\"".into());
+            return Err(
+                "is not implemented yet for active lubrication ([active]); use \"reynolds\"".into(),
+            );
         }
         Ok(())
     }
@@ -453,7 +455,9 @@ pub fn jfo_extras(bearing: &TiltingPadBearing, films: &[JfoSolution]) -> Vec<Ext
         extras.push(Extra::new(
             format!("flow_out_{n}"),
             "1",
-            format!("JFO: flow leaving pad {n} through its trailing edge (liquid share), Q / (R C N L)"),
+            format!(
+                "JFO: flow leaving pad {n} through its trailing edge (liquid share), Q / (R C N L)"
+            ),
             groups::inlet_flow_group(out),
         ));
         extras.push(Extra::new(
