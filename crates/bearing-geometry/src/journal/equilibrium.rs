@@ -174,7 +174,7 @@ impl Model {
     }
 
     /// Newton on the journal position for the load `w` (solver units) along +x.
-    fn newton_load(
+    pub(super) fn newton_load(
         &self,
         w: f64,
         q0: (f64, f64),

@@ -12,6 +12,7 @@ pub mod coefficients;
 pub mod equilibrium;
 pub mod kinematics;
 pub mod model;
+pub mod viscosity;
 
 pub use bearing::{JournalBearing, Land, Layout};
 pub use coefficients::{HarmonicCoefficients, PointSolution};

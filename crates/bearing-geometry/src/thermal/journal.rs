@@ -1,0 +1,545 @@
+//! Thermal (THD) equilibrium of a whole fixed-geometry journal bearing (grooved, lobed,
+//! partial arc): the journal position for the load and the film temperature of every land
+//! converged together.
+//!
+//! Each Picard iteration, with the viscosity ratio `m = mu(T) / mu(T_supply)` of the current
+//! temperature on every land's nodes ([`Model::with_viscosity_ratios`]: shared pattern and
+//! symbolic analysis):
+//!
+//! 1. the load equilibrium of that frozen-viscosity model by Newton, started from the
+//!    previous iteration's journal position (the first from the isoviscous equilibrium);
+//! 2. each land's film flows and dissipation at that position;
+//! 3. each land's energy equation, solved at inlet temperature 0 and 1 (it is affine in the
+//!    inlet temperature), then the groove mixing around the bearing solved exactly
+//!    ([`mix_around`]), then the field at its inlet temperature;
+//! 4. Aitken's dynamic relaxation (Irons-Tuck) of all the lands' temperatures together;
+//! 5. stop when the temperature changes by less than `tol` times its largest rise.
+//!
+//! Mixing at the groove ahead of land `k`: the oil leaving land `k - 1` through its trailing
+//! edge (flow `Q_tr`, mixed temperature `T_tr`) is carried over with the fraction
+//! `lambda` (capped at the land's inflow); the supply at `T_supply` makes up the rest of the
+//! inflow `Q_in`: `T_in = (lambda Q_tr T_tr + Q_s T_s) / Q_in`, `Q_s = Q_in - lambda Q_tr`.
+//! The flow the bearing needs is the sum of the `Q_s`. The lands are numbered in the
+//! direction of rotation and the last feeds the first (one land feeds itself).
+//!
+//! The coefficients of the converged point are those of the frozen-viscosity model at the
+//! equilibrium: **temperature (viscosity) frozen**, the usual THD convention. The friction
+//! and the flows are those of the variable-viscosity film.
+
+use super::land::{PicardOptions, ThermalWalls};
+use super::lubricant::Lubricant;
+use crate::error::GeometryError;
+use crate::groups::sommerfeld_of_load;
+use crate::journal::{Model, PointSolution};
+use crate::newton::NewtonOptions;
+use reynolds_core::grid::{Field, Grid};
+use reynolds_core::thermal::{film_flows, Bush, EnergySolver, FilmFlows, Temperature, Walls};
+use reynolds_core::StaticSolution;
+
+/// The operating point of a thermal journal bearing (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JournalOperating {
+    pub radius_m: f64,
+    pub clearance_m: f64,
+    pub speed_rad_s: f64,
+    /// Static load along +x (N).
+    pub load_n: f64,
+    pub supply_temperature_c: f64,
+    /// Fraction of each land's trailing-edge oil carried over into the next groove, in
+    /// [0, 1); default [`super::LandOperating::DEFAULT_CARRY_OVER`].
+    pub carry_over: f64,
+}
+
+/// A fixed-geometry bearing ready for thermal solves: its isoviscous model and one energy
+/// solver per land (pattern and symbolic LU built once).
+#[derive(Debug, Clone)]
+pub struct ThermalJournal {
+    model: Model,
+    energy: Vec<EnergySolver>,
+}
+
+/// One land of a converged thermal point.
+#[derive(Debug, Clone)]
+pub struct LandThermal {
+    pub temperature_c: Vec<f64>,
+    /// Bush surface temperature (the film's where the bush is adiabatic).
+    pub bush_surface_c: Vec<f64>,
+    pub viscosity_ratio: Vec<f64>,
+    pub inlet_temperature_c: f64,
+    /// Mixed temperature of the oil leaving through the trailing edge.
+    pub trailing_temperature_c: f64,
+    pub tmax_c: f64,
+    pub tpad_max_c: f64,
+    /// Oil entering the land (m^3/s), of which carried over from the previous land and
+    /// fresh supply; oil leaving through the trailing edge.
+    pub inflow_m3_per_s: f64,
+    pub carried_m3_per_s: f64,
+    pub supply_m3_per_s: f64,
+    pub trailing_m3_per_s: f64,
+    /// The land's energy solution at its inlet temperature (dimensionless: heat in units
+    /// of `mu_ref Omega^2 R^2 / C` times `R L / 2`, flows in `Omega R C L / 2`).
+    pub balance: Temperature,
+}
+
+/// A converged thermal point of a bearing.
+#[derive(Debug, Clone)]
+pub struct ThermalJournalSolution {
+    /// The equilibrium of the frozen-viscosity model (coefficients with the temperature
+    /// frozen), its friction and flows those of the variable-viscosity film; solver units
+    /// with `mu_ref`.
+    pub point: PointSolution,
+    /// The frozen-viscosity model of the equilibrium (for perturbations around it).
+    pub frozen: Model,
+    pub lands: Vec<LandThermal>,
+    /// Viscosity at the supply temperature: the unit of the dimensionless pressures.
+    pub mu_ref_pa_s: f64,
+    /// Temperature scale `mu_ref Omega R^2 / (rho c C^2)`.
+    pub delta_t0_k: f64,
+    pub tmax_c: f64,
+    pub tpad_max_c: f64,
+    /// Mixed temperature of all the oil leaving the bearing (side flows and the trailing
+    /// oil not carried over).
+    pub tout_c: f64,
+    /// Mean viscosity over the full-film (load-carrying) nodes, area-weighted.
+    pub effective_viscosity_pa_s: f64,
+    /// Viscous dissipation of the films (W): the friction power.
+    pub friction_power_w: f64,
+    /// Fresh supply the lands take (m^3/s).
+    pub flow_required_m3_per_s: f64,
+    /// Heat conducted into the shaft and into the bush (W).
+    pub shaft_heat_w: f64,
+    pub bush_heat_w: f64,
+    pub picard_iterations: usize,
+    /// Numeric Cholesky factorizations (fine grid), energy column sweeps, and energy solves
+    /// that fell back to the sparse LU.
+    pub reynolds_factorizations: usize,
+    pub energy_sweeps: usize,
+    pub energy_factorizations: usize,
+}
+
+/// One land's energy at the current flows: the field's response to its inlet temperature.
+struct LandEnergy {
+    flows: FilmFlows,
+    film: Field,
+    /// Inflow (all edges), trailing-edge outflow, and the heat through the trailing edge at
+    /// inlet temperature 0 and its derivative per unit inlet temperature.
+    q_in: f64,
+    q_tr: f64,
+    heat_tr0: f64,
+    heat_tr1: f64,
+    sweeps: usize,
+    lu: usize,
+}
+
+/// Heat carried through the trailing edge (last column) by `t`.
+fn trailing(g: &Grid, flows: &FilmFlows, t: &[f64]) -> (f64, f64) {
+    let nt = g.nt();
+    (0..g.nz())
+        .map(|j| g.idx(nt - 1, j))
+        .filter(|&m| flows.external[m] > 0.0)
+        .fold((0.0, 0.0), |(q, h), m| {
+            (q + flows.external[m], h + flows.external[m] * t[m])
+        })
+}
+
+/// The inlet temperatures of the lands (dimensionless, supply at 0) with land `k` fed by
+/// the carry-over of land `k - 1` (cyclic): `t_k = c_k (a_{k-1} + b_{k-1} t_{k-1})`, `a + b t`
+/// the trailing-edge temperature of a land at inlet temperature `t`, `c_k` the carried
+/// share of land `k`'s inflow. Solved around the cycle (affine in `t_0`).
+pub fn mix_around(c: &[f64], a: &[f64], b: &[f64]) -> Result<Vec<f64>, GeometryError> {
+    let n = c.len();
+    let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
+    v[0] = 1.0;
+    for k in 1..n {
+        u[k] = c[k] * (a[k - 1] + b[k - 1] * u[k - 1]);
+        v[k] = c[k] * b[k - 1] * v[k - 1];
+    }
+    let den = 1.0 - c[0] * b[n - 1] * v[n - 1];
+    if !(den > 1e-12) {
+        return Err(GeometryError::Invalid(format!(
+            "carry-over feeds back all the heat (loop gain {})",
+            1.0 - den
+        )));
+    }
+    let t0 = c[0] * (a[n - 1] + b[n - 1] * u[n - 1]) / den;
+    Ok((0..n).map(|k| u[k] + v[k] * t0).collect())
+}
+
+/// Friction integral with the viscosity ratio: `sum (m/h + (h/2) dp/dtheta) dA`, the
+/// formula of `reynolds_core::integrate::friction` (equal to it bit for bit at `m = 1`).
+fn viscous_friction(grid: &Grid, h: &Field, p: &[f64], ratio: Option<&[f64]>) -> f64 {
+    let nt = grid.nt();
+    let mut s = 0.0;
+    for j in 0..grid.nz() {
+        for i in 0..nt {
+            let m = grid.idx(i, j);
+            let hp = h.node[m];
+            let pe = if i + 1 < nt {
+                0.5 * (p[m] + p[grid.idx(i + 1, j)])
+            } else {
+                p[m]
+            };
+            let pw = if i > 0 {
+                0.5 * (p[m] + p[grid.idx(i - 1, j)])
+            } else {
+                p[m]
+            };
+            let mu = ratio.map_or(1.0, |r| r[m]);
+            s += mu * grid.area(i, j) / hp + 0.5 * hp * (pe - pw) * grid.dz(j);
+        }
+    }
+    s
+}
+
+/// The walls in the energy equation's units.
+fn dimensionless_walls(
+    lub: &Lubricant,
+    op: &JournalOperating,
+    walls: &ThermalWalls,
+    dt0: f64,
+) -> Walls {
+    let (rho, cp, k) = (
+        lub.density_kg_m3,
+        lub.specific_heat_j_per_kg_k,
+        lub.conductivity_w_per_m_k,
+    );
+    let (c, om, ts) = (op.clearance_m, op.speed_rad_s, op.supply_temperature_c);
+    let bar = |t_c: f64| (t_c - ts) / dt0;
+    Walls {
+        kappa: k / (rho * cp * om * c * c),
+        shaft: walls.shaft_temperature_c.map(bar),
+        bush: walls.bush.map(|b| Bush {
+            resistance: rho
+                * cp
+                * om
+                * c
+                * (b.thickness_m / b.conductivity_w_per_m_k + 1.0 / b.outer_htc_w_per_m2_k),
+            ambient: bar(b.ambient_c),
+        }),
+    }
+}
+
+fn check_operating(op: &JournalOperating) -> Result<(), GeometryError> {
+    for (v, what) in [
+        (op.radius_m, "radius"),
+        (op.clearance_m, "clearance"),
+        (op.speed_rad_s, "speed"),
+        (op.load_n, "load"),
+    ] {
+        if !(v > 0.0) || !v.is_finite() {
+            return Err(GeometryError::Invalid(format!(
+                "{what} must be positive, got {v}"
+            )));
+        }
+    }
+    if !(0.0..1.0).contains(&op.carry_over) {
+        return Err(GeometryError::Invalid(format!(
+            "carry-over must lie in [0, 1), got {}",
+            op.carry_over
+        )));
+    }
+    if !op.supply_temperature_c.is_finite() {
+        return Err(GeometryError::Invalid(
+            "supply temperature must be finite".into(),
+        ));
+    }
+    Ok(())
+}
+
+impl ThermalJournal {
+    /// The thermal solver of `model`: a bearing of lands on full-width grids (no mid-plane
+    /// symmetry), Swift-Stieber cavitation.
+    pub fn new(model: Model) -> Result<ThermalJournal, GeometryError> {
+        if !model.is_swift_stieber() {
+            return Err(GeometryError::Invalid(
+                "the thermal model needs Swift-Stieber (\"reynolds\") cavitation".into(),
+            ));
+        }
+        let energy = model
+            .domain_solvers()
+            .map(|(_, s)| EnergySolver::new(s.grid()))
+            .collect::<Result<Vec<_>, _>>()?;
+        // A viscosity field is refused for other layouts.
+        let ones: Vec<Vec<f64>> = model
+            .domain_solvers()
+            .map(|(_, s)| vec![1.0; s.grid().len()])
+            .collect();
+        model.with_viscosity_ratios(&ones)?;
+        Ok(ThermalJournal { model, energy })
+    }
+
+    /// The isoviscous model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Each land's flows and its energy response at inlet temperatures 0 and 1.
+    fn land_energy(
+        &self,
+        frozen: &Model,
+        films: &[StaticSolution],
+        walls: &Walls,
+    ) -> Result<Vec<LandEnergy>, GeometryError> {
+        frozen
+            .domain_solvers()
+            .zip(films)
+            .zip(&self.energy)
+            .map(|(((_, solver), sol), energy)| {
+                let flows = film_flows(solver, sol)?;
+                let film = sol.film().clone();
+                let t0 = energy.solve(&flows, &film, walls, 0.0)?;
+                let t1 = energy.solve(&flows, &film, walls, 1.0)?;
+                let g = solver.grid();
+                let (q_tr, heat_tr0) = trailing(g, &flows, &t0.t);
+                let (_, heat_tr1) = trailing(g, &flows, &t1.t);
+                Ok(LandEnergy {
+                    q_in: t0.inflow,
+                    q_tr,
+                    heat_tr0,
+                    heat_tr1: heat_tr1 - heat_tr0,
+                    sweeps: t0.sweeps + t1.sweeps,
+                    lu: usize::from(t0.used_lu) + usize::from(t1.used_lu),
+                    flows,
+                    film,
+                })
+            })
+            .collect()
+    }
+
+    /// Carried share `c_k` of each land's inflow and the cyclic mixing's inlet temperatures.
+    fn mixing(
+        lands: &[LandEnergy],
+        carry_over: f64,
+    ) -> Result<(Vec<f64>, Vec<f64>), GeometryError> {
+        let n = lands.len();
+        let mut c = vec![0.0; n];
+        let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+        for k in 0..n {
+            let prev = &lands[(k + n - 1) % n];
+            let carried = (carry_over * prev.q_tr).min(lands[k].q_in);
+            c[k] = if lands[k].q_in > 0.0 {
+                carried / lands[k].q_in
+            } else {
+                0.0
+            };
+            if lands[k].q_tr > 0.0 {
+                a[k] = lands[k].heat_tr0 / lands[k].q_tr;
+                b[k] = lands[k].heat_tr1 / lands[k].q_tr;
+            }
+        }
+        Ok((mix_around(&c, &a, &b)?, c))
+    }
+
+    /// The thermal equilibrium for `op` (see the module docs). `newton` for each
+    /// frozen-viscosity equilibrium, `picard` for the temperature.
+    pub fn solve(
+        &self,
+        lub: &Lubricant,
+        op: &JournalOperating,
+        walls: &ThermalWalls,
+        picard: &PicardOptions,
+        newton: &NewtonOptions,
+    ) -> Result<ThermalJournalSolution, GeometryError> {
+        check_operating(op)?;
+        let (r, c, om) = (op.radius_m, op.clearance_m, op.speed_rad_s);
+        let ld = self.model.bearing().length_to_diameter;
+        let len = 2.0 * r * ld;
+        let ts = op.supply_temperature_c;
+        let mu_ref = lub.viscosity_pa_s(ts);
+        let dt0 = mu_ref * om * r * r / (lub.density_kg_m3 * lub.specific_heat_j_per_kg_k * c * c);
+        let wall = dimensionless_walls(lub, op, walls, dt0);
+        let area = r * len / 2.0;
+        let w = op.load_n / (mu_ref * om * r * r / (c * c) * area);
+        let iso = self.model.at_sommerfeld(sommerfeld_of_load(w), newton)?;
+        let mut q = (iso.x, iso.y);
+        let mut nfac = iso.factorizations;
+        let mut temps: Vec<Vec<f64>> = self
+            .model
+            .domain_solvers()
+            .map(|(_, s)| vec![0.0; s.grid().len()])
+            .collect();
+        let (mut omega, mut prev_res) = (picard.relaxation, None::<Vec<f64>>);
+        let (mut nsweep, mut nlu) = (0, 0);
+        let mut last_change = f64::NAN;
+        for it in 1..=picard.max_iterations {
+            let ratios: Vec<Vec<f64>> = temps
+                .iter()
+                .map(|t| {
+                    t.iter()
+                        .map(|tb| lub.viscosity_pa_s(ts + dt0 * tb) / mu_ref)
+                        .collect()
+                })
+                .collect();
+            let frozen = self.model.with_viscosity_ratios(&ratios)?;
+            let sol = frozen.at_load_from(w, q, newton)?;
+            q = (sol.x, sol.y);
+            let films = frozen.film_solutions(q.0, q.1, None)?;
+            nfac += sol.factorizations + films.iter().map(|f| f.factorizations).sum::<usize>();
+            let lands = self.land_energy(&frozen, &films, &wall)?;
+            let (t_in, shares) = Self::mixing(&lands, op.carry_over)?;
+            let mut fields = Vec::with_capacity(lands.len());
+            for ((l, e), &ti) in lands.iter().zip(&self.energy).zip(&t_in) {
+                let t = e.solve(&l.flows, &l.film, &wall, ti)?;
+                nsweep += l.sweeps + t.sweeps;
+                nlu += l.lu + usize::from(t.used_lu);
+                fields.push(t);
+            }
+            let new: Vec<f64> = fields.iter().flat_map(|f| f.t.iter().copied()).collect();
+            let old: Vec<f64> = temps.iter().flatten().copied().collect();
+            let res: Vec<f64> = new.iter().zip(&old).map(|(a, b)| a - b).collect();
+            let change = res.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            let rise = new.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            last_change = change / rise.max(f64::MIN_POSITIVE);
+            if change <= picard.tol * rise.max(f64::MIN_POSITIVE) {
+                let ctx = Converged {
+                    op,
+                    mu_ref,
+                    dt0,
+                    area,
+                    len,
+                };
+                let mut out =
+                    ctx.finish(sol, frozen, &films, &lands, fields, &t_in, &shares, ratios);
+                out.picard_iterations = it;
+                out.reynolds_factorizations = nfac;
+                out.energy_sweeps = nsweep;
+                out.energy_factorizations = nlu;
+                return Ok(out);
+            }
+            if picard.aitken {
+                if let Some(prev) = &prev_res {
+                    let (mut num, mut den) = (0.0, 0.0);
+                    for (r1, r0) in res.iter().zip(prev) {
+                        num += r0 * (r1 - r0);
+                        den += (r1 - r0) * (r1 - r0);
+                    }
+                    if den > 0.0 {
+                        omega = (-omega * num / den).clamp(0.05, 1.5);
+                    }
+                }
+            }
+            let mut k = 0;
+            for t in temps.iter_mut() {
+                for v in t.iter_mut() {
+                    *v += omega * res[k];
+                    k += 1;
+                }
+            }
+            prev_res = Some(res);
+        }
+        Err(GeometryError::NotConverged {
+            target: format!(
+                "thermal journal bearing, {} N at {} rad/s, supply {} C",
+                op.load_n, op.speed_rad_s, op.supply_temperature_c
+            ),
+            residual: last_change,
+            iterations: picard.max_iterations,
+        })
+    }
+}
+
+/// The scales of a converged point.
+struct Converged<'a> {
+    op: &'a JournalOperating,
+    mu_ref: f64,
+    dt0: f64,
+    area: f64,
+    len: f64,
+}
+
+impl Converged<'_> {
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &self,
+        mut point: PointSolution,
+        frozen: Model,
+        films: &[StaticSolution],
+        lands: &[LandEnergy],
+        fields: Vec<Temperature>,
+        t_in: &[f64],
+        shares: &[f64],
+        ratios: Vec<Vec<f64>>,
+    ) -> ThermalJournalSolution {
+        let (r, c, om) = (self.op.radius_m, self.op.clearance_m, self.op.speed_rad_s);
+        let ts = self.op.supply_temperature_c;
+        let to_c = |tb: f64| ts + self.dt0 * tb;
+        let flow_unit = om * r * c * self.len / 2.0;
+        let heat_unit = self.mu_ref * om * om * r * r / c * self.area;
+        let n = lands.len();
+        let (mut friction, mut flow_in, mut flow_side) = (0.0, 0.0, 0.0);
+        let (mut mu_area, mut full_area) = (0.0, 0.0);
+        let (mut heat_out, mut flow_out) = (0.0, 0.0);
+        let (mut diss, mut shaft, mut bush, mut supply_total) = (0.0, 0.0, 0.0, 0.0);
+        let mut out_lands = Vec::with_capacity(n);
+        for (k, ((l, t), sol)) in lands.iter().zip(fields).zip(films).enumerate() {
+            let g = sol.grid();
+            let ratio = &ratios[k];
+            friction += viscous_friction(g, sol.film(), &sol.p, Some(ratio));
+            let nft = g.n_theta_faces();
+            let lead: f64 = (0..g.nz()).map(|j| l.flows.face_t[j * nft]).sum();
+            let (q_tr, h_tr) = trailing(g, &l.flows, &t.t);
+            flow_in += lead;
+            flow_side += t.outflow - q_tr;
+            for (m, &cav) in sol.cavitated.iter().enumerate() {
+                if !cav {
+                    let a = g.area(m % g.nt(), m / g.nt());
+                    mu_area += ratio[m] * a;
+                    full_area += a;
+                }
+            }
+            let prev = (k + n - 1) % n;
+            let carried = shares[k] * l.q_in;
+            let supply = l.q_in - carried;
+            let prev_tr = if lands[prev].q_tr > 0.0 {
+                (lands[prev].heat_tr0 + lands[prev].heat_tr1 * t_in[prev]) / lands[prev].q_tr
+            } else {
+                0.0
+            };
+            heat_out += t.convected_out - carried * prev_tr;
+            flow_out += t.outflow - carried;
+            diss += t.dissipation;
+            shaft += t.shaft_heat;
+            bush += t.bush_heat;
+            supply_total += supply;
+            let tmax = t.t.iter().copied().fold(f64::MIN, f64::max);
+            let tpad = t.bush_surface.iter().copied().fold(f64::MIN, f64::max);
+            out_lands.push(LandThermal {
+                temperature_c: t.t.iter().map(|&x| to_c(x)).collect(),
+                bush_surface_c: t.bush_surface.iter().map(|&x| to_c(x)).collect(),
+                viscosity_ratio: ratio.clone(),
+                inlet_temperature_c: to_c(t_in[k]),
+                trailing_temperature_c: to_c(if q_tr > 0.0 { h_tr / q_tr } else { t_in[k] }),
+                tmax_c: to_c(tmax),
+                tpad_max_c: to_c(tpad),
+                inflow_m3_per_s: l.q_in * flow_unit,
+                carried_m3_per_s: carried * flow_unit,
+                supply_m3_per_s: supply * flow_unit,
+                trailing_m3_per_s: q_tr * flow_unit,
+                balance: t,
+            });
+        }
+        point.friction = friction;
+        point.flow_in = flow_in;
+        point.flow_side = flow_side;
+        let max = |f: fn(&LandThermal) -> f64| out_lands.iter().map(f).fold(f64::MIN, f64::max);
+        ThermalJournalSolution {
+            point,
+            frozen,
+            mu_ref_pa_s: self.mu_ref,
+            delta_t0_k: self.dt0,
+            tmax_c: max(|l| l.tmax_c),
+            tpad_max_c: max(|l| l.tpad_max_c),
+            tout_c: to_c(heat_out / flow_out),
+            effective_viscosity_pa_s: self.mu_ref * mu_area / full_area,
+            friction_power_w: diss * heat_unit,
+            flow_required_m3_per_s: supply_total * flow_unit,
+            shaft_heat_w: shaft * heat_unit,
+            bush_heat_w: bush * heat_unit,
+            lands: out_lands,
+            picard_iterations: 0,
+            reynolds_factorizations: 0,
+            energy_sweeps: 0,
+            energy_factorizations: 0,
+        }
+    }
+}

@@ -1,0 +1,280 @@
+//! Thermal equilibrium of a whole fixed-geometry journal bearing
+//! (bearing_geometry::thermal::journal): beta = 0 against the isoviscous model, the energy
+//! balance and the groove mixing at every point, grid convergence, and the frozen-temperature
+//! coefficients against central differences of the equilibrium's forces.
+
+use bearing_geometry::thermal::land::BushData;
+use bearing_geometry::thermal::{
+    IsoGrade, JournalOperating, Lubricant, PicardOptions, ThermalJournal, ThermalWalls,
+};
+use bearing_geometry::{GridSpec, JournalBearing, Model, NewtonOptions};
+use reynolds_core::Cavitation;
+
+/// Two 20-degree axial grooves at the horizontal split (90 and 270 deg from the load line x),
+/// L/D = 0.5, D = 100 mm, C = 0.1 mm.
+fn bearing() -> JournalBearing {
+    JournalBearing::grooved(0.5, 2, 20.0, 90.0, 0.0, 0.0, 0.5).unwrap()
+}
+
+fn grid(nt: usize, nz: usize) -> GridSpec {
+    GridSpec {
+        mid_plane_symmetry: false,
+        ..GridSpec::uniform(nt, nz)
+    }
+}
+
+fn thermal(nt: usize, nz: usize) -> ThermalJournal {
+    let model = Model::new(&bearing(), &grid(nt, nz), Cavitation::SwiftStieber).unwrap();
+    ThermalJournal::new(model).unwrap()
+}
+
+fn operating(load_n: f64, carry_over: f64) -> JournalOperating {
+    JournalOperating {
+        radius_m: 0.05,
+        clearance_m: 1e-4,
+        speed_rad_s: 3000.0 * std::f64::consts::PI / 30.0,
+        load_n,
+        supply_temperature_c: 40.0,
+        carry_over,
+    }
+}
+
+fn conducting() -> ThermalWalls {
+    ThermalWalls {
+        shaft_temperature_c: Some(55.0),
+        bush: Some(BushData {
+            thickness_m: 0.02,
+            conductivity_w_per_m_k: 50.0,
+            outer_htc_w_per_m2_k: 50.0,
+            ambient_c: 25.0,
+        }),
+    }
+}
+
+fn rho_c(lub: &Lubricant) -> f64 {
+    lub.density_kg_m3 * lub.specific_heat_j_per_kg_k
+}
+
+#[test]
+fn beta_zero_gives_the_isoviscous_coefficients_and_the_global_energy_balance() {
+    let tj = thermal(40, 21);
+    let lub = Lubricant::exponential(0.03, 40.0, 0.0, 860.0, 2000.0, 0.13).unwrap();
+    let op = operating(5000.0, 0.7);
+    let newton = NewtonOptions::default();
+    let s = tj
+        .solve(
+            &lub,
+            &op,
+            &ThermalWalls::default(),
+            &PicardOptions::default(),
+            &newton,
+        )
+        .unwrap();
+    assert!(s
+        .lands
+        .iter()
+        .all(|l| l.viscosity_ratio.iter().all(|&m| m == 1.0)));
+    // The same position on the isoviscous model: the same bits.
+    let (iso, _) = tj.model().at_position(s.point.x, s.point.y, None).unwrap();
+    assert_eq!(s.point.force, iso.force);
+    assert_eq!(s.point.stiffness, iso.stiffness);
+    assert_eq!(s.point.damping, iso.damping);
+    assert_eq!(s.point.friction, iso.friction);
+    assert!((s.point.flow_in - iso.flow_in).abs() < 1e-12 * iso.flow_in);
+    // And the isoviscous equilibrium for the same load: the same journal position to the
+    // Newton tolerance (1e-9 relative force residual).
+    let w = iso.force[0].hypot(iso.force[1]);
+    let eq = tj
+        .model()
+        .at_sommerfeld(2.0 / (std::f64::consts::PI * w), &newton)
+        .unwrap();
+    let de = (eq.x - s.point.x).hypot(eq.y - s.point.y);
+    assert!(de < 1e-7, "position differs by {de}");
+    // Adiabatic: the oil leaving the bearing carries all the friction power,
+    // rise = P / (rho c Q_supply).
+    let rise = s.tout_c - op.supply_temperature_c;
+    let want = s.friction_power_w / (rho_c(&lub) * s.flow_required_m3_per_s);
+    println!(
+        "beta = 0: e = {:.5}, rise {rise:.6} K, P/(rho c Q) {want:.6} K, P = {:.2} W, Q = {:.4e} m^3/s, {} Picard iterations",
+        s.point.x.hypot(s.point.y),
+        s.friction_power_w,
+        s.flow_required_m3_per_s,
+        s.picard_iterations
+    );
+    assert!((rise - want).abs() < 1e-9 * want, "rise {rise} vs {want}");
+    assert!(rise > 1.0);
+    // The friction power is the shaft's friction: torque (friction integral) times speed.
+    let (r, c, om) = (op.radius_m, op.clearance_m, op.speed_rad_s);
+    let area = r * (2.0 * r * 0.5) / 2.0;
+    let shaft = s.point.friction * s.mu_ref_pa_s * om * om * r * r / c * area;
+    println!(
+        "dissipation {:.4} W, shaft friction {shaft:.4} W",
+        s.friction_power_w
+    );
+    assert!((shaft - s.friction_power_w).abs() < 2e-3 * shaft);
+}
+
+/// The balances of one converged point, to `tol` relative.
+fn check_balances(
+    lub: &Lubricant,
+    op: &JournalOperating,
+    s: &bearing_geometry::thermal::ThermalJournalSolution,
+    tol: f64,
+) {
+    let n = s.lands.len();
+    for (k, l) in s.lands.iter().enumerate() {
+        let b = &l.balance;
+        assert!(
+            b.max_residual < tol,
+            "land {k}: control-volume residual {}",
+            b.max_residual
+        );
+        assert!(
+            b.balance_error().abs() < tol,
+            "land {k}: balance {}",
+            b.balance_error()
+        );
+        // Mixing at the groove ahead of land k.
+        let prev = &s.lands[(k + n - 1) % n];
+        let mixed = (l.carried_m3_per_s * prev.trailing_temperature_c
+            + l.supply_m3_per_s * op.supply_temperature_c)
+            / l.inflow_m3_per_s;
+        assert!(
+            (mixed - l.inlet_temperature_c).abs() < 1e-9 * (s.tmax_c - op.supply_temperature_c),
+            "land {k}: inlet {} vs mix {mixed}",
+            l.inlet_temperature_c
+        );
+        assert!(l.carried_m3_per_s <= op.carry_over * prev.trailing_m3_per_s * (1.0 + 1e-12));
+    }
+    // Global: dissipation = heat carried away by the oil leaving + conducted to the walls.
+    let carried = rho_c(lub) * s.flow_required_m3_per_s * (s.tout_c - op.supply_temperature_c);
+    let total = carried + s.shaft_heat_w + s.bush_heat_w;
+    let err = (total - s.friction_power_w) / s.friction_power_w;
+    println!(
+        "P = {:.3} W: oil {carried:.3} W, shaft {:.3} W, bush {:.3} W, relative error {err:.2e}",
+        s.friction_power_w, s.shaft_heat_w, s.bush_heat_w
+    );
+    assert!(err.abs() < tol);
+}
+
+#[test]
+fn energy_balance_and_mixing_hold_at_every_point() {
+    let tj = thermal(40, 21);
+    let lub = Lubricant::iso_vg(IsoGrade::Vg32);
+    let newton = NewtonOptions::default();
+    for (load, walls) in [
+        (2000.0, ThermalWalls::default()),
+        (10000.0, ThermalWalls::default()),
+        (5000.0, conducting()),
+    ] {
+        let op = operating(load, 0.7);
+        let s = tj
+            .solve(&lub, &op, &walls, &PicardOptions::default(), &newton)
+            .unwrap();
+        println!(
+            "{load} N, conducting {}: e = {:.4}, Tmax {:.3}, Tpad {:.3}, Tout {:.3} C, mu_eff {:.5} Pa s, {} Picard, {} factorizations, {} sweeps, {} LU",
+            walls.bush.is_some(),
+            s.point.x.hypot(s.point.y),
+            s.tmax_c,
+            s.tpad_max_c,
+            s.tout_c,
+            s.effective_viscosity_pa_s,
+            s.picard_iterations,
+            s.reynolds_factorizations,
+            s.energy_sweeps,
+            s.energy_factorizations
+        );
+        check_balances(&lub, &op, &s, 1e-6);
+        // The load is carried: the frozen equilibrium's force balances it.
+        let scale = s.mu_ref_pa_s * op.speed_rad_s * 0.05f64.powi(2) / 1e-8 * 0.05 * 0.05 / 2.0;
+        let f = [s.point.force[0] * scale, s.point.force[1] * scale];
+        assert!((f[0] + load).hypot(f[1]) < 1e-8 * load, "force {f:?}");
+        // Hotter than the supply, cooler viscosity; the bush surface never hotter than the film.
+        assert!(s.tmax_c > s.tout_c && s.tout_c > op.supply_temperature_c);
+        assert!(s.effective_viscosity_pa_s < s.mu_ref_pa_s);
+        assert!(s.tpad_max_c <= s.tmax_c + 1e-9);
+        if walls.bush.is_some() {
+            assert!(s.bush_heat_w > 0.0 && s.tpad_max_c < s.tmax_c);
+        }
+    }
+}
+
+#[test]
+fn coefficients_equal_central_differences_of_the_frozen_equilibrium_forces() {
+    let tj = thermal(40, 21);
+    let lub = Lubricant::iso_vg(IsoGrade::Vg32);
+    let op = operating(5000.0, 0.7);
+    let s = tj
+        .solve(
+            &lub,
+            &op,
+            &conducting(),
+            &PicardOptions::default(),
+            &NewtonOptions::default(),
+        )
+        .unwrap();
+    let (x, y) = (s.point.x, s.point.y);
+    let d = 1e-5;
+    let f = |x: f64, y: f64| s.frozen.at_position(x, y, None).unwrap().0.force;
+    let k = s.point.stiffness;
+    let norm = k.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+    let mut worst = 0.0f64;
+    for (j, (dx, dy)) in [(d, 0.0), (0.0, d)].into_iter().enumerate() {
+        let (fp, fm) = (f(x + dx, y + dy), f(x - dx, y - dy));
+        for i in 0..2 {
+            let fd = -(fp[i] - fm[i]) / (2.0 * d);
+            worst = worst.max((fd - k[i][j]).abs() / norm);
+        }
+    }
+    println!("stiffness {k:?}, worst central-difference deviation {worst:.2e} of the largest");
+    assert!(worst < 1e-5, "deviation {worst}");
+    // The viscosity is not isoviscous: the frozen model differs from the isoviscous one.
+    let (iso, _) = tj.model().at_position(x, y, None).unwrap();
+    assert!((iso.stiffness[0][0] - k[0][0]).abs() > 0.05 * k[0][0].abs());
+}
+
+#[test]
+fn temperature_field_converges_with_the_grid() {
+    let lub = Lubricant::iso_vg(IsoGrade::Vg32);
+    let op = operating(5000.0, 0.7);
+    let mut tmax = Vec::new();
+    let mut tout = Vec::new();
+    let mut ecc = Vec::new();
+    for (nt, nz) in [(40, 17), (80, 33), (160, 65)] {
+        let s = thermal(nt, nz)
+            .solve(
+                &lub,
+                &op,
+                &ThermalWalls::default(),
+                &PicardOptions::default(),
+                &NewtonOptions::default(),
+            )
+            .unwrap();
+        println!(
+            "{nt} x {nz}: Tmax {:.4} C, Tout {:.4} C, e {:.5}, {} Picard",
+            s.tmax_c,
+            s.tout_c,
+            s.point.x.hypot(s.point.y),
+            s.picard_iterations
+        );
+        tmax.push(s.tmax_c);
+        tout.push(s.tout_c);
+        ecc.push(s.point.x.hypot(s.point.y));
+    }
+    // The mixed outlet temperature (an integral of the field) is grid independent to
+    // 3e-4 of its rise already at 40 x 17 (its differences change sign: not asymptotic).
+    let rise = tout[2] - op.supply_temperature_c;
+    for w in tout.windows(2) {
+        assert!((w[1] - w[0]).abs() < 5e-4 * rise, "Tout {tout:?}");
+    }
+    for (what, v) in [("Tmax", &tmax), ("e", &ecc)] {
+        let (d1, d2) = (v[1] - v[0], v[2] - v[1]);
+        let order = (d1 / d2).abs().log2();
+        println!("{what}: differences {d1:.4e}, {d2:.4e}, observed order {order:.2}");
+        assert!(
+            d2.abs() < 0.75 * d1.abs(),
+            "{what} does not converge: {v:?}"
+        );
+        assert!(order > 0.5, "{what}: order {order}");
+    }
+}
