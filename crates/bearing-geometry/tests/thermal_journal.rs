@@ -135,7 +135,7 @@ fn check_balances(
             b.balance_error()
         );
         // Mixing at the groove ahead of land k.
-        let prev = &s.lands[(k + n - 1) % n];
+        let prev = &s.lands[(k + n - 1) % n]; // numbered in the direction of rotation
         let mixed = (l.carried_m3_per_s * prev.trailing_temperature_c
             + l.supply_m3_per_s * op.supply_temperature_c)
             / l.inflow_m3_per_s;
@@ -276,5 +276,48 @@ fn temperature_field_converges_with_the_grid() {
             "{what} does not converge: {v:?}"
         );
         assert!(order > 0.5, "{what}: order {order}");
+    }
+}
+
+/// At 4000 rpm and 8000 N on 30 x 15 nodes a few nodes next to the bearing ends toggle
+/// between full film and rupture as the viscosity moves (the discrete problem has no fixed
+/// point on either side): the relaxation is damped, the iterate converges by its step, and
+/// the residual (the field's jump between the two sets) is reported. The balances of the
+/// reported field still hold; the neighbouring grids converge plainly.
+#[test]
+fn a_toggling_cavitation_set_converges_to_the_switching_state() {
+    let lub = Lubricant::iso_vg(IsoGrade::Vg32);
+    let mut op = operating(8000.0, 0.7);
+    op.speed_rad_s = 4000.0 * std::f64::consts::PI / 30.0;
+    let mut tmax = Vec::new();
+    for (nt, nz) in [(22, 11), (30, 15), (40, 20)] {
+        let s = thermal(nt, nz)
+            .solve(
+                &lub,
+                &op,
+                &conducting_no_shaft(),
+                &PicardOptions::default(),
+                &NewtonOptions::default(),
+            )
+            .unwrap();
+        println!(
+            "{nt} x {nz}: {} iterations, {} halvings, residual {:.2e}, Tmax {:.3} C",
+            s.picard_iterations, s.relaxation_halvings, s.picard_residual, s.tmax_c
+        );
+        check_balances(&lub, &op, &s, 1e-6);
+        if nt == 30 {
+            assert!(s.relaxation_halvings > 0 && s.picard_residual < 0.05);
+        } else {
+            assert!(s.relaxation_halvings == 0 && s.picard_residual < 1e-9);
+        }
+        tmax.push(s.tmax_c);
+    }
+    assert!(tmax[0] < tmax[1] && tmax[1] < tmax[2], "{tmax:?}");
+}
+
+fn conducting_no_shaft() -> ThermalWalls {
+    ThermalWalls {
+        shaft_temperature_c: None,
+        ..conducting()
     }
 }

@@ -56,6 +56,10 @@ pub struct JournalOperating {
 pub struct ThermalJournal {
     model: Model,
     energy: Vec<EnergySolver>,
+    /// The lands in the direction of rotation (by their leading edges' angles), and the
+    /// land that feeds each (the one before it).
+    order: Vec<usize>,
+    feeder: Vec<usize>,
 }
 
 /// One land of a converged thermal point.
@@ -115,7 +119,17 @@ pub struct ThermalJournalSolution {
     pub reynolds_factorizations: usize,
     pub energy_sweeps: usize,
     pub energy_factorizations: usize,
+    /// Times the relaxation was halved, from the first change of the cavitation set after
+    /// [`TOGGLE_AFTER`] iterations on (0: a plain Aitken-accelerated convergence).
+    pub relaxation_halvings: usize,
+    /// The last Picard residual `max |T_new - T| / max |T - T_supply|`: below the tolerance
+    /// for a plain convergence; with halvings, the jump of the field between the two
+    /// cavitation sets it switches between (the iterate converged by its step).
+    pub picard_residual: f64,
 }
+
+/// Iterations after which a change of the cavitation set damps the relaxation.
+pub const TOGGLE_AFTER: usize = 10;
 
 /// One land's energy at the current flows: the field's response to its inlet temperature.
 struct LandEnergy {
@@ -265,7 +279,24 @@ impl ThermalJournal {
             .map(|(_, s)| vec![1.0; s.grid().len()])
             .collect();
         model.with_viscosity_ratios(&ones)?;
-        Ok(ThermalJournal { model, energy })
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let starts: Vec<f64> = model
+            .domain_solvers()
+            .map(|(l, _)| l.start.rem_euclid(two_pi))
+            .collect();
+        let mut order: Vec<usize> = (0..starts.len()).collect();
+        order.sort_by(|&a, &b| starts[a].total_cmp(&starts[b]));
+        let n = order.len();
+        let mut feeder = vec![0; n];
+        for (pos, &k) in order.iter().enumerate() {
+            feeder[k] = order[(pos + n - 1) % n];
+        }
+        Ok(ThermalJournal {
+            model,
+            energy,
+            order,
+            feeder,
+        })
     }
 
     /// The isoviscous model.
@@ -308,6 +339,7 @@ impl ThermalJournal {
 
     /// Carried share `c_k` of each land's inflow and the cyclic mixing's inlet temperatures.
     fn mixing(
+        &self,
         lands: &[LandEnergy],
         carry_over: f64,
     ) -> Result<(Vec<f64>, Vec<f64>), GeometryError> {
@@ -315,7 +347,7 @@ impl ThermalJournal {
         let mut c = vec![0.0; n];
         let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
         for k in 0..n {
-            let prev = &lands[(k + n - 1) % n];
+            let prev = &lands[self.feeder[k]];
             let carried = (carry_over * prev.q_tr).min(lands[k].q_in);
             c[k] = if lands[k].q_in > 0.0 {
                 carried / lands[k].q_in
@@ -327,7 +359,19 @@ impl ThermalJournal {
                 b[k] = lands[k].heat_tr1 / lands[k].q_tr;
             }
         }
-        Ok((mix_around(&c, &a, &b)?, c))
+        // Around the bearing in the direction of rotation.
+        let pick = |v: &[f64]| self.order.iter().map(|&k| v[k]).collect::<Vec<f64>>();
+        let t = mix_around(&pick(&c), &pick(&a), &pick(&b))?;
+        let mut t_in = vec![0.0; n];
+        for (pos, &k) in self.order.iter().enumerate() {
+            t_in[k] = t[pos];
+        }
+        Ok((t_in, c))
+    }
+
+    /// The land that feeds land `k` (the one before it in the direction of rotation).
+    pub fn feeder(&self, k: usize) -> usize {
+        self.feeder[k]
     }
 
     /// The thermal equilibrium for `op` (see the module docs). `newton` for each
@@ -361,6 +405,7 @@ impl ThermalJournal {
         let (mut omega, mut prev_res) = (picard.relaxation, None::<Vec<f64>>);
         let (mut nsweep, mut nlu) = (0, 0);
         let mut last_change = f64::NAN;
+        let (mut prev_set, mut damped) = (None::<Vec<bool>>, 0);
         for it in 1..=picard.max_iterations {
             let ratios: Vec<Vec<f64>> = temps
                 .iter()
@@ -376,7 +421,7 @@ impl ThermalJournal {
             let films = frozen.film_solutions(q.0, q.1, None)?;
             nfac += sol.factorizations + films.iter().map(|f| f.factorizations).sum::<usize>();
             let lands = self.land_energy(&frozen, &films, &wall)?;
-            let (t_in, shares) = Self::mixing(&lands, op.carry_over)?;
+            let (t_in, shares) = self.mixing(&lands, op.carry_over)?;
             let mut fields = Vec::with_capacity(lands.len());
             for ((l, e), &ti) in lands.iter().zip(&self.energy).zip(&t_in) {
                 let t = e.solve(&l.flows, &l.film, &wall, ti)?;
@@ -390,7 +435,22 @@ impl ThermalJournal {
             let change = res.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             let rise = new.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             last_change = change / rise.max(f64::MIN_POSITIVE);
-            if change <= picard.tol * rise.max(f64::MIN_POSITIVE) {
+            // A cavitation set that keeps changing late in the iteration (nodes that toggle
+            // between full film and rupture as the viscosity moves: a discrete switch with no
+            // fixed point on either side) turns Aitken off and from then on halves the
+            // relaxation at every iteration: the temperature converges to the switching state.
+            let set: Vec<bool> = films
+                .iter()
+                .flat_map(|f| f.cavitated.iter().copied())
+                .collect();
+            if damped > 0 || (it > TOGGLE_AFTER && prev_set.as_ref().is_some_and(|p| *p != set)) {
+                damped += 1;
+                omega = 0.5 * omega.min(picard.relaxation);
+            }
+            prev_set = Some(set);
+            // Damped, the iterate converges by its step; the residual stays (reported).
+            let step = if damped > 0 { omega * change } else { change };
+            if step <= picard.tol * rise.max(f64::MIN_POSITIVE) {
                 let ctx = Converged {
                     op,
                     mu_ref,
@@ -398,15 +458,26 @@ impl ThermalJournal {
                     area,
                     len,
                 };
-                let mut out =
-                    ctx.finish(sol, frozen, &films, &lands, fields, &t_in, &shares, ratios);
+                let mut out = ctx.finish(
+                    sol,
+                    frozen,
+                    &films,
+                    &lands,
+                    fields,
+                    &t_in,
+                    &shares,
+                    ratios,
+                    &self.feeder,
+                );
                 out.picard_iterations = it;
                 out.reynolds_factorizations = nfac;
                 out.energy_sweeps = nsweep;
                 out.energy_factorizations = nlu;
+                out.relaxation_halvings = damped;
+                out.picard_residual = last_change;
                 return Ok(out);
             }
-            if picard.aitken {
+            if picard.aitken && damped == 0 {
                 if let Some(prev) = &prev_res {
                     let (mut num, mut den) = (0.0, 0.0);
                     for (r1, r0) in res.iter().zip(prev) {
@@ -459,6 +530,7 @@ impl Converged<'_> {
         t_in: &[f64],
         shares: &[f64],
         ratios: Vec<Vec<f64>>,
+        feeder: &[usize],
     ) -> ThermalJournalSolution {
         let (r, c, om) = (self.op.radius_m, self.op.clearance_m, self.op.speed_rad_s);
         let ts = self.op.supply_temperature_c;
@@ -487,7 +559,7 @@ impl Converged<'_> {
                     full_area += a;
                 }
             }
-            let prev = (k + n - 1) % n;
+            let prev = feeder[k];
             let carried = shares[k] * l.q_in;
             let supply = l.q_in - carried;
             let prev_tr = if lands[prev].q_tr > 0.0 {
@@ -540,6 +612,8 @@ impl Converged<'_> {
             reynolds_factorizations: 0,
             energy_sweeps: 0,
             energy_factorizations: 0,
+            relaxation_halvings: 0,
+            picard_residual: 0.0,
         }
     }
 }
