@@ -28,9 +28,11 @@ pub mod active_recess;
 pub mod budget;
 pub mod common;
 pub mod journal;
+pub mod lubricant;
 pub mod multirecess;
 pub mod operating;
 pub mod ranges;
+pub mod thermal;
 pub mod thrust;
 pub mod tilting;
 
@@ -130,6 +132,9 @@ pub struct RawConfig {
     #[serde(default)]
     pub solver: common::RawSolver,
     pub output: common::RawOutput,
+    /// `[lubricant]` and `[thermal]` of a thermal table (read in [`thermal`]).
+    pub lubricant: Option<toml::Value>,
+    pub thermal: Option<toml::Value>,
     /// `[active]` of a multirecess bearing (valves on recess pairs), set aside before the
     /// pad-oriented `active` is read ([`active_recess::split`]).
     #[serde(skip)]
@@ -265,6 +270,12 @@ fn own_rows_refinement(
 
 /// Parse and validate a config.
 pub fn parse(text: &str) -> Result<Plan, ConfigError> {
+    if let Some(table) = thermal::prepare(text)? {
+        let raw: RawConfig = toml::Value::Table(table)
+            .try_into()
+            .map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))?;
+        return validate(&raw, text);
+    }
     let raw: RawConfig = match active_recess::split(text) {
         Some((rest, pockets)) => {
             let mut raw: RawConfig = toml::Value::Table(rest)
@@ -338,6 +349,17 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         mut refinement,
     } = common::solver(&raw.solver)?;
     common::check_cavitation(cavitation_model, family.as_ref(), &bearing_kind, &frequency)?;
+    let family = match thermal::read(raw)? {
+        Some(th) => thermal::attach(
+            th,
+            family,
+            &bearing_kind,
+            &points,
+            cavitation_model,
+            operating.as_ref(),
+        )?,
+        None => family,
+    };
     if family.row_kind() == crate::family::RowKind::Own {
         refinement = own_rows_refinement(&raw.solver, refinement)?;
     }

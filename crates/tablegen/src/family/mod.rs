@@ -16,6 +16,7 @@
 
 pub mod journal;
 pub mod multirecess;
+pub mod thermal_journal;
 pub mod thrust;
 pub mod tilting;
 
