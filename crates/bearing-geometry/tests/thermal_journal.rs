@@ -321,3 +321,58 @@ fn conducting_no_shaft() -> ThermalWalls {
         ..conducting()
     }
 }
+
+/// Benchmark (BENCHMARKS.md, 2026-12-15): one thermal point of the two-groove bearing at
+/// 40 x 20 nodes per land (VG32, 3000 rpm, 5 kN, adiabatic and conducting), against the
+/// isoviscous equilibrium on the same grid. Run with
+/// `cargo test --release -p bearing-geometry --test thermal_journal bench -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn bench_thermal_point_40x20_per_land() {
+    use std::time::Instant;
+    let tj = thermal(40, 20);
+    let lub = Lubricant::iso_vg(IsoGrade::Vg32);
+    let op = operating(5000.0, 0.7);
+    let newton = NewtonOptions::default();
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let reps = 21;
+    let iso: Vec<f64> = (0..reps)
+        .map(|_| {
+            let t = Instant::now();
+            let s = tj.model().at_sommerfeld(0.3, &newton).unwrap();
+            std::hint::black_box(s);
+            t.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    println!(
+        "isoviscous equilibrium (S = 0.3): median {:.2} ms",
+        median(iso)
+    );
+    for (name, walls) in [
+        ("adiabatic", ThermalWalls::default()),
+        ("conducting", conducting()),
+    ] {
+        let mut times = Vec::new();
+        let mut last = None;
+        for _ in 0..reps {
+            let t = Instant::now();
+            let s = tj
+                .solve(&lub, &op, &walls, &PicardOptions::default(), &newton)
+                .unwrap();
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+            last = Some(s);
+        }
+        let s = last.unwrap();
+        println!(
+            "thermal point, {name}: median {:.2} ms over {reps}; {} Picard iterations, {} Cholesky factorizations, {} energy sweeps, {} energy LU",
+            median(times),
+            s.picard_iterations,
+            s.reynolds_factorizations,
+            s.energy_sweeps,
+            s.energy_factorizations
+        );
+    }
+}

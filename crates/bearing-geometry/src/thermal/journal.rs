@@ -30,7 +30,7 @@ use super::land::{PicardOptions, ThermalWalls};
 use super::lubricant::Lubricant;
 use crate::error::GeometryError;
 use crate::groups::sommerfeld_of_load;
-use crate::journal::{Model, PointSolution};
+use crate::journal::{Model, PointSolution, WarmStart};
 use crate::newton::NewtonOptions;
 use reynolds_core::grid::{Field, Grid};
 use reynolds_core::thermal::{film_flows, Bush, EnergySolver, FilmFlows, Temperature, Walls};
@@ -406,6 +406,7 @@ impl ThermalJournal {
         let (mut nsweep, mut nlu) = (0, 0);
         let mut last_change = f64::NAN;
         let (mut prev_set, mut damped) = (None::<Vec<bool>>, 0);
+        let mut warm: Option<WarmStart> = None;
         for it in 1..=picard.max_iterations {
             let ratios: Vec<Vec<f64>> = temps
                 .iter()
@@ -418,7 +419,8 @@ impl ThermalJournal {
             let frozen = self.model.with_viscosity_ratios(&ratios)?;
             let sol = frozen.at_load_from(w, q, newton)?;
             q = (sol.x, sol.y);
-            let films = frozen.film_solutions(q.0, q.1, None)?;
+            let films = frozen.film_solutions(q.0, q.1, warm.as_ref())?;
+            warm = Some(films.iter().map(|f| f.active_set().to_vec()).collect());
             nfac += sol.factorizations + films.iter().map(|f| f.factorizations).sum::<usize>();
             let lands = self.land_energy(&frozen, &films, &wall)?;
             let (t_in, shares) = self.mixing(&lands, op.carry_over)?;
