@@ -31,6 +31,7 @@ fn operating(carry_over: f64) -> LandOperating {
 
 fn conducting() -> ThermalWalls {
     ThermalWalls {
+        shaft_balanced: false,
         shaft_temperature_c: Some(55.0),
         bush: Some(BushData {
             thickness_m: 0.02,

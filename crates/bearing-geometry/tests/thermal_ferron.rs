@@ -93,6 +93,7 @@ fn solve(
 /// temperature the paper prescribes instead (an approximation, stated).
 fn conducting() -> ThermalWalls {
     ThermalWalls {
+        shaft_balanced: false,
         shaft_temperature_c: None,
         bush: Some(BushData {
             thickness_m: 0.05,

@@ -41,6 +41,7 @@ fn operating(load_n: f64, carry_over: f64) -> JournalOperating {
 
 fn conducting() -> ThermalWalls {
     ThermalWalls {
+        shaft_balanced: false,
         shaft_temperature_c: Some(55.0),
         bush: Some(BushData {
             thickness_m: 0.02,
@@ -317,6 +318,7 @@ fn a_toggling_cavitation_set_converges_to_the_switching_state() {
 
 fn conducting_no_shaft() -> ThermalWalls {
     ThermalWalls {
+        shaft_balanced: false,
         shaft_temperature_c: None,
         ..conducting()
     }
@@ -375,4 +377,55 @@ fn bench_thermal_point_40x20_per_land() {
             s.energy_factorizations
         );
     }
+}
+
+/// A shaft at the uniform temperature of zero net heat: the net heat is zero, the
+/// temperature lies inside the film's range, the balances hold, and a shaft given that
+/// temperature reproduces the point (an independent solve; measured: T_max 60.1569 against
+/// 60.1567 degC, the given shaft takes -3.4e-3 W of 868 W).
+#[test]
+fn a_balanced_shaft_takes_no_net_heat() {
+    let tj = thermal(40, 21);
+    let lub = Lubricant::iso_vg(IsoGrade::Vg32);
+    let op = operating(5000.0, 0.7);
+    let balanced = ThermalWalls {
+        shaft_balanced: true,
+        shaft_temperature_c: None,
+        ..conducting()
+    };
+    let (p, n) = (PicardOptions::default(), NewtonOptions::default());
+    let s = tj.solve(&lub, &op, &balanced, &p, &n).unwrap();
+    let ts = s.shaft_temperature_c.unwrap();
+    let tmin = s
+        .lands
+        .iter()
+        .flat_map(|l| l.temperature_c.iter().copied())
+        .fold(f64::MAX, f64::min);
+    println!(
+        "balanced shaft {ts:.4} degC (film {tmin:.3} to {:.3}), shaft heat {:.3e} W of {:.3} W, bush {:.3} W, Tmax {:.4}, {} Picard",
+        s.tmax_c, s.shaft_heat_w, s.friction_power_w, s.bush_heat_w, s.tmax_c, s.picard_iterations
+    );
+    assert!(s.shaft_heat_w.abs() < 1e-9 * s.friction_power_w);
+    assert!(ts > tmin && ts < s.tmax_c);
+    check_balances(&lub, &op, &s, 1e-6);
+    let given = ThermalWalls {
+        shaft_balanced: false,
+        shaft_temperature_c: Some(ts),
+        ..conducting()
+    };
+    let g = tj.solve(&lub, &op, &given, &p, &n).unwrap();
+    println!(
+        "shaft given {ts:.4} degC: Tmax {:.4}, shaft heat {:.3e} W, {} Picard, halvings {} / {}, residual {:.2e} / {:.2e}",
+        g.tmax_c, g.shaft_heat_w, g.picard_iterations, s.relaxation_halvings, g.relaxation_halvings, s.picard_residual, g.picard_residual
+    );
+    // Both points converge by their step (a few nodes next to the ends toggle between full
+    // film and rupture here, `relaxation_halvings` > 0): agreement to 1e-4, not round-off.
+    assert!((g.tmax_c - s.tmax_c).abs() < 1e-4 * (s.tmax_c - 40.0));
+    assert!(g.shaft_heat_w.abs() < 1e-4 * g.friction_power_w);
+    // Refused: both a temperature and the balance.
+    let both = ThermalWalls {
+        shaft_balanced: true,
+        ..conducting()
+    };
+    assert!(tj.solve(&lub, &op, &both, &p, &n).is_err());
 }

@@ -64,6 +64,7 @@ fn thermal_columns_equal_the_direct_solve() {
         .unwrap();
     let lub = Lubricant::iso_vg(IsoGrade::Vg32);
     let walls = ThermalWalls {
+        shaft_balanced: false,
         shaft_temperature_c: None,
         bush: Some(BushData {
             thickness_m: 0.02,
@@ -224,9 +225,24 @@ fn thermal_keys_are_checked() {
             "thermal",
         ),
     ];
+    let cases = cases.into_iter().chain([(
+        replace(
+            "ambient-temperature-c = 25.0",
+            "ambient-temperature-c = 25.0\nshaft-temperature-c = \"hot\"",
+        ),
+        "thermal.shaft-temperature-c",
+    )]);
     for (text, key) in cases {
         let (k, r) = rule_key(&text);
         assert_eq!(k, key, "{r}\n{text}");
+    }
+    // A balanced shaft or a given temperature are accepted.
+    for v in ["\"balanced\"", "55.0", "55"] {
+        let text = replace(
+            "ambient-temperature-c = 25.0",
+            &format!("ambient-temperature-c = 25.0\nshaft-temperature-c = {v}"),
+        );
+        tablegen::parse(&text).unwrap_or_else(|e| panic!("{v}: {e}"));
     }
     // Without [thermal], [lubricant] is refused; without [lubricant], [thermal] is.
     let no_thermal = config(&[BEARING, OPERATING, LUBRICANT, SWEEP, SOLVER, OUTPUT]).replace(

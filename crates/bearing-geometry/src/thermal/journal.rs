@@ -126,6 +126,8 @@ pub struct ThermalJournalSolution {
     /// for a plain convergence; with halvings, the jump of the field between the two
     /// cavitation sets it switches between (the iterate converged by its step).
     pub picard_residual: f64,
+    /// The shaft's temperature (given, or balanced); `None`: adiabatic shaft.
+    pub shaft_temperature_c: Option<f64>,
 }
 
 /// Iterations after which a change of the cavitation set damps the relaxation.
@@ -141,6 +143,18 @@ struct LandEnergy {
     q_tr: f64,
     heat_tr0: f64,
     heat_tr1: f64,
+    sweeps: usize,
+    lu: usize,
+}
+
+/// The lands' energy at one set of flows: the fields, their inlet temperatures and the
+/// carried shares, the shaft temperature used (dimensionless) and the solver counts.
+struct EnergyStep {
+    lands: Vec<LandEnergy>,
+    t_in: Vec<f64>,
+    shares: Vec<f64>,
+    fields: Vec<Temperature>,
+    shaft: Option<f64>,
     sweeps: usize,
     lu: usize,
 }
@@ -231,6 +245,15 @@ fn dimensionless_walls(
             ambient: bar(b.ambient_c),
         }),
     }
+}
+
+fn check_walls(w: &ThermalWalls) -> Result<(), GeometryError> {
+    if w.shaft_balanced && w.shaft_temperature_c.is_some() {
+        return Err(GeometryError::Invalid(
+            "give the shaft a temperature or balance it, not both".into(),
+        ));
+    }
+    Ok(())
 }
 
 fn check_operating(op: &JournalOperating) -> Result<(), GeometryError> {
@@ -374,6 +397,67 @@ impl ThermalJournal {
         self.feeder[k]
     }
 
+    /// The lands' energy at the current flows with the groove mixing solved: the fields at
+    /// their inlet temperatures.
+    fn energy_step(
+        &self,
+        frozen: &Model,
+        films: &[StaticSolution],
+        wall: &Walls,
+        carry_over: f64,
+    ) -> Result<EnergyStep, GeometryError> {
+        let lands = self.land_energy(frozen, films, wall)?;
+        let (t_in, shares) = self.mixing(&lands, carry_over)?;
+        let (mut sweeps, mut lu) = (0, 0);
+        let mut fields = Vec::with_capacity(lands.len());
+        for ((l, e), &ti) in lands.iter().zip(&self.energy).zip(&t_in) {
+            let t = e.solve(&l.flows, &l.film, wall, ti)?;
+            sweeps += l.sweeps + t.sweeps;
+            lu += l.lu + usize::from(t.used_lu);
+            fields.push(t);
+        }
+        Ok(EnergyStep {
+            lands,
+            t_in,
+            shares,
+            fields,
+            shaft: wall.shaft,
+            sweeps,
+            lu,
+        })
+    }
+
+    /// [`Self::energy_step`] with the shaft at the uniform temperature of zero net heat: the
+    /// mixed solution is affine in the shaft temperature, so two steps (shaft at 0 and 1)
+    /// give it exactly, and a third solves there.
+    fn balanced_step(
+        &self,
+        frozen: &Model,
+        films: &[StaticSolution],
+        wall: &Walls,
+        carry_over: f64,
+    ) -> Result<EnergyStep, GeometryError> {
+        let at = |s: f64| {
+            let w = Walls {
+                shaft: Some(s),
+                ..*wall
+            };
+            self.energy_step(frozen, films, &w, carry_over)
+        };
+        let heat = |st: &EnergyStep| st.fields.iter().map(|f| f.shaft_heat).sum::<f64>();
+        let (s0, s1) = (at(0.0)?, at(1.0)?);
+        let (h0, h1) = (heat(&s0), heat(&s1));
+        if !(h0 - h1 > 0.0) {
+            return Err(GeometryError::Invalid(format!(
+                "balanced shaft: the heat into the shaft does not fall as it warms ({h0}, {h1})"
+            )));
+        }
+        let mut st = at(-h0 / (h1 - h0))?;
+        st.sweeps += s0.sweeps + s1.sweeps;
+        st.lu += s0.lu + s1.lu;
+        Ok(st)
+    }
+
     /// The thermal equilibrium for `op` (see the module docs). `newton` for each
     /// frozen-viscosity equilibrium, `picard` for the temperature.
     pub fn solve(
@@ -385,6 +469,7 @@ impl ThermalJournal {
         newton: &NewtonOptions,
     ) -> Result<ThermalJournalSolution, GeometryError> {
         check_operating(op)?;
+        check_walls(walls)?;
         let (r, c, om) = (op.radius_m, op.clearance_m, op.speed_rad_s);
         let ld = self.model.bearing().length_to_diameter;
         let len = 2.0 * r * ld;
@@ -422,15 +507,21 @@ impl ThermalJournal {
             let films = frozen.film_solutions(q.0, q.1, warm.as_ref())?;
             warm = Some(films.iter().map(|f| f.active_set().to_vec()).collect());
             nfac += sol.factorizations + films.iter().map(|f| f.factorizations).sum::<usize>();
-            let lands = self.land_energy(&frozen, &films, &wall)?;
-            let (t_in, shares) = self.mixing(&lands, op.carry_over)?;
-            let mut fields = Vec::with_capacity(lands.len());
-            for ((l, e), &ti) in lands.iter().zip(&self.energy).zip(&t_in) {
-                let t = e.solve(&l.flows, &l.film, &wall, ti)?;
-                nsweep += l.sweeps + t.sweeps;
-                nlu += l.lu + usize::from(t.used_lu);
-                fields.push(t);
-            }
+            let step = if walls.shaft_balanced {
+                self.balanced_step(&frozen, &films, &wall, op.carry_over)?
+            } else {
+                self.energy_step(&frozen, &films, &wall, op.carry_over)?
+            };
+            nsweep += step.sweeps;
+            nlu += step.lu;
+            let shaft_bar = step.shaft;
+            let EnergyStep {
+                lands,
+                t_in,
+                shares,
+                fields,
+                ..
+            } = step;
             let new: Vec<f64> = fields.iter().flat_map(|f| f.t.iter().copied()).collect();
             let old: Vec<f64> = temps.iter().flatten().copied().collect();
             let res: Vec<f64> = new.iter().zip(&old).map(|(a, b)| a - b).collect();
@@ -477,6 +568,7 @@ impl ThermalJournal {
                 out.energy_factorizations = nlu;
                 out.relaxation_halvings = damped;
                 out.picard_residual = last_change;
+                out.shaft_temperature_c = shaft_bar.map(|sb| ts + dt0 * sb);
                 return Ok(out);
             }
             if picard.aitken && damped == 0 {
@@ -616,6 +708,7 @@ impl Converged<'_> {
             energy_factorizations: 0,
             relaxation_halvings: 0,
             picard_residual: 0.0,
+            shaft_temperature_c: None,
         }
     }
 }

@@ -37,6 +37,10 @@ pub struct ThermalWalls {
     pub shaft_temperature_c: Option<f64>,
     /// Conducting bush; `None`: adiabatic bush.
     pub bush: Option<BushData>,
+    /// Shaft at the uniform temperature at which the net heat it exchanges with the films is
+    /// zero (a rotating shaft conducts around itself), instead of `shaft_temperature_c`:
+    /// the whole-bearing solve ([`super::ThermalJournal`]) only; the one-land loop refuses it.
+    pub shaft_balanced: bool,
 }
 
 /// Operating point of one land (SI).
@@ -193,6 +197,11 @@ impl ThermalLand {
                 "carry-over must lie in [0, 1], got {}",
                 op.carry_over
             )));
+        }
+        if walls.shaft_balanced {
+            return Err(GeometryError::Invalid(
+                "a balanced shaft temperature needs the whole bearing (ThermalJournal)".into(),
+            ));
         }
         if self.land.min_film(op.x, op.y) <= 0.0 {
             return Err(GeometryError::OutsideClearance {

@@ -3,7 +3,8 @@
 //! `carry-over` (default 0.7, [`LandOperating::DEFAULT_CARRY_OVER`]); with
 //! `"conducting"`: `bush-thickness-m`, `bush-conductivity-w-per-m-k`,
 //! `bush-outer-htc-w-per-m2-k`, `ambient-temperature-c` (a 1-D conduction through the bush
-//! to ambient) and optionally `shaft-temperature-c` (absent: adiabatic shaft). It needs
+//! to ambient) and optionally `shaft-temperature-c` (a temperature, or `"balanced"`: the
+//! uniform temperature at which the shaft exchanges no net heat; absent: adiabatic shaft). It needs
 //! `[lubricant]`, a physical table (`sweep.speed-rpm` x `sweep.load-n`), Swift-Stieber
 //! cavitation and a bearing of lands; the reference viscosity (`operating.viscosity-pa-s`,
 //! which the file must not give) is the lubricant's at the supply temperature.
@@ -27,7 +28,8 @@ pub struct RawThermal {
     pub model: String,
     pub supply_temperature_c: f64,
     pub carry_over: Option<f64>,
-    pub shaft_temperature_c: Option<f64>,
+    /// A temperature (degC), or "balanced": the uniform temperature of zero net heat.
+    pub shaft_temperature_c: Option<toml::Value>,
     pub bush_thickness_m: Option<f64>,
     pub bush_conductivity_w_per_m_k: Option<f64>,
     pub bush_outer_htc_w_per_m2_k: Option<f64>,
@@ -77,6 +79,21 @@ fn from_value<T: serde::de::DeserializeOwned>(
         .map_err(|e: toml::de::Error| ConfigError::Parse(format!("[{what}]: {}", e.message())))
 }
 
+/// `thermal.shaft-temperature-c`: absent (adiabatic shaft), a temperature, or "balanced".
+fn shaft(v: Option<&toml::Value>) -> Result<(bool, Option<f64>), ConfigError> {
+    const KEY: &str = "thermal.shaft-temperature-c";
+    match v {
+        None => Ok((false, None)),
+        Some(toml::Value::String(s)) if s == "balanced" => Ok((true, None)),
+        Some(toml::Value::Float(x)) => Ok((false, Some(temperature(KEY, *x)?))),
+        Some(toml::Value::Integer(x)) => Ok((false, Some(temperature(KEY, *x as f64)?))),
+        Some(other) => Err(rule(
+            KEY,
+            format!("must be a temperature in degC or \"balanced\", got {other}"),
+        )),
+    }
+}
+
 fn walls(t: &RawThermal) -> Result<ThermalWalls, ConfigError> {
     let bush_keys = [
         ("thermal.bush-thickness-m", t.bush_thickness_m),
@@ -115,11 +132,10 @@ fn walls(t: &RawThermal) -> Result<ThermalWalls, ConfigError> {
                     "is required with thermal.model = \"conducting\"",
                 )
             })?;
+            let (shaft_balanced, shaft_temperature_c) = shaft(t.shaft_temperature_c.as_ref())?;
             Ok(ThermalWalls {
-                shaft_temperature_c: t
-                    .shaft_temperature_c
-                    .map(|s| temperature("thermal.shaft-temperature-c", s))
-                    .transpose()?,
+                shaft_balanced,
+                shaft_temperature_c,
                 bush: Some(BushData {
                     thickness_m: positive(bush_keys[0].0, bush_keys[0].1)?,
                     conductivity_w_per_m_k: positive(bush_keys[1].0, bush_keys[1].1)?,

@@ -62,9 +62,10 @@ impl ThermalJournalFamily {
 }
 
 fn walls_text(w: &ThermalWalls) -> String {
-    let shaft = match w.shaft_temperature_c {
-        Some(t) => format!("shaft at {t} degC"),
-        None => "adiabatic shaft".into(),
+    let shaft = match (w.shaft_balanced, w.shaft_temperature_c) {
+        (true, _) => "shaft at the uniform temperature of zero net heat".to_string(),
+        (false, Some(t)) => format!("shaft at {t} degC"),
+        (false, None) => "adiabatic shaft".into(),
     };
     let bush = match &w.bush {
         Some(b) => format!(
@@ -247,6 +248,14 @@ fn extras(s: &ThermalJournalSolution) -> Vec<Extra> {
         "heat conducted from the films through the bush to ambient".into(),
         s.bush_heat_w,
     ));
+    if let Some(t) = s.shaft_temperature_c {
+        e.push(Extra::new(
+            "shaft_temperature_c".into(),
+            "degC",
+            "shaft temperature (given, or balanced: zero net heat)".into(),
+            t,
+        ));
+    }
     e.push(Extra::new(
         "picard_iterations".into(),
         "1",
