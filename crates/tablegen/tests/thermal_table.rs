@@ -93,6 +93,10 @@ fn thermal_columns_equal_the_direct_solve() {
             )
             .unwrap();
         let d = s.point.dimensionless();
+        println!(
+            "{} rpm, {} N: Tmax {:.3}, Tpad {:.3}, Tout {:.3} degC, {} Picard, {} halvings, residual {:.2e}",
+            speeds[r], loads[r], s.tmax_c, s.tpad_max_c, s.tout_c, s.picard_iterations, s.relaxation_halvings, s.picard_residual
+        );
         for (name, want) in [
             ("tmax_c", s.tmax_c),
             ("tpad_max_c", s.tpad_max_c),
