@@ -92,6 +92,7 @@
 
 mod factor;
 mod harmonic;
+mod injection;
 mod linear;
 mod solve;
 mod transient;
@@ -103,6 +104,7 @@ use faer::sparse::linalg::solvers::SymbolicLu;
 use faer::sparse::SymbolicSparseColMatRef;
 
 pub use harmonic::HarmonicResponse;
+pub use injection::{InjectedMassBalance, JfoInjectedSolution, PortResponse};
 pub use linear::{FilmPerturbation, MassBalance};
 
 /// A mass-conserving solver for one grid: the Reynolds solver's pattern and a symbolic LU
