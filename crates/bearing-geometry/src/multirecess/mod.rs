@@ -10,6 +10,8 @@
 //! - [`restrictor`]: the flow laws and their sizing from a design pressure ratio;
 //! - [`model`]: the grid, the recesses as lumped ports of the land film, solver units;
 //! - [`equilibrium`]: the recess closure at a journal position, equilibrium for a load;
+//! - [`mass_conserving`]: the same bearing with a mass-conserving (JFO) land film, the
+//!   recesses as ports of `reynolds_core::jfo` (docs/jfo-injection.md);
 //! - [`ports`]: the lands at prescribed recess pressures (the seam for servo-valve feeds);
 //! - [`coefficients`]: stiffness and damping per excitation frequency, recess compressibility
 //!   included, with no factorization per frequency;
@@ -36,8 +38,10 @@
 
 pub mod active;
 pub mod bearing;
+mod closure;
 pub mod coefficients;
 pub mod equilibrium;
+pub mod mass_conserving;
 pub mod model;
 pub mod ports;
 pub mod restrictor;
@@ -45,5 +49,6 @@ pub mod restrictor;
 pub use bearing::{Feed, MultirecessBearing, Operating, Restrictor, RestrictorKind};
 pub use coefficients::{Coefficients, HeldRecess};
 pub use equilibrium::MultirecessSolution;
+pub use mass_conserving::MassConservingFilm;
 pub use model::{MultirecessModel, SolverUnits};
 pub use ports::LandState;

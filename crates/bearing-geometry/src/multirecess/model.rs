@@ -83,6 +83,9 @@ pub struct MultirecessModel {
     /// `cos theta`, `sin theta` and the recess mask (1 inside a recess, else 0) sampled on
     /// the grid once: every film thickness is a combination of them ([`Self::film_with`]).
     basis: std::sync::Arc<[Field; 3]>,
+    /// The mass-conserving (JFO) solver of the film when the model was built by
+    /// [`MultirecessModel::new_mass_conserving`] (see [`super::mass_conserving`]).
+    pub(crate) jfo: Option<reynolds_core::jfo::Jfo>,
 }
 
 impl MultirecessModel {
@@ -115,6 +118,7 @@ impl MultirecessModel {
             land_conductance: 0.0,
             centred_ratio: 0.5,
             restrictor_law: None,
+            jfo: None,
         };
         let m_solver = model.centred_land_conductance()?;
         let u = model.units;

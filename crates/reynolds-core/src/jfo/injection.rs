@@ -52,7 +52,7 @@
 use super::factor::Factor;
 use super::solve::{balances, coefficients};
 use super::{FilmPerturbation, Jfo, JfoOptions, JfoSolution, MassBalance, Supply};
-use crate::assembly::Edges;
+use crate::assembly::{Edges, Pattern};
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
 use crate::inject::{dense_solve, Injection, Lumped};
@@ -257,13 +257,29 @@ impl Jfo {
             let ports = PortFactors::build(lumped.clone(), &cav, &factor);
             let mut y: Vec<f64> = (0..n).map(|u| x[(u, 0)]).collect();
             ports.correct(&c_static, &mut y)?;
-            for (u, &yu) in y.iter().enumerate() {
-                let m = pat.node[u];
-                if cav[u] {
-                    theta[m] = yu;
-                } else {
-                    p[m] = yu;
+            scatter(pat, &cav, &y, &mut p, &mut theta);
+            // Iterative refinement: the deep films of recesses (conductances 1e6 times the
+            // land's) leave the sparse LU's residual at ~1e-10 of the Couette terms.
+            for _ in 0..REFINEMENTS {
+                let mut r = balances(pat, &c, h, hdot, &p, &theta);
+                let a = ports.means_full(&y);
+                for (o, row) in lumped.rows.iter().enumerate() {
+                    let q: f64 = (0..lumped.n())
+                        .map(|b| c_static[o * lumped.n() + b] * a[b])
+                        .sum();
+                    for &(u, w) in row {
+                        r[u] += w * q;
+                    }
                 }
+                let mut d = Mat::<f64>::zeros(n, 1);
+                for u in 0..n {
+                    d[(u, 0)] = src[u] - r[u];
+                }
+                factor.solve_in_place(&cav, d.as_mut());
+                let mut dy: Vec<f64> = (0..n).map(|u| d[(u, 0)]).collect();
+                ports.correct(&c_static, &mut dy)?;
+                y.iter_mut().zip(&dy).for_each(|(a, b)| *a += b);
+                scatter(pat, &cav, &y, &mut p, &mut theta);
             }
             let pscale = p.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
             let mut changed = 0;
@@ -304,6 +320,21 @@ impl Jfo {
                     changed,
                 });
             }
+        }
+    }
+}
+
+/// Steps of iterative refinement of each partition's solve.
+const REFINEMENTS: usize = 1;
+
+/// Unknowns `y` into the node fields: pressure of full nodes, film fraction of cavitated ones.
+fn scatter(pat: &Pattern, cav: &[bool], y: &[f64], p: &mut [f64], theta: &mut [f64]) {
+    for (u, &yu) in y.iter().enumerate() {
+        let m = pat.node[u];
+        if cav[u] {
+            theta[m] = yu;
+        } else {
+            p[m] = yu;
         }
     }
 }
