@@ -93,11 +93,8 @@ fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
             ],
         ),
         (
-            with_jfo("multirecess_orifice.toml"),
-            vec![
-                "solver.cavitation",
-                "not yet for bearing.type = \"multirecess\"",
-            ],
+            with_jfo("multirecess_active.toml"),
+            vec!["solver.cavitation", "not yet with active pockets"],
         ),
         (
             with_jfo("active_tpjb_4pad_lbp.toml"),

@@ -181,6 +181,7 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
         speeds_include_rest,
         rest_frequency_hz,
         mirrored,
+        mass_conserving: s.raw.solver.cavitation == super::common::RawCavitation::Jfo,
         description,
     }))
 }

@@ -41,6 +41,7 @@ mod active;
 use super::{Extra, Family, FilmDomains, PointRow, PointSolver, PointSpec, SolveContext, Target};
 use crate::assemble::dimensional::Scales;
 use crate::config::operating::rad_s;
+use crate::config::CavitationModel;
 use crate::table::Axis;
 use crate::whirl::whirl_fixed_point;
 use bearing_geometry::multirecess::{
@@ -52,6 +53,9 @@ use std::f64::consts::PI;
 
 /// Root attribute of a table with the supply off (a supply pressure of 0).
 const SUPPLY_OFF: &str = "rows with supply_pressure 0 (or operating.supply-pressure-pa = 0): the supply off, the supply line at ambient pressure and the restrictors in place. A recess the converging film pressurizes returns oil to the line through its restrictor: recess_flow_<k>_m3_per_s < 0; a recess the film would draw below ambient sits at ambient (the cavitation pressure) to the deep-film model's resolution (about 3e-4 mu Omega (R/C)^2 for a 60 deg recess) and its restrictor flow is that pressure's back flow (Swift-Stieber conserves no flow at ambient pressure: the lands draw from such a recess as from a groove at ambient). supply_flow_m3_per_s and flow_in are the net flow from the supply (<= 0: returned), pumping_power_w = 0";
+
+/// Root attribute of a mass-conserving multirecess table (what its rows hold).
+const MASS_CONSERVING: &str = "jfo: the land film is mass-conserving (Jakobsson-Floberg-Olsson / Elrod-Adams), the recesses its ports (their restrictor flows enter the recess footprints; a cavity carries its oil into the next recess). The coefficients of a multirecess row are not the harmonic ones of the root attribute cavitation: they compose the JFO film's quasi-static responses (displacement, and velocity with the film fraction frozen: the cavity's storage is left out) with the recess balances and the recess compressibility at the row's frequency, K = Re Z, B = Im Z / (w / Omega), as for Reynolds rows; at rest the film is hydrostatic (no cavity) and the rows equal the Reynolds ones to round-off. HDF5 only, per land k (from recess k to the next recess in the direction of rotation): cavity_start_deg_k, cavity_end_deg_k on the row nearest the mid-plane (first cavitated node, first full node after it or the next recess's edge; both that edge without a cavity; node angles); no film_fraction_out: a recess over part of the length is no groove (the axial lands beside it join the lands), so a land has no trailing edge whose outflow a thermal model would mix";
 
 /// The groups of a row at rest (root attribute `at_rest`).
 const REST_GROUPS: &str = "sommerfeld, the damping columns B = b C Omega / W and friction are 0 by their definitions; flow_in = Q / (R C N L) is undefined (written NaN; the supply flow is flow_in_m3_per_s); K = k C / W, hmin, pmax, eccentricity and attitude keep their definitions";
@@ -88,6 +92,9 @@ pub struct Multirecess {
     pub mirrored: bool,
     /// Active pockets (`[active]`): servo valves on opposed recess pairs.
     pub pockets: Option<crate::config::active_recess::RecessPockets>,
+    /// `solver.cavitation = "jfo"`: the mass-conserving land film (root attribute
+    /// `multirecess_cavitation`; the solver follows `SolveContext::cavitation_model`).
+    pub mass_conserving: bool,
     pub description: String,
 }
 
@@ -135,6 +142,24 @@ impl Family for Multirecess {
         true
     }
 
+    fn mass_conserving(&self) -> Result<(), String> {
+        if self.pockets.is_some() {
+            return Err(
+                "is implemented for passive multirecess bearings, not yet with active \
+                        pockets ([active]); use \"reynolds\""
+                    .into(),
+            );
+        }
+        if self.supplies().contains(&0.0) {
+            return Err(
+                "is not available with the supply off (a supply pressure of 0): not \
+                        validated there; use \"reynolds\""
+                    .into(),
+            );
+        }
+        Ok(())
+    }
+
     fn equilibrium_axes(&self) -> Vec<Axis> {
         if self.supply_pressure_pa.is_empty() {
             return Vec::new();
@@ -154,6 +179,9 @@ impl Family for Multirecess {
         )];
         if let Some(p) = &self.pockets {
             a.push(("active_pockets".to_string(), active::attribute(p)));
+        }
+        if self.mass_conserving {
+            a.push(("multirecess_cavitation".into(), MASS_CONSERVING.into()));
         }
         if self.supplies().contains(&0.0) {
             a.push(("supply_off".into(), SUPPLY_OFF.into()));
@@ -195,7 +223,14 @@ impl Family for Multirecess {
         &'a self,
         ctx: SolveContext<'a>,
     ) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
-        let base = MultirecessModel::new(&self.bearing, &self.operating, ctx.grid, ctx.cavitation)?;
+        let base = match ctx.cavitation_model {
+            CavitationModel::Jfo => {
+                MultirecessModel::new_mass_conserving(&self.bearing, &self.operating, ctx.grid)?
+            }
+            CavitationModel::Pressure(c) => {
+                MultirecessModel::new(&self.bearing, &self.operating, ctx.grid, c)?
+            }
+        };
         let speeds: Vec<f64> = if ctx.speeds_rad_s.is_empty() {
             vec![self.operating.speed_rad_s]
         } else {
@@ -239,16 +274,16 @@ impl PointSolver for MultirecessSolver<'_> {
         let sol = match point.target {
             // At rest a speed x load point has no Sommerfeld number: its load is the axis's.
             Target::Sommerfeld(_) if omega == 0.0 && point.load_n.is_some() => {
-                model.equilibrium(point.load_n.unwrap_or(f64::NAN), self.ctx.newton)?
+                equilibrium(model, point.load_n.unwrap_or(f64::NAN), self.ctx.newton)?
             }
             Target::Sommerfeld(s) => {
                 let load = self.family.table_operating.load_n(rpm(omega), s);
-                model.equilibrium(load, self.ctx.newton)?
+                equilibrium(model, load, self.ctx.newton)?
             }
             Target::Eccentricity(e) => along_load(model, e, self.ctx.newton)?,
         };
         if *ps > 0.0 {
-            recesses_pressurized(&sol, *ps)?;
+            recesses_pressurized(&sol, *ps, model.is_mass_conserving())?;
         }
         let mut row = if omega > 0.0 {
             let mut row = running_row(self.family, model, &sol, &point.frequency_ratio)?;
@@ -262,6 +297,9 @@ impl PointSolver for MultirecessSolver<'_> {
             rest_row(self.family, model, &sol, point.frequency_ratio.len())?
         };
         row.extras.extend(recess_extras(self.family, &sol, *ps));
+        if model.is_mass_conserving() && omega > 0.0 {
+            row.extras.extend(cavity_extras(self.family, model, &sol)?);
+        }
         Ok((row, sol.factorizations + sol.coarse_factorizations))
     }
 }
@@ -283,7 +321,7 @@ fn along_load(
 ) -> Result<MultirecessSolution, GeometryError> {
     let c = model.operating().clearance_m;
     let mut th = 0.0f64;
-    let mut s = model.at_eccentricity(e, th)?;
+    let mut s = at_eccentricity(model, e, th)?;
     // The last iterate and the bracket (attitudes of opposite F_y), with their F_y.
     let mut prev: Option<(f64, f64)> = None;
     let mut bracket: Option<((f64, f64), (f64, f64))> = None;
@@ -329,7 +367,7 @@ fn along_load(
         }
         prev = Some((th, f[1]));
         th += step;
-        s = model.at_position_near(e * th.cos(), e * th.sin(), &s)?;
+        s = at_position_near(model, e * th.cos(), e * th.sin(), &s)?;
         // The force of a nearly centred journal is a small difference of large recess
         // forces: its direction is known to the closure's round-off only. An attitude
         // settled to ATTITUDE_TOL rad is the answer.
@@ -344,20 +382,107 @@ fn along_load(
     })
 }
 
+/// The load equilibrium of the model's cavitation model.
+fn equilibrium(
+    model: &MultirecessModel,
+    load_n: f64,
+    newton: &NewtonOptions,
+) -> Result<MultirecessSolution, GeometryError> {
+    if model.is_mass_conserving() {
+        model.mass_conserving_equilibrium(load_n, newton)
+    } else {
+        model.equilibrium(load_n, newton)
+    }
+}
+
+fn at_eccentricity(
+    model: &MultirecessModel,
+    e: f64,
+    th: f64,
+) -> Result<MultirecessSolution, GeometryError> {
+    if model.is_mass_conserving() {
+        model.mass_conserving_at_eccentricity(e, th)
+    } else {
+        model.at_eccentricity(e, th)
+    }
+}
+
+fn at_position_near(
+    model: &MultirecessModel,
+    x: f64,
+    y: f64,
+    near: &MultirecessSolution,
+) -> Result<MultirecessSolution, GeometryError> {
+    if model.is_mass_conserving() {
+        model.mass_conserving_at_position_near(x, y, near)
+    } else {
+        model.at_position_near(x, y, near)
+    }
+}
+
+/// Per land (config numbering: land k from recess k to the next recess in the direction of
+/// rotation), the JFO cavity's start and end angles on the row nearest the mid-plane (HDF5
+/// only; root attribute `multirecess_cavitation`). Under `rotation = "y-to-x"` the solve's
+/// land `(n - k) mod n` (the mirror image), its angles changing sign with the row.
+fn cavity_extras(
+    family: &Multirecess,
+    model: &MultirecessModel,
+    sol: &MultirecessSolution,
+) -> Result<Vec<Extra>, GeometryError> {
+    let film = model.mass_conserving_film(sol)?;
+    let n = film.cavities_deg.len();
+    let solved = |k: usize| if family.mirrored { (n - k) % n } else { k };
+    let mut out = Vec::new();
+    for k in 0..n {
+        let [a, b] = film.cavities_deg[solved(k)];
+        let l = k + 1;
+        out.push(
+            Extra::new(
+                format!("cavity_start_deg_{l}"),
+                "deg",
+                format!("JFO: angle of the first cavitated node of land {l} (from recess {l} to the next) on the row nearest the mid-plane (the next recess's edge without a cavity there)"),
+                a,
+            )
+            .odd_if(true),
+        );
+        out.push(
+            Extra::new(
+                format!("cavity_end_deg_{l}"),
+                "deg",
+                format!("JFO: angle of the first full-film node after the cavity of land {l} on the row nearest the mid-plane (reformation), or of the next recess's edge"),
+                b,
+            )
+            .odd_if(true),
+        );
+    }
+    Ok(out)
+}
+
 /// Smallest recess pressure, relative to the supply, of a point whose flows are reported.
 const MIN_RECESS_RATIO: f64 = 1e-6;
 
 /// Refuse a point with a recess at ambient pressure: its edge cavitates and Swift-Stieber
 /// does not conserve the deep film's Couette flow there, so the recess flows are not
-/// physical (docs/multirecess.md, Limits).
-fn recesses_pressurized(sol: &MultirecessSolution, ps: f64) -> Result<(), GeometryError> {
+/// physical (docs/multirecess.md, Limits). With a mass-conserving film the recess is then
+/// partly filled, and its film fraction follows from the deep film's Couette transport
+/// (`DEEP_FILM` C, not the recess depth): not physical either.
+fn recesses_pressurized(
+    sol: &MultirecessSolution,
+    ps: f64,
+    mass_conserving: bool,
+) -> Result<(), GeometryError> {
+    let why = if mass_conserving {
+        "the recess cavitates and the model's deep film (not the recess depth) sets its film fraction"
+    } else {
+        "its flow is not conserved under Swift-Stieber cavitation"
+    };
     match sol
         .recess_pressures_pa
         .iter()
         .position(|&p| !(p > MIN_RECESS_RATIO * ps))
     {
         Some(k) => Err(GeometryError::Invalid(format!(
-            "recess {} at ambient pressure ({:.3e} Pa): its flow is not conserved under Swift-Stieber cavitation",
+            "recess {} at ambient pressure ({:.3e} Pa): {why}",
             k + 1,
             sol.recess_pressures_pa[k]
         ))),
