@@ -274,3 +274,83 @@ fn equilibrium_balances_the_load() {
     let q = film.supply_flow_m3_per_s;
     assert!((film.side_flow_m3_per_s - q).abs() < 1e-8 * q.abs());
 }
+
+/// Benchmark (ignored; `cargo test --release -p bearing-geometry --test multirecess_jfo --
+/// --ignored --nocapture bench`): one 4-recess hybrid point, 40 x 20 nodes per land segment,
+/// with JFO and with Reynolds in the same run: the point of tests/multirecess.rs's
+/// `bench_hybrid_point` (beta 0.5, P_s 2 MPa, 300 rad/s, compressible recesses, eps 0.5 at
+/// 0.6 rad: closure plus coefficients at one frequency, cold and warm from a point 0.01 rad
+/// away), the same at P_s 0.2 MPa (a cavity re-forming in the lands), and a load equilibrium
+/// (3000 rpm, 5 kN, P_s 2 MPa) plus coefficients at three frequencies.
+#[test]
+#[ignore]
+fn bench_jfo_point() {
+    let reps = 10;
+    let best = |f: &mut dyn FnMut() -> MultirecessSolution| {
+        let mut dt = f64::INFINITY;
+        let mut last = None;
+        for _ in 0..reps {
+            let t = std::time::Instant::now();
+            last = Some(f());
+            dt = dt.min(t.elapsed().as_secs_f64());
+        }
+        (dt * 1e3, last.unwrap())
+    };
+    for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
+        for ps in [2e6, 2e5] {
+            let ms = models(
+                &four(design(kind, 0.5)),
+                &op(300.0, ps, Some(BULK)),
+                (40, 20),
+            );
+            for (name, m) in ["JFO", "Reynolds"].iter().zip(&ms) {
+                let jfo = m.is_mass_conserving();
+                let at = |x: f64, y: f64, near: Option<&MultirecessSolution>| match (jfo, near) {
+                    (true, None) => m.mass_conserving_at_position(x, y).unwrap(),
+                    (true, Some(n)) => m.mass_conserving_at_position_near(x, y, n).unwrap(),
+                    (false, None) => m.at_position(x, y).unwrap(),
+                    (false, Some(n)) => m.at_position_near(x, y, n).unwrap(),
+                };
+                let (cold, s) = best(&mut || {
+                    let s = at(0.5 * 0.6f64.cos(), 0.5 * 0.6f64.sin(), None);
+                    m.coefficients(&s, 300.0).unwrap();
+                    s
+                });
+                let (warm, n) = best(&mut || {
+                    let n = at(0.5 * 0.61f64.cos(), 0.5 * 0.61f64.sin(), Some(&s));
+                    m.coefficients(&n, 300.0).unwrap();
+                    n
+                });
+                println!(
+                    "{kind:?}, P_s {ps:.0e} Pa, {name}: cold {cold:.2} ms ({} land solves, {} factorizations +{} cold start), warm {warm:.2} ms ({} / {}), cavitated {:.3}",
+                    s.land_solves, s.factorizations, s.coarse_factorizations,
+                    n.land_solves, n.factorizations, s.cavitated_fraction
+                );
+            }
+        }
+        let omega = 3000.0 * std::f64::consts::PI / 30.0;
+        let ms = models(
+            &four(design(kind, 0.5)),
+            &op(omega, 2e6, Some(BULK)),
+            (40, 20),
+        );
+        for (name, m) in ["JFO", "Reynolds"].iter().zip(&ms) {
+            let (t, s) = best(&mut || {
+                let o = NewtonOptions::default();
+                let s = if m.is_mass_conserving() {
+                    m.mass_conserving_equilibrium(5000.0, &o).unwrap()
+                } else {
+                    m.equilibrium(5000.0, &o).unwrap()
+                };
+                for f in [0.5, 1.0, 2.0] {
+                    m.coefficients(&s, f * omega).unwrap();
+                }
+                s
+            });
+            println!(
+                "{kind:?} table point (3000 rpm, 5 kN), {name}: {t:.2} ms, eps {:.6}, {} land solves, {} factorizations (+{} cold start)",
+                s.eccentricity(), s.land_solves, s.factorizations, s.coarse_factorizations
+            );
+        }
+    }
+}
