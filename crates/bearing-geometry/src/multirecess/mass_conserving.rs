@@ -84,8 +84,9 @@ impl MultirecessModel {
     /// The bearing with a mass-conserving (JFO) land film: the model of
     /// [`MultirecessModel::new`] (its restrictor sizing and design as for Reynolds, on the
     /// hydrostatic film where both models agree) and the JFO solver of its grid. Use the
-    /// `mass_conserving_*` methods for the statics; [`MultirecessModel::coefficients`]
-    /// takes their solutions.
+    /// `mass_conserving_*` methods for the statics ([`MultirecessModel::at_position`] and
+    /// [`MultirecessModel::equilibrium`] still solve the Swift-Stieber film);
+    /// [`MultirecessModel::coefficients`] takes their solutions.
     pub fn new_mass_conserving(
         bearing: &MultirecessBearing,
         op: &Operating,
