@@ -246,33 +246,39 @@ fn at_rest_stiffness_equals_finite_differences() {
     assert!(e < 2e-6);
 }
 
-/// The mass-conserving equilibrium for a load at speed balances it.
+/// The mass-conserving equilibrium for a load at speed balances it (capillary and orifice),
+/// and its supply flow is the side leakage.
 #[test]
 fn equilibrium_balances_the_load() {
-    let [mc, re] = models(
-        &four(design(RestrictorKind::Capillary, 0.5)),
-        &op(300.0, 2e5, None),
-        (40, 20),
-    );
-    let opts = NewtonOptions::default();
-    let load = 3000.0;
-    let s = mc.mass_conserving_equilibrium(load, &opts).unwrap();
-    let rs = re.equilibrium(load, &opts).unwrap();
-    let res = (s.force_n[0] + load).hypot(s.force_n[1]) / load;
-    println!(
-        "JFO eps {:.5}, attitude {:.3} deg, residual {res:.1e}, land solves {}, factorizations {} (+{} cold); Reynolds eps {:.5}, attitude {:.3} deg",
-        s.eccentricity(),
-        s.attitude().to_degrees(),
-        s.land_solves,
-        s.factorizations,
-        s.coarse_factorizations,
-        rs.eccentricity(),
-        rs.attitude().to_degrees()
-    );
-    assert!(res < 1e-8);
-    let film = mc.mass_conserving_film(&s).unwrap();
-    let q = film.supply_flow_m3_per_s;
-    assert!((film.side_flow_m3_per_s - q).abs() < 1e-8 * q.abs());
+    for r in [design(RestrictorKind::Capillary, 0.5), orifice()] {
+        let [mc, re] = models(&four(r), &op(300.0, 2e5, None), (40, 20));
+        let opts = NewtonOptions::default();
+        let load = 3000.0;
+        let s = mc.mass_conserving_equilibrium(load, &opts).unwrap();
+        let res = (s.force_n[0] + load).hypot(s.force_n[1]) / load;
+        println!(
+            "{r:?}: JFO eps {:.5}, attitude {:.3} deg, residual {res:.1e}, land solves {}, factorizations {} (+{} cold)",
+            s.eccentricity(),
+            s.attitude().to_degrees(),
+            s.land_solves,
+            s.factorizations,
+            s.coarse_factorizations,
+        );
+        // For comparison only (the Reynolds equilibrium is not under test here; with the
+        // orifice at this point it stops at a residual of 2e-10 after 30 iterations).
+        match re.equilibrium(load, &opts) {
+            Ok(rs) => println!(
+                "  Reynolds eps {:.5}, attitude {:.3} deg",
+                rs.eccentricity(),
+                rs.attitude().to_degrees()
+            ),
+            Err(e) => println!("  Reynolds: {e}"),
+        }
+        assert!(res < 1e-8);
+        let film = mc.mass_conserving_film(&s).unwrap();
+        let q = film.supply_flow_m3_per_s;
+        assert!((film.side_flow_m3_per_s - q).abs() < 1e-8 * q.abs());
+    }
 }
 
 /// Benchmark (ignored; `cargo test --release -p bearing-geometry --test multirecess_jfo --
