@@ -42,7 +42,8 @@ fn first_non_finite(table: &Table, r: usize) -> Option<(&str, f64)> {
             let x = q.values[r];
             let name = q.name.as_str();
             let allowed = (x == f64::INFINITY && MAY_BE_INFINITE.contains(&name))
-                || (x.is_nan() && at_rest && UNDEFINED_AT_REST.contains(&name));
+                || (x.is_nan() && at_rest && UNDEFINED_AT_REST.contains(&name))
+                || (x.is_nan() && crate::family::cavitation_axis::undefined_in_row(table, r, q));
             (!x.is_finite() && !allowed).then_some((name, x))
         })
 }

@@ -71,11 +71,39 @@ pub enum RawCavitation {
     Jfo,
 }
 
+/// `solver.cavitation` as written: one model, or a list of them (a table axis `cavitation`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum RawCavitationSpec {
+    One(RawCavitation),
+    List(Vec<RawCavitation>),
+}
+
+/// `solver.cavitation`: a string, or an array of strings.
+fn cavitation_spec<'de, D>(d: D) -> Result<RawCavitationSpec, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    use serde::de::Error;
+    let one = |v: toml::Value| -> Result<RawCavitation, D::Error> {
+        v.try_into()
+            .map_err(|e: toml::de::Error| D::Error::custom(e.message()))
+    };
+    match toml::Value::deserialize(d)? {
+        toml::Value::Array(a) => Ok(RawCavitationSpec::List(
+            a.into_iter().map(one).collect::<Result<_, _>>()?,
+        )),
+        v => Ok(RawCavitationSpec::One(one(v)?)),
+    }
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 pub struct RawSolver {
-    #[serde(default = "default_cavitation")]
-    pub cavitation: RawCavitation,
+    #[serde(default = "default_cavitation", deserialize_with = "cavitation_spec")]
+    pub cavitation: RawCavitationSpec,
+    /// Film fraction of the oil at every land's leading edge with JFO, in (0, 1] (default
+    /// 1: flooded grooves); a starved bearing below 1.
+    pub supply_film_fraction: Option<f64>,
     #[serde(default, deserialize_with = "grid_table")]
     pub grid: RawGrid,
     pub max_iterations: Option<i64>,
@@ -86,14 +114,15 @@ pub struct RawSolver {
     pub error_estimate: Option<bool>,
 }
 
-fn default_cavitation() -> RawCavitation {
-    RawCavitation::Reynolds
+fn default_cavitation() -> RawCavitationSpec {
+    RawCavitationSpec::One(RawCavitation::Reynolds)
 }
 
 impl Default for RawSolver {
     fn default() -> Self {
         RawSolver {
-            cavitation: RawCavitation::Reynolds,
+            cavitation: default_cavitation(),
+            supply_film_fraction: None,
             grid: RawGrid::default(),
             max_iterations: None,
             tolerance: None,
@@ -483,35 +512,156 @@ pub enum CavitationModel {
     /// Mass-conserving JFO (`solver.cavitation = "jfo"`); the plan's `cavitation` is then
     /// Swift-Stieber, the cold start of each JFO solve (the two share the rupture condition).
     Jfo,
+    /// The plan of a table over the cavitation model (`solver.cavitation` a list) or of a
+    /// starved JFO film (`solver.supply-film-fraction` below 1): its description (root
+    /// attribute `cavitation`). A family's solver never gets it: the family wrapper
+    /// [`crate::family::cavitation_axis`] hands it one of the models above.
+    Listed(Listed),
 }
+
+/// The cavitation models of a plan that lists them (in the listed order, each once), whether
+/// they make a table axis, and the JFO supply.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Listed {
+    models: [Option<RawCavitation>; 3],
+    axis: bool,
+    /// `solver.supply-film-fraction` (bits of the f64; 1: flooded).
+    supply_bits: u64,
+}
+
+impl Listed {
+    /// The models, in the listed order (the codes 0, 1, ... of the axis `cavitation`).
+    pub fn models(&self) -> Vec<CavitationModel> {
+        self.models.iter().flatten().map(|&r| model_of(r)).collect()
+    }
+
+    /// Whether the models make a table axis (`solver.cavitation` a list).
+    pub fn is_axis(&self) -> bool {
+        self.axis
+    }
+
+    /// The film fraction of the oil at every land's leading edge of a JFO film (1: flooded).
+    pub fn supply_film_fraction(&self) -> f64 {
+        f64::from_bits(self.supply_bits)
+    }
+
+    /// Root attribute `cavitation_values` of a table over the model: `"0: reynolds
+    /// (Swift-Stieber), 1: jfo (mass-conserving, ...)"`.
+    pub fn values_attribute(&self) -> String {
+        self.models()
+            .iter()
+            .enumerate()
+            .map(|(k, &m)| format!("{k}: {}", model_label(m)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// The model of a `solver.cavitation` value.
+fn model_of(r: RawCavitation) -> CavitationModel {
+    match r {
+        RawCavitation::Gumbel => CavitationModel::Pressure(Cavitation::Gumbel),
+        RawCavitation::Reynolds => CavitationModel::Pressure(Cavitation::SwiftStieber),
+        RawCavitation::Jfo => CavitationModel::Jfo,
+    }
+}
+
+/// The `solver.cavitation` name of a single model.
+pub fn model_name(m: CavitationModel) -> &'static str {
+    match m {
+        CavitationModel::Pressure(Cavitation::Gumbel) => "gumbel",
+        CavitationModel::Pressure(Cavitation::SwiftStieber) => "reynolds",
+        CavitationModel::Jfo => "jfo",
+        CavitationModel::Listed(_) => "list",
+    }
+}
+
+/// A single model's name and what it is, as the attributes write it.
+pub fn model_label(m: CavitationModel) -> &'static str {
+    match m {
+        CavitationModel::Pressure(Cavitation::Gumbel) => "gumbel (half-Sommerfeld)",
+        CavitationModel::Pressure(Cavitation::SwiftStieber) => "reynolds (Swift-Stieber)",
+        CavitationModel::Jfo => JFO_LABEL,
+        CavitationModel::Listed(_) => "several models",
+    }
+}
+
+/// The JFO model's label in `cavitation_values`.
+pub const JFO_LABEL: &str = "jfo (mass-conserving, Jakobsson-Floberg-Olsson / Elrod-Adams)";
 
 /// Root attribute `cavitation` of a JFO table: the model and which coefficients its rows
 /// report (docs/jfo.md, "Tables").
 pub const JFO_ATTRIBUTE: &str = "jfo (mass-conserving, Jakobsson-Floberg-Olsson / Elrod-Adams; flooded grooves). Coefficients: the cavity's storage makes them depend on the excitation frequency; each row reports the harmonic ones at its excitation frequency w = freq_ratio x Omega: K = Re Z, B = Im Z / (w / Omega), Z = -dF/dq per unit complex amplitude, in the groups K = k C / W, B = b C Omega / W. Where no film re-forms inside a land (a cavity that runs into the next groove) they equal the quasi-static coefficients (checked against central differences) at every w; where one re-forms, K tends to the quasi-static stiffness as w -> 0 and B keeps the storage's share. The headline (static row) K, B and wfr, mcrit are synchronous and Lund's stability at the whirl frequency (fixed-point iteration on the harmonic coefficients).";
 
+/// The words of [`JFO_ATTRIBUTE`] that a starved film replaces.
+const FLOODED: &str = "flooded grooves";
+
+/// What the rows of a pressure-only model hold in a table over the cavitation model.
+const PRESSURE_ROWS: &str = "their coefficients do not depend on the excitation frequency (every row of a point holds its static row's), and the JFO-only values (HDF5 datasets whose description starts with \"JFO:\": cavity_start_deg_k, cavity_end_deg_k, flow_out_k, film_fraction_out_k, ...) are NaN on them.";
+
 impl CavitationModel {
     /// The root attribute `cavitation` of a table: `pressure_only`, the description of the
-    /// pressure-only condition, unless the model is JFO.
+    /// pressure-only condition, unless the model is JFO or listed.
     pub fn attribute(self, pressure_only: &str) -> String {
         match self {
             CavitationModel::Pressure(_) => pressure_only.to_string(),
             CavitationModel::Jfo => JFO_ATTRIBUTE.to_string(),
+            CavitationModel::Listed(l) => listed_attribute(&l),
         }
     }
 }
 
+/// The JFO description with its supply.
+fn jfo_attribute(supply: f64) -> String {
+    if supply == 1.0 {
+        return JFO_ATTRIBUTE.to_string();
+    }
+    JFO_ATTRIBUTE.replacen(
+        FLOODED,
+        &format!("starved grooves: the oil reaches every land's leading edge with film fraction {} (solver.supply-film-fraction; 1 = flooded)", num(supply)),
+        1,
+    )
+}
+
+fn listed_attribute(l: &Listed) -> String {
+    let models = l.models();
+    if !l.is_axis() {
+        return jfo_attribute(l.supply_film_fraction());
+    }
+    let mut parts = vec![format!(
+        "per row: the table axis `{}` holds each row's model, coded as the root attribute cavitation_values says ({}).",
+        crate::family::cavitation_axis::AXIS,
+        l.values_attribute()
+    )];
+    for m in models {
+        let what = match m {
+            CavitationModel::Jfo => jfo_attribute(l.supply_film_fraction()),
+            _ => PRESSURE_ROWS.to_string(),
+        };
+        parts.push(format!("Rows of {}: {what}", model_label(m)));
+    }
+    parts.join(" ")
+}
+
 /// Whether the family and the frequency axis can use the cavitation model: JFO only for a
 /// fixed-geometry journal bearing with an oil supply (grooves or a partial arc), at positive
-/// excitation frequencies (its damping is `Im Z / w`). `kind` is the config's `bearing.type`.
+/// excitation frequencies (its damping is `Im Z / w`). `kind` is the config's `bearing.type`;
+/// `listed`: the model is one of a list (`solver.cavitation = [...]`).
 pub fn check_cavitation(
     model: CavitationModel,
     family: &dyn crate::family::Family,
     kind: &str,
     frequency: &FrequencyAxis,
+    listed: bool,
 ) -> Result<(), ConfigError> {
     if model != CavitationModel::Jfo {
         return Ok(());
     }
+    let jfo = if listed {
+        "\"jfo\" in the list"
+    } else {
+        "\"jfo\""
+    };
     if let Err(why) = family.mass_conserving() {
         let why = if why.is_empty() {
             let what = if family.active().is_some() {
@@ -525,7 +675,7 @@ pub fn check_cavitation(
         };
         return Err(rule(
             "solver.cavitation",
-            format!("\"jfo\" (mass-conserving) {why}"),
+            format!("{jfo} (mass-conserving) {why}"),
         ));
     }
     let key = match frequency {
@@ -533,12 +683,47 @@ pub fn check_cavitation(
         FrequencyAxis::Hertz(_) => "sweep.frequency-hz",
     };
     if frequency.values().contains(&0.0) {
+        let with = if listed {
+            "with \"jfo\" in solver.cavitation"
+        } else {
+            "with solver.cavitation = \"jfo\""
+        };
         return Err(rule(
             key,
-            "0 with solver.cavitation = \"jfo\": the damping of a JFO row is Im Z / w at its excitation frequency w, which must be positive",
+            format!("0 {with}: the damping of a JFO row is Im Z / w at its excitation frequency w, which must be positive"),
         ));
     }
     Ok(())
+}
+
+/// Check every model of the plan against the family and the frequency axis, and wrap the
+/// family where the models are listed or the JFO supply is starved
+/// ([`crate::family::cavitation_axis`]). Returns the family the sweep uses and the plan's
+/// cavitation model.
+pub fn cavitation_family(
+    solver: &Solver,
+    family: std::sync::Arc<dyn crate::family::Family>,
+    kind: &str,
+    frequency: &FrequencyAxis,
+) -> Result<(std::sync::Arc<dyn crate::family::Family>, CavitationModel), ConfigError> {
+    let Some(listed) = solver.listed else {
+        check_cavitation(
+            solver.cavitation_model,
+            family.as_ref(),
+            kind,
+            frequency,
+            false,
+        )?;
+        return Ok((family, solver.cavitation_model));
+    };
+    for m in listed.models() {
+        check_cavitation(m, family.as_ref(), kind, frequency, listed.is_axis())?;
+    }
+    let wrapped = crate::family::cavitation_axis::CavitationModels::new(family, listed);
+    Ok((
+        std::sync::Arc::new(wrapped),
+        CavitationModel::Listed(listed),
+    ))
 }
 
 /// The validated `[solver]` section.
@@ -547,10 +732,72 @@ pub struct Solver {
     /// The pressure-only condition (for JFO: Swift-Stieber, its cold start).
     pub cavitation: Cavitation,
     pub cavitation_model: CavitationModel,
+    /// The listed models (`solver.cavitation` a list) or the starved JFO model; None for one
+    /// flooded model.
+    pub listed: Option<Listed>,
     /// The table's grid; with `solver.accuracy`, the largest grid of the ladder.
     pub grid: GridSpec,
     pub newton: NewtonOptions,
     pub refinement: Refinement,
+}
+
+/// `solver.cavitation` and `solver.supply-film-fraction`: the pressure-only condition, the
+/// plan's model and the listed models.
+fn cavitation(s: &RawSolver) -> Result<(Cavitation, CavitationModel, Option<Listed>), ConfigError> {
+    let key = "solver.cavitation";
+    let raw: Vec<RawCavitation> = match &s.cavitation {
+        RawCavitationSpec::One(r) => vec![*r],
+        RawCavitationSpec::List(v) => v.clone(),
+    };
+    let axis = matches!(s.cavitation, RawCavitationSpec::List(_));
+    if raw.is_empty() {
+        return Err(rule(
+            key,
+            "must list at least one model (\"gumbel\", \"reynolds\", \"jfo\")",
+        ));
+    }
+    if (1..raw.len()).any(|i| raw[..i].contains(&raw[i])) {
+        return Err(rule(key, "models must not repeat"));
+    }
+    let has_jfo = raw.contains(&RawCavitation::Jfo);
+    let supply = match s.supply_film_fraction {
+        None => 1.0,
+        Some(_) if !has_jfo => {
+            return Err(rule(
+                "solver.supply-film-fraction",
+                "needs mass-conserving cavitation: solver.cavitation = \"jfo\" (or a list holding \"jfo\")",
+            ))
+        }
+        Some(f) if !(f > 0.0 && f <= 1.0) => {
+            return Err(rule(
+                "solver.supply-film-fraction",
+                format!("must be in (0, 1] (1: flooded), got {}", num(f)),
+            ))
+        }
+        Some(f) => f,
+    };
+    // The pressure-only condition of the context: the first pressure-only model listed, else
+    // Swift-Stieber (the cold start of JFO).
+    let cavitation = raw
+        .iter()
+        .find_map(|&r| match model_of(r) {
+            CavitationModel::Pressure(c) => Some(c),
+            _ => None,
+        })
+        .unwrap_or(Cavitation::SwiftStieber);
+    if !axis && supply == 1.0 {
+        return Ok((cavitation, model_of(raw[0]), None));
+    }
+    let mut models = [None; 3];
+    for (slot, r) in models.iter_mut().zip(&raw) {
+        *slot = Some(*r);
+    }
+    let listed = Listed {
+        models,
+        axis,
+        supply_bits: supply.to_bits(),
+    };
+    Ok((cavitation, CavitationModel::Listed(listed), Some(listed)))
 }
 
 /// `solver.accuracy`, `solver.error-estimate` and the grid of the table (with a target, the
@@ -591,17 +838,7 @@ fn refinement(s: &RawSolver, grid: GridSpec) -> Result<(Refinement, GridSpec), C
 
 /// `[solver]`: cavitation model, grid, Newton options, error estimate.
 pub fn solver(s: &RawSolver) -> Result<Solver, ConfigError> {
-    let (cavitation, cavitation_model) = match s.cavitation {
-        RawCavitation::Gumbel => (
-            Cavitation::Gumbel,
-            CavitationModel::Pressure(Cavitation::Gumbel),
-        ),
-        RawCavitation::Reynolds => (
-            Cavitation::SwiftStieber,
-            CavitationModel::Pressure(Cavitation::SwiftStieber),
-        ),
-        RawCavitation::Jfo => (Cavitation::SwiftStieber, CavitationModel::Jfo),
-    };
+    let (cavitation, cavitation_model, listed) = cavitation(s)?;
     let grid = grid(&s.grid)?;
     let mut newton = NewtonOptions::default();
     if let Some(n) = s.max_iterations {
@@ -626,6 +863,7 @@ pub fn solver(s: &RawSolver) -> Result<Solver, ConfigError> {
     Ok(Solver {
         cavitation,
         cavitation_model,
+        listed,
         grid,
         newton,
         refinement,

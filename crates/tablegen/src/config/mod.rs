@@ -206,6 +206,7 @@ impl Plan {
             grid: &self.grid,
             cavitation: self.cavitation,
             cavitation_model: self.cavitation_model,
+            supply_film_fraction: 1.0,
             newton: &self.newton,
             speeds_rad_s,
             gains: &self.gains,
@@ -330,14 +331,16 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         Some(_) => active_recess::gains(&raw.sweep)?,
         None => active::gains(raw, family.as_ref())?,
     };
+    let solver = common::solver(&raw.solver)?;
+    let (family, cavitation_model) =
+        common::cavitation_family(&solver, family, &bearing_kind, &frequency)?;
     let common::Solver {
         cavitation,
-        cavitation_model,
         grid,
         newton,
         mut refinement,
-    } = common::solver(&raw.solver)?;
-    common::check_cavitation(cavitation_model, family.as_ref(), &bearing_kind, &frequency)?;
+        ..
+    } = solver;
     if family.row_kind() == crate::family::RowKind::Own {
         refinement = own_rows_refinement(&raw.solver, refinement)?;
     }

@@ -67,6 +67,16 @@ impl Family for Journal {
         Ok(())
     }
 
+    fn model_extras(&self, model: CavitationModel) -> Vec<Extra> {
+        let lands = match (&self.bearing.layout, model) {
+            (Layout::Lands(l), CavitationModel::Jfo) => l.len(),
+            _ => return Vec::new(),
+        };
+        (1..=lands)
+            .flat_map(|n| jfo_land_extras(n, [f64::NAN; 4]))
+            .collect()
+    }
+
     fn film_domains(&self, _n_speeds: usize) -> FilmDomains {
         let per_model = match &self.bearing.layout {
             Layout::Lands(lands) => lands.len(),
@@ -83,8 +93,20 @@ impl Family for Journal {
         ctx: SolveContext<'a>,
     ) -> Result<Box<dyn PointSolver + 'a>, GeometryError> {
         let model = match ctx.cavitation_model {
-            CavitationModel::Jfo => Model::new_mass_conserving(&self.bearing, ctx.grid)?,
+            CavitationModel::Jfo => {
+                let m = Model::new_mass_conserving(&self.bearing, ctx.grid)?;
+                if ctx.supply_film_fraction == 1.0 {
+                    m
+                } else {
+                    m.with_groove_film_fraction(ctx.supply_film_fraction)?
+                }
+            }
             CavitationModel::Pressure(c) => Model::new(&self.bearing, ctx.grid, c)?,
+            CavitationModel::Listed(_) => {
+                return Err(GeometryError::Invalid(
+                    "a family's solver takes one cavitation model (listed models go through family::cavitation_axis)".into(),
+                ))
+            }
         };
         Ok(Box::new(JournalSolver { model, ctx }))
     }
@@ -222,37 +244,48 @@ pub fn jfo_extras(model: &Model, lands: &[JfoSolution]) -> Vec<Extra> {
             .sum::<f64>()
             * grid.mirror();
         let out = s.mass_balance().outflow + end_rows_out;
-        let n = k + 1;
-        extras.push(
-            Extra::new(
-                format!("cavity_start_deg_{n}"),
-                "deg",
-                format!("JFO: angle of the first cavitated node of land {n} on the row nearest the mid-plane (the trailing edge's angle without a cavity there)"),
+        extras.extend(jfo_land_extras(
+            k + 1,
+            [
                 deg(first),
-            )
-            .odd_if(true),
-        );
-        extras.push(
-            Extra::new(
-                format!("cavity_end_deg_{n}"),
-                "deg",
-                format!("JFO: angle of the first full-film node after the cavity of land {n} on the row nearest the mid-plane (reformation), or of its trailing edge"),
                 deg(after),
-            )
-            .odd_if(true),
-        );
-        extras.push(Extra::new(
-            format!("flow_out_{n}"),
-            "1",
-            format!("JFO: flow leaving land {n} through its trailing edge (liquid share), Q / (R C N L)"),
-            inlet_flow_group(out),
-        ));
-        extras.push(Extra::new(
-            format!("film_fraction_out_{n}"),
-            "1",
-            format!("JFO: flow leaving land {n} through its trailing edge over the Couette flow of a full film there (mean film fraction carried out)"),
-            out / full_couette,
+                inlet_flow_group(out),
+                out / full_couette,
+            ],
         ));
     }
     extras
+}
+
+/// The values of land `n` (see [`jfo_extras`]): cavity start and end angles, outflow and
+/// film fraction carried out, in that order in `v`.
+fn jfo_land_extras(n: usize, v: [f64; 4]) -> Vec<Extra> {
+    vec![
+        Extra::new(
+            format!("cavity_start_deg_{n}"),
+            "deg",
+            format!("JFO: angle of the first cavitated node of land {n} on the row nearest the mid-plane (the trailing edge's angle without a cavity there)"),
+            v[0],
+        )
+        .odd_if(true),
+        Extra::new(
+            format!("cavity_end_deg_{n}"),
+            "deg",
+            format!("JFO: angle of the first full-film node after the cavity of land {n} on the row nearest the mid-plane (reformation), or of its trailing edge"),
+            v[1],
+        )
+        .odd_if(true),
+        Extra::new(
+            format!("flow_out_{n}"),
+            "1",
+            format!("JFO: flow leaving land {n} through its trailing edge (liquid share), Q / (R C N L)"),
+            v[2],
+        ),
+        Extra::new(
+            format!("film_fraction_out_{n}"),
+            "1",
+            format!("JFO: flow leaving land {n} through its trailing edge over the Couette flow of a full film there (mean film fraction carried out)"),
+            v[3],
+        ),
+    ]
 }

@@ -14,6 +14,7 @@
 //! [`crate::config::FAMILIES`]. A family never sees the config or the plan: its solver gets a
 //! [`SolveContext`], its points a [`PointSpec`].
 
+pub mod cavitation_axis;
 pub mod journal;
 pub mod multirecess;
 pub mod thrust;
@@ -34,6 +35,9 @@ pub struct SolveContext<'a> {
     /// The cavitation model: [`crate::config::CavitationModel::Jfo`] reaches only the
     /// fixed-geometry journal family (the plan refuses it for the others).
     pub cavitation_model: crate::config::CavitationModel,
+    /// The film fraction of the oil at every land's leading edge of a JFO film (1: flooded;
+    /// below 1 from `solver.supply-film-fraction`, set by [`cavitation_axis`]).
+    pub supply_film_fraction: f64,
     pub newton: &'a NewtonOptions,
     /// The distinct running speeds (rad/s) of a table over speed; empty otherwise.
     pub speeds_rad_s: &'a [f64],
@@ -124,6 +128,13 @@ pub trait Family: Send + Sync + std::fmt::Debug {
     /// for this bearing type" (the default; a family that implements JFO overrides this).
     fn mass_conserving(&self) -> Result<(), String> {
         Err(String::new())
+    }
+    /// The HDF5-only values that a point solved with `model` carries and the other models'
+    /// points do not, as a template (names, units, descriptions, parity; values NaN): in a
+    /// table over the cavitation model ([`cavitation_axis`]) the other models' rows carry
+    /// them NaN. Default: none.
+    fn model_extras(&self, _model: crate::config::CavitationModel) -> Vec<Extra> {
+        Vec::new()
     }
     /// The film domains its solver will build for a table over `n_speeds` running speeds
     /// (0: not a table over speed).

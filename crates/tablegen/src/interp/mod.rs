@@ -35,6 +35,9 @@
 //!   axis and its range) unless [`Options::allow_extrapolation`] is set: linear
 //!   interpolation then continues the end cell's line, the cubic a straight line with its
 //!   end slope (as ROSS extrapolates its tables);
+//! - along an axis of [`EXACT_AXES`] (`cavitation`, whose values code models), never: the
+//!   coordinate must be one of its values (a one-value axis may be omitted), also with
+//!   extrapolation allowed ([`InterpError::NotAValue`]);
 //! - a NaN value (a failed point) propagates only to the cells that touch its node: the
 //!   cubic's slopes treat a non-finite neighbour outside the cell as absent (one-sided
 //!   slope), so a failed point does not spoil the cells beyond its neighbours. An infinite
@@ -48,7 +51,7 @@
 //!
 //! A CSV table has one row per point but does not say which columns are axes (HDF5 does).
 //! The rule: the axis columns are the point axis, `sommerfeld` or `eccentricity`, followed
-//! by those of [`TRAILING_AXES`] (`freq_ratio`, `supply_pressure`, `gain_pressure`, `gain_set`, `gain_p`, `gain_d`,
+//! by those of [`TRAILING_AXES`] (`freq_ratio`, `cavitation`, `supply_pressure`, `gain_pressure`, `gain_set`, `gain_p`, `gain_d`,
 //! `gain_cross`, `chamber_pressure`) that the file has, in the file's column order; they are axes when
 //! the rows form a full row-major grid over them in that order (the last one fastest, every
 //! combination once, every value finite). `sommerfeld` is tried first, then
@@ -80,8 +83,9 @@ const LOAD_N: &str = "load_n";
 const FREQUENCY_HZ: &str = "frequency_hz";
 
 /// Axes that follow the point axis in a CSV file, when present (see the module docs).
-pub const TRAILING_AXES: [&str; 8] = [
+pub const TRAILING_AXES: [&str; 9] = [
     "freq_ratio",
+    "cavitation",
     "supply_pressure",
     "gain_pressure",
     "gain_set",
@@ -90,6 +94,10 @@ pub const TRAILING_AXES: [&str; 8] = [
     "gain_cross",
     "chamber_pressure",
 ];
+
+/// Axes whose values code categories (the cavitation model of a row): never interpolated
+/// or extrapolated along; a coordinate must be one of their values.
+pub const EXACT_AXES: [&str; 1] = [crate::family::cavitation_axis::AXIS];
 
 /// How to interpolate along axes other than `sommerfeld` (always linear in ln S).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -140,6 +148,15 @@ pub enum InterpError {
     },
     #[error("no coordinate for axis {axis:?}, which runs from {min} to {max}: give {axis}=VALUE")]
     MissingCoordinate { axis: String, min: f64, max: f64 },
+    /// A coordinate missing on, or not a value of, an axis of [`EXACT_AXES`].
+    #[error("axis {axis:?}: {given}; its values code {meaning} and are not interpolated or extrapolated: give {axis}=VALUE, one of {values}")]
+    NotAValue {
+        axis: String,
+        /// What was given: "no coordinate", or "VALUE is not one of its values".
+        given: String,
+        values: String,
+        meaning: String,
+    },
     #[error("coordinate {axis:?} is given twice")]
     DuplicateCoordinate { axis: String },
     #[error("{axis} = {value} is not a usable coordinate ({reason})")]
@@ -223,7 +240,7 @@ fn list(names: impl IntoIterator<Item = impl AsRef<str>>) -> String {
 
 /// Unit of a CSV column (DESIGN.md "Table contents").
 fn csv_unit(name: &str) -> &'static str {
-    const DIMENSIONLESS: [&str; 20] = [
+    const DIMENSIONLESS: [&str; 21] = [
         "sommerfeld",
         "eccentricity",
         "hmin",
@@ -244,6 +261,7 @@ fn csv_unit(name: &str) -> &'static str {
         "mcrit",
         "whirl_ratio",
         "load",
+        "cavitation",
     ];
     if name == "attitude_deg" {
         "deg"
@@ -727,6 +745,11 @@ impl GridTable {
             let n = a.values.len();
             let (min, max) = (a.values[0], a.values[n - 1]);
             let given = point.iter().find(|(name, _)| *name == a.name).map(|p| p.1);
+            if let Some(k) = self.exact_node(a, given)? {
+                pos.push(Pos::Node(k));
+                coordinates.push((a.name.clone(), a.values[k]));
+                continue;
+            }
             let Some(x) = given else {
                 if n == 1 {
                     pos.push(Pos::Node(0));
@@ -783,6 +806,41 @@ impl GridTable {
             pos,
             method: opts.method,
             coordinates,
+        })
+    }
+
+    /// On an axis of [`EXACT_AXES`]: the node of coordinate `given` (the single value
+    /// where none is given), or the error that names the values and what they code. `None`
+    /// for the other axes.
+    fn exact_node(&self, a: &Axis, given: Option<f64>) -> Result<Option<usize>, InterpError> {
+        if !EXACT_AXES.contains(&a.name.as_str()) {
+            return Ok(None);
+        }
+        let node = match given {
+            None if a.values.len() == 1 => Some(0),
+            None => None,
+            Some(x) => a.values.iter().position(|&v| v == x),
+        };
+        if node.is_some() {
+            return Ok(node);
+        }
+        let meaning = match self
+            .table
+            .attribute(crate::family::cavitation_axis::VALUES_ATTRIBUTE)
+        {
+            Some(v) => format!("cavitation models ({v})"),
+            None => {
+                "cavitation models (named in the HDF5 table's root attribute cavitation_values)"
+                    .into()
+            }
+        };
+        Err(InterpError::NotAValue {
+            axis: a.name.clone(),
+            given: given.map_or("no coordinate".into(), |x| {
+                format!("{x} is not one of its values")
+            }),
+            values: list(a.values.iter().map(|v| v.to_string())),
+            meaning,
         })
     }
 

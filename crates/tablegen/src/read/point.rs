@@ -5,7 +5,9 @@ use serde::Serialize;
 
 use super::json::ordered;
 use super::open::{reread_over, source_name, ReadError};
-use crate::interp::{GridTable, InterpError, Location, Method, Options, ECCENTRICITY, SOMMERFELD};
+use crate::interp::{
+    GridTable, InterpError, Location, Method, Options, ECCENTRICITY, EXACT_AXES, SOMMERFELD,
+};
 use crate::ross::{
     self, units_hint, PhysicalBearing, RossError, FREQUENCY_HZ, FREQ_RATIO, LOAD_AXIS, SPEED_AXIS,
 };
@@ -94,7 +96,12 @@ pub fn method_text(axes: &[(&str, usize)], method: Method) -> String {
     };
     let others: Vec<&str> = axes
         .iter()
-        .filter(|(n, len)| *n != SOMMERFELD && *len > 1)
+        .filter(|(n, len)| *n != SOMMERFELD && *len > 1 && !EXACT_AXES.contains(n))
+        .map(|(n, _)| *n)
+        .collect();
+    let exact: Vec<&str> = axes
+        .iter()
+        .filter(|(n, len)| *len > 1 && EXACT_AXES.contains(n))
         .map(|(n, _)| *n)
         .collect();
     let mut parts = Vec::new();
@@ -107,6 +114,9 @@ pub fn method_text(axes: &[(&str, usize)], method: Method) -> String {
             Method::Linear => "linear",
         };
         parts.push(format!("{how} along {}", along(&others)));
+    }
+    if !exact.is_empty() {
+        parts.push(format!("none along {} (its values only)", along(&exact)));
     }
     if parts.is_empty() {
         "none (every axis has one value)".to_string()
