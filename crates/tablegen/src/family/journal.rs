@@ -15,7 +15,7 @@ use super::{
 };
 use crate::config::CavitationModel;
 use crate::whirl::whirl_fixed_point;
-use bearing_geometry::groups::{coefficient_group, inlet_flow_group};
+use bearing_geometry::groups::{coefficient_group, inlet_flow_group, side_flow_ratio};
 use bearing_geometry::model::WarmStart;
 use bearing_geometry::stability::{lund_stability, Stability};
 use bearing_geometry::{GeometryError, JournalBearing, Layout, Model, PointSolution};
@@ -72,9 +72,11 @@ impl Family for Journal {
             (Layout::Lands(l), CavitationModel::Jfo) => l.len(),
             _ => return Vec::new(),
         };
-        (1..=lands)
-            .flat_map(|n| jfo_land_extras(n, [f64::NAN; 4]))
-            .collect()
+        let mut extras: Vec<Extra> = (1..=lands)
+            .flat_map(|n| jfo_land_extras(n, [f64::NAN; 6]))
+            .collect();
+        extras.push(mass_imbalance_extra(f64::NAN));
+        extras
     }
 
     fn film_domains(&self, _n_speeds: usize) -> FilmDomains {
@@ -186,6 +188,17 @@ fn jfo_row(
     statics.k = k;
     statics.c = c;
     statics.stability = stability;
+    if lands.iter().any(|s| s.supply().leading < 1.0) {
+        // A starved edge's face carries the supply's film fraction and no pressure flow,
+        // which the model's flow_in (the full film's flow through the leading edge) does not
+        // know: the flows from the lands' mass balances.
+        let (q_in, q_side) = lands
+            .iter()
+            .map(land_flows)
+            .fold((0.0, 0.0), |(a, b), f| (a + f.inflow, b + f.side));
+        statics.flow_in = inlet_flow_group(q_in);
+        statics.flow_side = side_flow_ratio(q_side, q_in);
+    }
     let row = PointRow {
         statics,
         per_frequency,
@@ -234,32 +247,78 @@ pub fn jfo_extras(model: &Model, lands: &[JfoSolution]) -> Vec<Extra> {
             .map(|j| 0.5 * grid.dz(j) * h[last + j * nft])
             .sum::<f64>()
             * grid.mirror();
-        let mut end_rows = vec![nz - 1];
-        if !grid.is_half() {
-            end_rows.push(0);
-        }
-        let end_rows_out: f64 = end_rows
-            .iter()
-            .map(|&j| 0.5 * grid.dz(j) * h[last + j * nft])
-            .sum::<f64>()
-            * grid.mirror();
-        let out = s.mass_balance().outflow + end_rows_out;
+        let f = land_flows(s);
         extras.extend(jfo_land_extras(
             k + 1,
             [
                 deg(first),
                 deg(after),
-                inlet_flow_group(out),
-                out / full_couette,
+                inlet_flow_group(f.outflow),
+                f.outflow / full_couette,
+                inlet_flow_group(f.inflow),
+                inlet_flow_group(f.side),
             ],
         ));
     }
+    let worst = lands
+        .iter()
+        .map(|s| s.mass_balance().relative_imbalance().abs())
+        .fold(0.0, f64::max);
+    extras.push(mass_imbalance_extra(worst));
     extras
 }
 
-/// The values of land `n` (see [`jfo_extras`]): cavity start and end angles, outflow and
-/// film fraction carried out, in that order in `v`.
-fn jfo_land_extras(n: usize, v: [f64; 4]) -> Vec<Extra> {
+/// A land's flows in the solver's units, from the discrete mass balance of its converged
+/// film ([`JfoSolution::mass_balance`]: the face flows of the interior rows, liquid share
+/// included) plus the Couette flow of the end rows' half volumes at ambient pressure (in at
+/// the supply's film fraction, out as a full film, as `flow_in` and the outflow count them).
+/// `inflow = side + outflow` to round-off: the side flow is the axial pressure flow into the
+/// end rows plus the change of their Couette flow, as for Swift-Stieber.
+pub struct LandFlows {
+    pub inflow: f64,
+    pub outflow: f64,
+    pub side: f64,
+}
+
+/// The flows of one land (see [`LandFlows`]).
+pub fn land_flows(s: &JfoSolution) -> LandFlows {
+    let grid = s.grid();
+    let (nz, nft) = (grid.nz(), grid.n_theta_faces());
+    let h = &s.film().face_t;
+    let mut end_rows = vec![nz - 1];
+    if !grid.is_half() {
+        end_rows.push(0);
+    }
+    let couette = |face: usize| -> f64 {
+        end_rows
+            .iter()
+            .map(|&j| 0.5 * grid.dz(j) * h[face + j * nft])
+            .sum::<f64>()
+            * grid.mirror()
+    };
+    let (e_in, e_out) = (s.supply().leading * couette(0), couette(nft - 1));
+    let mb = s.mass_balance();
+    LandFlows {
+        inflow: mb.inflow + e_in,
+        outflow: mb.outflow + e_out,
+        side: mb.side[0] + mb.side[1] + e_in - e_out,
+    }
+}
+
+/// `mass_imbalance` of a point: the largest over its lands of
+/// [`reynolds_core::jfo::MassBalance::relative_imbalance`].
+fn mass_imbalance_extra(v: f64) -> Extra {
+    Extra::new(
+        "mass_imbalance".into(),
+        "1",
+        "JFO: the largest over the lands of |inflow - outflow - side flow| / (sum of the magnitudes of the boundary flows), from the face flows of the converged film (0 to round-off: every iterate satisfies the discrete balances)".into(),
+        v,
+    )
+}
+
+/// The values of land `n` (see [`jfo_extras`]): cavity start and end angles, outflow, film
+/// fraction carried out, inflow and side flow, in that order in `v`.
+fn jfo_land_extras(n: usize, v: [f64; 6]) -> Vec<Extra> {
     vec![
         Extra::new(
             format!("cavity_start_deg_{n}"),
@@ -286,6 +345,18 @@ fn jfo_land_extras(n: usize, v: [f64; 4]) -> Vec<Extra> {
             "1",
             format!("JFO: flow leaving land {n} through its trailing edge over the Couette flow of a full film there (mean film fraction carried out)"),
             v[3],
+        ),
+        Extra::new(
+            format!("flow_in_{n}"),
+            "1",
+            format!("JFO: flow the groove supplies through the leading edge of land {n} (liquid share), Q / (R C N L); flow_in_{n} = flow_side_{n} + flow_out_{n}"),
+            v[4],
+        ),
+        Extra::new(
+            format!("flow_side_{n}"),
+            "1",
+            format!("JFO: flow leaving land {n} through the bearing ends, from its pressure field, Q / (R C N L)"),
+            v[5],
         ),
     ]
 }
