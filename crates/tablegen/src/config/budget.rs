@@ -4,7 +4,8 @@
 //! Film domains: every domain (land, pad) of every model the family's solver keeps
 //! ([`crate::family::FilmDomains`]) holds [`limits::BYTES_PER_NODE_HELD`] per node for the
 //! whole sweep, and each worker thread factorizes the domains of one model at a time
-//! ([`limits::BYTES_PER_NODE_FACTORIZATION`] per node).
+//! ([`limits::BYTES_PER_NODE_FACTORIZATION`] per node); a mass-conserving (JFO) domain adds
+//! its sparse LU to both ([`jfo_bytes_per_node`]).
 //!
 //! Table: every row holds its quantities and its status; each equilibrium point its
 //! family's values (see [`table_bytes`]).
@@ -34,19 +35,86 @@ pub fn check(plan: &Plan, raw: &RawConfig) -> Result<(), ConfigError> {
     check_table(plan, raw)
 }
 
-fn check_films(plan: &Plan) -> Result<(), ConfigError> {
+/// Bytes per grid node that a mass-conserving (JFO) domain takes beyond a Reynolds one, held
+/// for the sweep (its symbolic LU analysis, `reynolds_core::jfo::Jfo::new`) and again per
+/// factorization in flight (the numeric real LU of a partition with a reformation front and
+/// the complex LU of each harmonic evaluation): `JFO_BYTES_BASE + JFO_BYTES_PER_AXIAL x
+/// axial nodes` each, as the LU's fill per node grows with the axial count.
+///
+/// Measured (peak RSS, `/usr/bin/time -f %M`, one JFO point minus one Swift-Stieber point of
+/// Lund & Thomsen's two-groove bearing at eps 0.6, one thread, per node of the two lands'
+/// grids): 587 bytes at 120 x 60; 851, 949, 985 at 240, 480, 960 x 120; 1429, 1800, 1652 at
+/// 120, 240, 480 x 240. Held and in flight apart at 240 x 240 (two points on two threads):
+/// 740 held, 1061 per thread. The rule gives 490, 730 and 1210 bytes each, so one thread's
+/// 980, 1460 and 2420: 1.3 to 1.7 times the measured (docs/jfo.md, "Memory").
+pub const JFO_BYTES_BASE: u64 = 250;
+/// See [`JFO_BYTES_BASE`].
+pub const JFO_BYTES_PER_AXIAL: u64 = 4;
+
+/// Bytes per node of a JFO domain on `g` beyond a Reynolds one (see [`JFO_BYTES_BASE`]).
+pub fn jfo_bytes_per_node(g: &bearing_geometry::GridSpec) -> u64 {
+    JFO_BYTES_BASE + JFO_BYTES_PER_AXIAL * g.axial as u64
+}
+
+/// The models (of [`crate::family::FilmDomains::models`]) whose domains are JFO ones.
+fn jfo_models(plan: &Plan, models: usize) -> usize {
+    use super::CavitationModel;
+    match plan.cavitation_model {
+        CavitationModel::Jfo => models,
+        CavitationModel::Listed(l) => {
+            let listed = l.models();
+            let on_axis = if l.is_axis() { listed.len() } else { 1 };
+            let jfo = listed.contains(&CavitationModel::Jfo);
+            if jfo {
+                models / on_axis.max(1)
+            } else {
+                0
+            }
+        }
+        CavitationModel::Pressure(_) => 0,
+    }
+}
+
+/// The estimated bytes of a plan's film domains: their grids (every grid of the error
+/// estimate or of the ladder of `solver.accuracy`, every domain of every model) held for the
+/// sweep, and one model's domains factorized by each worker thread on the largest grid;
+/// JFO domains with their LU ([`jfo_bytes_per_node`]).
+pub fn film_bytes(plan: &Plan) -> u64 {
     let d = plan.family.film_domains(plan.speeds_rad_s().len());
-    // Every grid of the error estimate (or of the ladder of solver.accuracy) is held for the
-    // sweep; a point is factorized on one grid at a time, at most the largest (plan.grid).
     let nodes = |g: &bearing_geometry::GridSpec| (g.circumferential as u128) * (g.axial as u128);
-    let held: u128 = crate::accuracy::solve::grids(plan).iter().map(nodes).sum();
+    let grids = crate::accuracy::solve::grids(plan);
+    let held: u128 = grids.iter().map(nodes).sum();
     let point_nodes = nodes(&plan.grid) * d.per_model as u128;
     let threads = limits::threads();
-    let bytes = limits::film_bytes(
+    let reynolds = limits::film_bytes(
         held * (d.per_model * d.models) as u128,
         point_nodes,
         threads,
     );
+    let jfo = jfo_models(plan, d.models);
+    if jfo == 0 {
+        return reynolds;
+    }
+    let held_jfo = grids
+        .iter()
+        .map(|g| {
+            limits::times(
+                nodes(g) * (d.per_model * jfo) as u128,
+                jfo_bytes_per_node(g),
+            )
+        })
+        .fold(0u64, u64::saturating_add);
+    let in_flight = limits::times(
+        point_nodes.saturating_mul(threads as u128),
+        jfo_bytes_per_node(&plan.grid),
+    );
+    reynolds.saturating_add(held_jfo).saturating_add(in_flight)
+}
+
+fn check_films(plan: &Plan) -> Result<(), ConfigError> {
+    let d = plan.family.film_domains(plan.speeds_rad_s().len());
+    let threads = limits::threads();
+    let bytes = film_bytes(plan);
     let models = match d.models {
         1 => String::new(),
         m => format!(" ({} per model x {m} models)", d.per_model),
@@ -57,8 +125,13 @@ fn check_films(plan: &Plan) -> Result<(), ConfigError> {
         1 => String::new(),
         n => format!(" (and {} coarser grids)", n - 1),
     };
+    let lu = if jfo_models(plan, d.models) > 0 {
+        " (mass-conserving ones with their sparse LU)"
+    } else {
+        ""
+    };
     let what = format!(
-        "the grids of {domains} film domain{}{models} of {} x {} nodes{grids}, factorized on {threads} thread{},",
+        "the grids of {domains} film domain{}{models} of {} x {} nodes{grids}{lu}, factorized on {threads} thread{},",
         plural(domains),
         plan.grid.circumferential,
         plan.grid.axial,
