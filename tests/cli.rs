@@ -31,8 +31,9 @@ mod help;
 /// The CSV columns of a fixed-geometry journal bearing table, in DESIGN.md order
 /// ("Table contents"), then `status` and the table's identity `table_id`.
 /// Axis columns that bearing types add to the documented list.
-const EXTRA_AXES: [&str; 6] = [
+const EXTRA_AXES: [&str; 7] = [
     "chamber_pressure",
+    "cavitation",
     "supply_pressure",
     "gain_pressure",
     "gain_p",

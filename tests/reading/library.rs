@@ -53,6 +53,9 @@ fn interpolation_is_continuous_at_the_nodes_and_stays_between_them() {
                 .map(|(a, &k)| a.values[k])
                 .collect();
             for (d, axis) in grid.axes().iter().enumerate() {
+                if tablegen::interp::EXACT_AXES.contains(&axis.name.as_str()) {
+                    continue; // codes (the cavitation model), never interpolated between
+                }
                 let n = axis.values.len();
                 let k = idx[d];
                 // Steps towards each neighbour, and the midpoint of that cell.
