@@ -437,10 +437,7 @@ fn attributes_common(plan: &Plan, n_equilibrium_axes: usize) -> Vec<(String, Str
             "length_to_diameter".into(),
             format!("{}", plan.length_to_diameter()),
         ),
-        (
-            "cavitation".into(),
-            plan.cavitation_model.attribute(cavitation),
-        ),
+        ("cavitation".into(), plan.cavitation_attribute(cavitation)),
         ("friction_model".into(), FRICTION_MODEL.into()),
         (
             "grid".into(),

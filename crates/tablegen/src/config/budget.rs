@@ -59,19 +59,18 @@ pub fn jfo_bytes_per_node(g: &bearing_geometry::GridSpec) -> u64 {
 /// The models (of [`crate::family::FilmDomains::models`]) whose domains are JFO ones.
 fn jfo_models(plan: &Plan, models: usize) -> usize {
     use super::CavitationModel;
-    match plan.cavitation_model {
-        CavitationModel::Jfo => models,
-        CavitationModel::Listed(l) => {
+    match &plan.cavitation_listed {
+        None if plan.cavitation_model == CavitationModel::Jfo => models,
+        None => 0,
+        Some(l) => {
             let listed = l.models();
             let on_axis = if l.is_axis() { listed.len() } else { 1 };
-            let jfo = listed.contains(&CavitationModel::Jfo);
-            if jfo {
+            if listed.contains(&CavitationModel::Jfo) {
                 models / on_axis.max(1)
             } else {
                 0
             }
         }
-        CavitationModel::Pressure(_) => 0,
     }
 }
 

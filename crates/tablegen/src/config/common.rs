@@ -512,15 +512,13 @@ pub enum CavitationModel {
     /// Mass-conserving JFO (`solver.cavitation = "jfo"`); the plan's `cavitation` is then
     /// Swift-Stieber, the cold start of each JFO solve (the two share the rupture condition).
     Jfo,
-    /// The plan of a table over the cavitation model (`solver.cavitation` a list) or of a
-    /// starved JFO film (`solver.supply-film-fraction` below 1): its description (root
-    /// attribute `cavitation`). A family's solver never gets it: the family wrapper
-    /// [`crate::family::cavitation_axis`] hands it one of the models above.
-    Listed(Listed),
 }
 
 /// The cavitation models of a plan that lists them (in the listed order, each once), whether
-/// they make a table axis, and the JFO supply.
+/// they make a table axis, and the JFO supply: a table over the cavitation model
+/// (`solver.cavitation` a list) or a starved JFO film (`solver.supply-film-fraction` below
+/// 1), whose family the wrapper [`crate::family::cavitation_axis`] solves
+/// ([`crate::config::Plan::cavitation_listed`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Listed {
     models: [Option<RawCavitation>; 3],
@@ -572,7 +570,6 @@ pub fn model_name(m: CavitationModel) -> &'static str {
         CavitationModel::Pressure(Cavitation::Gumbel) => "gumbel",
         CavitationModel::Pressure(Cavitation::SwiftStieber) => "reynolds",
         CavitationModel::Jfo => "jfo",
-        CavitationModel::Listed(_) => "list",
     }
 }
 
@@ -582,7 +579,6 @@ pub fn model_label(m: CavitationModel) -> &'static str {
         CavitationModel::Pressure(Cavitation::Gumbel) => "gumbel (half-Sommerfeld)",
         CavitationModel::Pressure(Cavitation::SwiftStieber) => "reynolds (Swift-Stieber)",
         CavitationModel::Jfo => JFO_LABEL,
-        CavitationModel::Listed(_) => "several models",
     }
 }
 
@@ -601,12 +597,11 @@ const PRESSURE_ROWS: &str = "their coefficients do not depend on the excitation 
 
 impl CavitationModel {
     /// The root attribute `cavitation` of a table: `pressure_only`, the description of the
-    /// pressure-only condition, unless the model is JFO or listed.
+    /// pressure-only condition, unless the model is JFO.
     pub fn attribute(self, pressure_only: &str) -> String {
         match self {
             CavitationModel::Pressure(_) => pressure_only.to_string(),
             CavitationModel::Jfo => JFO_ATTRIBUTE.to_string(),
-            CavitationModel::Listed(l) => listed_attribute(&l),
         }
     }
 }
@@ -621,6 +616,13 @@ fn jfo_attribute(supply: f64) -> String {
         &format!("starved grooves: the oil reaches every land's leading edge with film fraction {} (solver.supply-film-fraction; 1 = flooded)", num(supply)),
         1,
     )
+}
+
+impl Listed {
+    /// The root attribute `cavitation` of the plan's table.
+    pub fn attribute(&self) -> String {
+        listed_attribute(self)
+    }
 }
 
 fn listed_attribute(l: &Listed) -> String {
@@ -698,14 +700,13 @@ pub fn check_cavitation(
 
 /// Check every model of the plan against the family and the frequency axis, and wrap the
 /// family where the models are listed or the JFO supply is starved
-/// ([`crate::family::cavitation_axis`]). Returns the family the sweep uses and the plan's
-/// cavitation model.
+/// ([`crate::family::cavitation_axis`]). Returns the family the sweep uses.
 pub fn cavitation_family(
     solver: &Solver,
     family: std::sync::Arc<dyn crate::family::Family>,
     kind: &str,
     frequency: &FrequencyAxis,
-) -> Result<(std::sync::Arc<dyn crate::family::Family>, CavitationModel), ConfigError> {
+) -> Result<std::sync::Arc<dyn crate::family::Family>, ConfigError> {
     let Some(listed) = solver.listed else {
         check_cavitation(
             solver.cavitation_model,
@@ -714,16 +715,13 @@ pub fn cavitation_family(
             frequency,
             false,
         )?;
-        return Ok((family, solver.cavitation_model));
+        return Ok(family);
     };
     for m in listed.models() {
         check_cavitation(m, family.as_ref(), kind, frequency, listed.is_axis())?;
     }
     let wrapped = crate::family::cavitation_axis::CavitationModels::new(family, listed);
-    Ok((
-        std::sync::Arc::new(wrapped),
-        CavitationModel::Listed(listed),
-    ))
+    Ok(std::sync::Arc::new(wrapped))
 }
 
 /// The validated `[solver]` section.
@@ -731,6 +729,7 @@ pub fn cavitation_family(
 pub struct Solver {
     /// The pressure-only condition (for JFO: Swift-Stieber, its cold start).
     pub cavitation: Cavitation,
+    /// The model (with listed models: the first, which the wrapper replaces per model).
     pub cavitation_model: CavitationModel,
     /// The listed models (`solver.cavitation` a list) or the starved JFO model; None for one
     /// flooded model.
@@ -797,7 +796,7 @@ fn cavitation(s: &RawSolver) -> Result<(Cavitation, CavitationModel, Option<List
         axis,
         supply_bits: supply.to_bits(),
     };
-    Ok((cavitation, CavitationModel::Listed(listed), Some(listed)))
+    Ok((cavitation, model_of(raw[0]), Some(listed)))
 }
 
 /// `solver.accuracy`, `solver.error-estimate` and the grid of the table (with a target, the

@@ -147,8 +147,13 @@ pub struct Plan {
     pub bearing_kind: String,
     pub grid: GridSpec,
     pub cavitation: Cavitation,
-    /// The cavitation model (JFO, or the pressure-only `cavitation`).
+    /// The cavitation model (JFO, or the pressure-only `cavitation`); with listed models the
+    /// first of them (the family wrapper sets each model's).
     pub cavitation_model: CavitationModel,
+    /// The listed models (`solver.cavitation` a list, the axis `cavitation`) or the starved
+    /// JFO model (`solver.supply-film-fraction`), solved by the family wrapper
+    /// [`crate::family::cavitation_axis`]; None for one flooded model.
+    pub cavitation_listed: Option<common::Listed>,
     pub newton: NewtonOptions,
     /// The discretization-error estimate and the refinement to `solver.accuracy`.
     pub refinement: crate::accuracy::Refinement,
@@ -191,6 +196,15 @@ impl Plan {
                 speed_rpm.iter().map(|n| operating::rad_s(*n)).collect()
             }
             _ => Vec::new(),
+        }
+    }
+
+    /// The root attribute `cavitation` of the plan's table (`pressure_only`: the description
+    /// of the pressure-only condition).
+    pub fn cavitation_attribute(&self, pressure_only: &str) -> String {
+        match &self.cavitation_listed {
+            Some(l) => l.attribute(),
+            None => self.cavitation_model.attribute(pressure_only),
         }
     }
 
@@ -332,10 +346,11 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         None => active::gains(raw, family.as_ref())?,
     };
     let solver = common::solver(&raw.solver)?;
-    let (family, cavitation_model) =
-        common::cavitation_family(&solver, family, &bearing_kind, &frequency)?;
+    let family = common::cavitation_family(&solver, family, &bearing_kind, &frequency)?;
     let common::Solver {
         cavitation,
+        cavitation_model,
+        listed: cavitation_listed,
         grid,
         newton,
         mut refinement,
@@ -352,6 +367,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         grid,
         cavitation,
         cavitation_model,
+        cavitation_listed,
         newton,
         refinement,
         points,

@@ -104,11 +104,6 @@ impl Family for Journal {
                 }
             }
             CavitationModel::Pressure(c) => Model::new(&self.bearing, ctx.grid, c)?,
-            CavitationModel::Listed(_) => {
-                return Err(GeometryError::Invalid(
-                    "a family's solver takes one cavitation model (listed models go through family::cavitation_axis)".into(),
-                ))
-            }
         };
         Ok(Box::new(JournalSolver { model, ctx }))
     }
