@@ -720,6 +720,19 @@ pub fn cavitation_family(
     for m in listed.models() {
         check_cavitation(m, family.as_ref(), kind, frequency, listed.is_axis())?;
     }
+    // Beside another model, the JFO rows' own values must be declared, or a table (or shard)
+    // whose first point is another model's would lose them.
+    let models = listed.models();
+    if listed.is_axis()
+        && models.len() > 1
+        && models.contains(&CavitationModel::Jfo)
+        && family.model_extras(CavitationModel::Jfo).is_empty()
+    {
+        return Err(rule(
+            "solver.cavitation",
+            format!("a list holding \"jfo\" beside another model is not implemented yet for bearing.type = \"{kind}\" (the family does not declare its JFO-only values); give one model"),
+        ));
+    }
     let wrapped = crate::family::cavitation_axis::CavitationModels::new(family, listed);
     Ok(std::sync::Arc::new(wrapped))
 }
