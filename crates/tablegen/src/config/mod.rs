@@ -152,8 +152,13 @@ pub struct Plan {
     pub bearing_kind: String,
     pub grid: GridSpec,
     pub cavitation: Cavitation,
-    /// The cavitation model (JFO, or the pressure-only `cavitation`).
+    /// The cavitation model (JFO, or the pressure-only `cavitation`); with listed models the
+    /// first of them (the family wrapper sets each model's).
     pub cavitation_model: CavitationModel,
+    /// The listed models (`solver.cavitation` a list, the axis `cavitation`) or the starved
+    /// JFO model (`solver.supply-film-fraction`), solved by the family wrapper
+    /// [`crate::family::cavitation_axis`]; None for one flooded model.
+    pub cavitation_listed: Option<common::Listed>,
     pub newton: NewtonOptions,
     /// The discretization-error estimate and the refinement to `solver.accuracy`.
     pub refinement: crate::accuracy::Refinement,
@@ -199,6 +204,15 @@ impl Plan {
         }
     }
 
+    /// The root attribute `cavitation` of the plan's table (`pressure_only`: the description
+    /// of the pressure-only condition).
+    pub fn cavitation_attribute(&self, pressure_only: &str) -> String {
+        match &self.cavitation_listed {
+            Some(l) => l.attribute(),
+            None => self.cavitation_model.attribute(pressure_only),
+        }
+    }
+
     /// L/D of the bearing.
     pub fn length_to_diameter(&self) -> f64 {
         self.family.length_to_diameter()
@@ -211,6 +225,7 @@ impl Plan {
             grid: &self.grid,
             cavitation: self.cavitation,
             cavitation_model: self.cavitation_model,
+            supply_film_fraction: 1.0,
             newton: &self.newton,
             speeds_rad_s,
             gains: &self.gains,
@@ -341,25 +356,36 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         Some(_) => active_recess::gains(&raw.sweep)?,
         None => active::gains(raw, family.as_ref())?,
     };
+    let solver = common::solver(&raw.solver)?;
+    let family = match thermal::read(raw)? {
+        Some(th) => {
+            if solver.listed.is_some() {
+                return Err(ConfigError::Rule {
+                    key: "solver.cavitation".into(),
+                    rule: "a list of models (the cavitation axis) or solver.supply-film-fraction is not implemented with [thermal]; give \"reynolds\"".into(),
+                });
+            }
+            thermal::attach(
+                th,
+                family,
+                &bearing_kind,
+                &points,
+                solver.cavitation_model,
+                operating.as_ref(),
+            )?
+        }
+        None => family,
+    };
+    let family = common::cavitation_family(&solver, family, &bearing_kind, &frequency)?;
     let common::Solver {
         cavitation,
         cavitation_model,
+        listed: cavitation_listed,
         grid,
         newton,
         mut refinement,
-    } = common::solver(&raw.solver)?;
-    common::check_cavitation(cavitation_model, family.as_ref(), &bearing_kind, &frequency)?;
-    let family = match thermal::read(raw)? {
-        Some(th) => thermal::attach(
-            th,
-            family,
-            &bearing_kind,
-            &points,
-            cavitation_model,
-            operating.as_ref(),
-        )?,
-        None => family,
-    };
+        ..
+    } = solver;
     if family.row_kind() == crate::family::RowKind::Own {
         refinement = own_rows_refinement(&raw.solver, refinement)?;
     }
@@ -371,6 +397,7 @@ fn validate(raw: &RawConfig, text: &str) -> Result<Plan, ConfigError> {
         grid,
         cavitation,
         cavitation_model,
+        cavitation_listed,
         newton,
         refinement,
         points,
