@@ -181,7 +181,12 @@ pub fn read(s: &Section) -> Result<Arc<dyn Family>, ConfigError> {
         speeds_include_rest,
         rest_frequency_hz,
         mirrored,
-        mass_conserving: s.raw.solver.cavitation == super::common::RawCavitation::Jfo,
+        mass_conserving: match &s.raw.solver.cavitation {
+            super::common::RawCavitationSpec::One(c) => *c == super::common::RawCavitation::Jfo,
+            super::common::RawCavitationSpec::List(l) => {
+                l.contains(&super::common::RawCavitation::Jfo)
+            }
+        },
         description,
     }))
 }
