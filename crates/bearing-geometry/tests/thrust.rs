@@ -217,6 +217,7 @@ fn central_pivot_carries_no_load_offset_pivot_does() {
             .solve_pad(
                 &bearing_geometry::thrust::PadState::aligned(1.0, pitch, 0.0),
                 None,
+                &op(),
             )
             .unwrap();
         assert!(ps.q[0] > 0.0 && ps.q[1] < 0.0, "pitch {pitch}: {:?}", ps.q);

@@ -38,8 +38,9 @@ pub struct CollarCoefficients {
 }
 
 impl ThrustModel {
-    /// The collar's coefficients at frequency ratio `nu` from one pad's matrices over all
-    /// film modes (module docs).
+    /// The collar's coefficients at the excitation `nu` (the excitation frequency times the
+    /// time unit `t_u`: the frequency ratio when running, [`ThrustModel::units`]) from one
+    /// pad's matrices over all film modes (module docs).
     pub fn collar_coefficients(
         &self,
         m: &PadMatrices,
@@ -51,7 +52,7 @@ impl ThrustModel {
                 "frequency ratio must be positive, got {nu}"
             )));
         }
-        let free: Vec<usize> = self.free_dofs().iter().map(|&d| d + 2).collect();
+        let free: Vec<usize> = self.free_for(op).iter().map(|&d| d + 2).collect();
         let n = self.bearing.pads;
         let zl = DMatrix::from_fn(MODES, MODES, |i, j| Complex::new(m.k[i][j], nu * m.b[i][j]));
         let mut red = DMatrix::<Complex<f64>>::zeros(COLLAR_DOFS, COLLAR_DOFS);
@@ -86,6 +87,7 @@ impl ThrustModel {
         let (f, r, cc) = (self.force_unit(op), self.bearing.outer_m, self.c());
         let uq = [f, f * r, f * r];
         let uc = [cc, cc / r, cc / r];
+        let t_u = self.units(op).time_s;
         let mut out = CollarCoefficients {
             k: [[0.0; COLLAR_DOFS]; COLLAR_DOFS],
             c: [[0.0; COLLAR_DOFS]; COLLAR_DOFS],
@@ -94,7 +96,7 @@ impl ThrustModel {
             for j in 0..COLLAR_DOFS {
                 let s = uq[i] / uc[j];
                 out.k[i][j] = red[(i, j)].re * s;
-                out.c[i][j] = red[(i, j)].im / nu * s / op.speed_rad_s;
+                out.c[i][j] = red[(i, j)].im / nu * s * t_u;
             }
         }
         Ok(out)

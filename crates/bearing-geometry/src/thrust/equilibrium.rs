@@ -58,6 +58,15 @@ pub struct PadEquilibrium {
 }
 
 impl ThrustModel {
+    /// The free pad coordinates at `op`: none at rest (the pads held level for the
+    /// hydrostatic lift-off), else [`ThrustModel::free_dofs`].
+    pub fn free_for(&self, op: &Operating) -> Vec<usize> {
+        match op.running() {
+            true => self.free_dofs(),
+            false => Vec::new(),
+        }
+    }
+
     /// The free pad coordinates (indices into the pad's three).
     pub fn free_dofs(&self) -> Vec<usize> {
         match self.bearing.support {
@@ -82,6 +91,7 @@ impl ThrustModel {
         frequency_ratio: f64,
         newton: &NewtonOptions,
     ) -> Result<ThrustPoint, GeometryError> {
+        self.check_operating(op)?;
         if !(film_m > 0.0) {
             return Err(GeometryError::Invalid(format!(
                 "film thickness must be positive, got {film_m} m"
@@ -99,6 +109,7 @@ impl ThrustModel {
         frequency_ratio: f64,
         newton: &NewtonOptions,
     ) -> Result<ThrustPoint, GeometryError> {
+        self.check_operating(op)?;
         if !(load_n > 0.0) || !load_n.is_finite() {
             return Err(GeometryError::Invalid(format!(
                 "load must be positive, got {load_n} N"
@@ -164,8 +175,8 @@ impl ThrustModel {
     }
 
     /// The starting pitch: leading-edge film twice the trailing one at the pivot film `h`.
-    fn start_pitch(&self, h: f64) -> f64 {
-        if self.free_dofs().is_empty() {
+    fn start_pitch(&self, h: f64, op: &Operating) -> f64 {
+        if self.free_for(op).is_empty() {
             return 0.0;
         }
         let p = &self.pad;
@@ -202,7 +213,7 @@ impl ThrustModel {
             let pitch = k * h / ((1.0 + k) * xt - xl);
             let mut st = PadState::aligned(h, pitch, 0.0);
             st.collar = collar;
-            let ps = self.solve_pad(&st, warm.as_deref())?;
+            let ps = self.solve_pad(&st, warm.as_deref(), op)?;
             factorizations += ps.sol.factorizations;
             let m = ps.q[1] / ps.q[0].max(1e-300);
             worst = worst.max(m);
@@ -238,12 +249,12 @@ impl ThrustModel {
         })
     }
 
-    fn residual(&self, ps: &PadSolve, target: Option<f64>) -> Vec<f64> {
+    fn residual(&self, ps: &PadSolve, target: Option<f64>, op: &Operating) -> Vec<f64> {
         let mut r = Vec::new();
         if let Some(w) = target {
             r.push((ps.q[0].max(1e-300) / w).ln());
         }
-        for &k in &self.free_dofs() {
+        for &k in &self.free_for(op) {
             r.push(ps.q[k] / ps.q[0].max(1e-300));
         }
         r
@@ -262,8 +273,8 @@ impl ThrustModel {
         op: &Operating,
         newton: &NewtonOptions,
     ) -> Result<PadEquilibrium, GeometryError> {
-        let first = self.newton_from(h0, self.start_pitch(h0), target, collar, op, newton);
-        if first.is_ok() || self.free_dofs().is_empty() {
+        let first = self.newton_from(h0, self.start_pitch(h0, op), target, collar, op, newton);
+        if first.is_ok() || self.free_for(op).is_empty() {
             return first;
         }
         let (pitch, spent) = self.scan_pitch(h0, collar, target, op)?;
@@ -281,7 +292,7 @@ impl ThrustModel {
         op: &Operating,
         newton: &NewtonOptions,
     ) -> Result<PadEquilibrium, GeometryError> {
-        let free = self.free_dofs();
+        let free = self.free_for(op);
         let mut st = PadState {
             h_pivot: h0,
             pitch: pitch0,
@@ -289,10 +300,10 @@ impl ThrustModel {
             collar,
         };
         let mut factorizations = 0;
-        let mut ps = self.solve_pad(&st, None)?;
+        let mut ps = self.solve_pad(&st, None, op)?;
         factorizations += ps.sol.factorizations;
         let mut mats = self.matrices(&ps, PAD_DOFS)?;
-        let mut res = self.residual(&ps, target);
+        let mut res = self.residual(&ps, target, op);
         let norm = |r: &[f64]| r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
         let mut iterations = 0;
         let describe = || match self.bearing.support {
@@ -358,9 +369,9 @@ impl ThrustModel {
                         _ => trial.roll += t * step[b],
                     }
                 }
-                if let Ok(tp) = self.solve_pad(&trial, Some(ps.sol.active_set())) {
+                if let Ok(tp) = self.solve_pad(&trial, Some(ps.sol.active_set()), op) {
                     factorizations += tp.sol.factorizations;
-                    let tr = self.residual(&tp, target);
+                    let tr = self.residual(&tp, target, op);
                     if tp.q[0] > 0.0 && norm(&tr) < norm(&res) {
                         st = trial;
                         ps = tp;

@@ -11,12 +11,14 @@
 //! - [`coefficients`]: the collar's 3 x 3 coefficients (axial, two tilts), pad coordinates
 //!   condensed exactly per excitation frequency.
 //!
-//! Not modelled yet: pivot stiffness, pad inertia, pockets, deep recesses and jacking
-//! (docs/thrust.md).
+//! - [`feed`]: fed pockets (jacking, hybrid): lumped recesses closed by their restrictors.
+//!
+//! Not modelled yet: thermal films (docs/thrust.md).
 
 pub mod bearing;
 pub mod coefficients;
 pub mod equilibrium;
+pub mod feed;
 pub mod film;
 pub mod model;
 pub mod pocket;
@@ -24,6 +26,7 @@ pub mod pocket;
 pub use bearing::{PivotKind, Support, ThrustBearing};
 pub use coefficients::CollarCoefficients;
 pub use equilibrium::{PadEquilibrium, ThrustPoint};
+pub use feed::{PocketFeed, Restrictor, RestrictorKind};
 pub use film::{PadGeometry, PadState};
-pub use model::{Operating, Outputs, PadMatrices, PadSolve, ThrustModel};
+pub use model::{Operating, Outputs, PadMatrices, PadSolve, Recess, ThrustModel, Units};
 pub use pocket::Pocket;

@@ -11,15 +11,17 @@
 //! faces' Couette flow and conductance see one film each, and the radial face on the edge
 //! takes the series (harmonic) conductance of its two half-gaps).
 
+use super::feed::PocketFeed;
 use crate::error::GeometryError;
 use reynolds_core::grid::Nodes;
 
-/// A pocket on every pad (module docs).
+/// A pocket on every pad (module docs); `feed` makes it a fed recess ([`super::feed`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pocket {
     pub radial: [f64; 2],
     pub circumferential: [f64; 2],
     pub depth_m: f64,
+    pub feed: Option<PocketFeed>,
 }
 
 impl Pocket {
@@ -45,7 +47,16 @@ impl Pocket {
             radial,
             circumferential,
             depth_m,
+            feed: None,
         })
+    }
+
+    /// The same pocket fed through a restrictor (jacking, hybrid operation).
+    pub fn fed(self, feed: PocketFeed) -> Pocket {
+        Pocket {
+            feed: Some(feed),
+            ..self
+        }
     }
 
     /// Whether two pockets overlap (share more than an edge).

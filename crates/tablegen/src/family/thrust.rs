@@ -119,6 +119,8 @@ impl Family for ThrustPads {
             flow_trailing_m3_per_s: nan,
             flow_inner_m3_per_s: nan,
             flow_outer_m3_per_s: nan,
+            flow_supply_m3_per_s: nan,
+            pocket_pressure_pa: nan,
         };
         let coefficients = CollarCoefficients {
             k: [[nan; 3]; 3],
