@@ -76,3 +76,227 @@ fn fed_pad_conserves_mass() {
     }
 }
 
+
+/// The land of a recessed sector pad at rest, an independent computation: in `(theta, s =
+/// ln r)` the parallel film's Reynolds equation is Laplace's (the map is conformal), so the
+/// pressure is `p_r phi` with `phi = 1` on the recess, `0` on the pad's edges, and the
+/// pad's load and land flow are `p_r A_e` and `p_r h^3 K / (12 mu)`:
+/// `A_e = int phi r dr dtheta`, `K` the flux of `phi` out of the recess (conformally
+/// invariant). Vertex-centred finite volumes on a piecewise-uniform grid with nodes on the
+/// recess edges (recess nodes Dirichlet), conjugate gradients to 1e-13.
+fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
+    let (r1, r2) = (b.inner_m, b.outer_m);
+    let beta = b.arc_rad;
+    let seg = |pts: [f64; 4], n: usize| -> Vec<f64> {
+        let mut v = vec![pts[0]];
+        for w in pts.windows(2) {
+            let k = ((n as f64 * (w[1] - w[0]) / (pts[3] - pts[0])).round() as usize).max(2);
+            v.extend((1..=k).map(|i| w[0] + (w[1] - w[0]) * i as f64 / k as f64));
+        }
+        v
+    };
+    let ra = |f: f64| (r1 + f * (r2 - r1)).ln();
+    let t = seg([0.0, p.circumferential[0] * beta, p.circumferential[1] * beta, beta], n);
+    let s = seg([r1.ln(), ra(p.radial[0]), ra(p.radial[1]), r2.ln()], n);
+    let (nt, ns) = (t.len(), s.len());
+    let tol = 1e-12;
+    let recess = |i: usize, j: usize| {
+        t[i] >= p.circumferential[0] * beta - tol
+            && t[i] <= p.circumferential[1] * beta + tol
+            && s[j] >= ra(p.radial[0]) - tol
+            && s[j] <= ra(p.radial[1]) + tol
+    };
+    let edge = |i: usize, j: usize| i == 0 || j == 0 || i == nt - 1 || j == ns - 1;
+    let free = |i: usize, j: usize| !edge(i, j) && !recess(i, j);
+    let cv = |x: &[f64], i: usize| {
+        0.5 * (x[(i + 1).min(x.len() - 1)] - x[i.saturating_sub(1)])
+    };
+    // Face conductances of free node (i, j) to its 4 neighbours.
+    let nb = |i: usize, j: usize| {
+        [
+            (i + 1, j, cv(&s, j) / (t[i + 1] - t[i])),
+            (i - 1, j, cv(&s, j) / (t[i] - t[i - 1])),
+            (i, j + 1, cv(&t, i) / (s[j + 1] - s[j])),
+            (i, j - 1, cv(&t, i) / (s[j] - s[j - 1])),
+        ]
+    };
+    let idx = |i: usize, j: usize| i + j * nt;
+    // A x = b over free nodes (others fixed: phi = 1 on the recess, 0 on the edges).
+    let apply = |x: &[f64]| -> Vec<f64> {
+        let mut y = vec![0.0; nt * ns];
+        for j in 0..ns {
+            for i in 0..nt {
+                if free(i, j) {
+                    let mut v = 0.0;
+                    for (a, c, g) in nb(i, j) {
+                        v += g * (x[idx(i, j)] - if free(a, c) { x[idx(a, c)] } else { 0.0 });
+                    }
+                    y[idx(i, j)] = v;
+                }
+            }
+        }
+        y
+    };
+    let mut rhs = vec![0.0; nt * ns];
+    for j in 0..ns {
+        for i in 0..nt {
+            if free(i, j) {
+                rhs[idx(i, j)] = nb(i, j)
+                    .iter()
+                    .filter(|(a, c, _)| recess(*a, *c))
+                    .map(|x| x.2)
+                    .sum();
+            }
+        }
+    }
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let mut x = vec![0.0; nt * ns];
+    let mut r = rhs.clone();
+    let mut d = r.clone();
+    let mut rr = dot(&r, &r);
+    let stop = 1e-26 * rr;
+    for _ in 0..20 * (nt + ns) * 10 {
+        if rr <= stop {
+            break;
+        }
+        let ad = apply(&d);
+        let a = rr / dot(&d, &ad);
+        x.iter_mut().zip(&d).for_each(|(xi, di)| *xi += a * di);
+        r.iter_mut().zip(&ad).for_each(|(ri, ai)| *ri -= a * ai);
+        let rn = dot(&r, &r);
+        let bcoef = rn / rr;
+        rr = rn;
+        d.iter_mut().zip(&r).for_each(|(di, ri)| *di = ri + bcoef * *di);
+    }
+    assert!(rr <= stop, "CG did not converge");
+    let phi = |i: usize, j: usize| {
+        if recess(i, j) {
+            1.0
+        } else if edge(i, j) {
+            0.0
+        } else {
+            x[idx(i, j)]
+        }
+    };
+    // K: flux from the recess into the free nodes.
+    let mut k = 0.0;
+    for j in 0..ns {
+        for i in 0..nt {
+            if free(i, j) {
+                for (a, c, g) in nb(i, j) {
+                    if recess(a, c) {
+                        k += g * (1.0 - phi(i, j));
+                    }
+                }
+            }
+        }
+    }
+    // A_e: phi over the control volumes, exact int e^{2s} ds per volume.
+    let mut ae = 0.0;
+    for j in 0..ns {
+        let lo = if j == 0 { s[0] } else { 0.5 * (s[j - 1] + s[j]) };
+        let hi = if j == ns - 1 { s[ns - 1] } else { 0.5 * (s[j] + s[j + 1]) };
+        let w = 0.5 * ((2.0 * hi).exp() - (2.0 * lo).exp());
+        for i in 0..nt {
+            let lo_t = if i == 0 { t[0] } else { 0.5 * (t[i - 1] + t[i]) };
+            let hi_t = if i == nt - 1 { t[nt - 1] } else { 0.5 * (t[i] + t[i + 1]) };
+            ae += phi(i, j) * (hi_t - lo_t) * w;
+        }
+    }
+    (ae, k)
+}
+
+/// Richardson extrapolation of three values on grids halved each time; returns the
+/// extrapolated value and the observed order.
+fn extrapolate(v: [f64; 3]) -> (f64, f64) {
+    let order = ((v[0] - v[1]) / (v[1] - v[2])).log2();
+    (v[2] + (v[2] - v[1]) / (2f64.powf(order) - 1.0), order)
+}
+
+/// Jacking at zero speed against the closed form of a recessed pad with a capillary.
+///
+/// Closed form (derived in [`land_reference`]'s terms): per pad the capillary passes
+/// `g (P_s - p_r)` and the land takes `p_r h^3 K / (12 mu)`, so
+/// `p_r = P_s / (1 + h^3 K / (12 mu g))`, the load is `W = N A_e p_r`, the flow
+/// `Q = N g (P_s - p_r)`, and the film that carries `W` is
+/// `h = (12 mu g (N A_e P_s / W - 1) / K)^(1/3)`. The lift-off supply pressure for a load `W`
+/// (the film closing, no flow, `p_r = P_s`) is `W / (N A_e)`.
+///
+/// `A_e`, `K` come from the independent finite-volume solve on 80, 160, 320 cells,
+/// Richardson-extrapolated (observed order ~4/3: the recess's re-entrant corners, where
+/// `phi ~ r^(2/3)`). The model's `A_e`, `K` (from its load, pocket pressure and supply flow)
+/// on 21, 41, 81 nodes converge to them at the same order; its values at 81 nodes agree
+/// with the closed form to its own discretization error there (the 41-81 difference over
+/// `2^q - 1`, times 2 for safety).
+#[test]
+fn jacking_lift_off_matches_the_closed_form() {
+    let b = tilting(0.6);
+    let p = pocket(capillary(), 2e6, None);
+    let (ps, h, n_pads) = (2e6, 30e-6, 6.0);
+    let g = std::f64::consts::PI * 0.8e-3f64.powi(4) / (128.0 * MU * 0.05);
+    let mut ae = [0.0; 3];
+    let mut k = [0.0; 3];
+    for (c, n) in [80, 160, 320].into_iter().enumerate() {
+        (ae[c], k[c]) = land_reference(&b, &p, n);
+    }
+    let ((ae_ref, qa), (k_ref, qk)) = (extrapolate(ae), extrapolate(k));
+    eprintln!("reference A_e {ae:?} -> {ae_ref:.7e} (order {qa:.2}), K {k:?} -> {k_ref:.6} (order {qk:.2})");
+    let nw = NewtonOptions::default();
+    let mut model_ae = [0.0; 3];
+    let mut model_k = [0.0; 3];
+    let mut finest = None;
+    for (c, n) in [21, 41, 81].into_iter().enumerate() {
+        let t = model(b, &[p], n).at_film(h, &rest(), 1.0, &nw).unwrap();
+        let o = t.outputs;
+        let pr = o.pocket_pressure_pa;
+        model_ae[c] = o.load_n / (n_pads * pr);
+        model_k[c] = 12.0 * MU * o.flow_supply_m3_per_s / (n_pads * pr * h.powi(3));
+        finest = Some(o);
+    }
+    let ((mae, qma), (mk, qmk)) = (extrapolate(model_ae), extrapolate(model_k));
+    eprintln!(
+        "model A_e {model_ae:?} -> {mae:.7e} (order {qma:.2}), K {model_k:?} -> {mk:.6} (order {qmk:.2})"
+    );
+    for q in [qma, qmk] {
+        assert!(q > 1.0 && q < 2.2, "observed order {q}");
+    }
+    // Extrapolated limits agree within the extrapolations' own uncertainty (their last
+    // correction).
+    let unc_ae = (ae_ref - ae[2]).abs() + (mae - model_ae[2]).abs();
+    let unc_k = (k_ref - k[2]).abs() + (mk - model_k[2]).abs();
+    assert!((mae - ae_ref).abs() < unc_ae, "A_e {mae} vs {ae_ref} (+- {unc_ae})");
+    assert!((mk - k_ref).abs() < unc_k, "K {mk} vs {k_ref} (+- {unc_k})");
+    // The closed form against the finest model.
+    let o = finest.unwrap();
+    let pr = ps / (1.0 + h.powi(3) * k_ref / (12.0 * MU * g));
+    let (w, q) = (n_pads * ae_ref * pr, n_pads * g * (ps - pr));
+    let err = |v: [f64; 3], q: f64| 2.0 * (v[2] - v[1]).abs() / (2f64.powf(q) - 1.0) / v[2].abs();
+    let (e_ae, e_k) = (err(model_ae, qma), err(model_k, qmk));
+    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+    eprintln!(
+        "closed form: p_r {pr:.6e} Pa, W {w:.3} N, Q {q:.6e} m^3/s; model (81): {:.6e}, {:.3}, {:.6e}; \
+         estimated model errors A_e {e_ae:.2e}, K {e_k:.2e}",
+        o.pocket_pressure_pa, o.load_n, o.flow_supply_m3_per_s
+    );
+    // p_r and Q depend on K only, W on A_e and K.
+    let kq = h.powi(3) * k_ref / (12.0 * MU * g) / (1.0 + h.powi(3) * k_ref / (12.0 * MU * g));
+    assert!(rel(o.pocket_pressure_pa, pr) < kq * e_k, "p_r");
+    assert!(rel(o.load_n, w) < e_ae + kq * e_k, "W");
+    assert!(rel(o.flow_supply_m3_per_s, q) < e_k, "Q");
+    // The film for a load, and the lift-off pressure of that load.
+    let w0 = 10_000.0;
+    let h0 = (12.0 * MU * g * (n_pads * ae_ref * ps / w0 - 1.0) / k_ref).cbrt();
+    let t = model(b, &[p], 81).for_load(w0, &rest(), 1.0, &nw).unwrap();
+    let lift = w0 / (n_pads * ae_ref);
+    eprintln!(
+        "load {w0} N at rest: film {:.5e} m (closed form {h0:.5e}); lift-off supply pressure {lift:.5e} Pa",
+        t.outputs.hpivot_m
+    );
+    assert!(rel(t.outputs.hpivot_m, h0) < e_ae + e_k, "film");
+    assert!((t.outputs.load_n / w0 - 1.0).abs() < 1e-8);
+    // Lift-off: the pocket pressure tends to the supply as the film closes, so the load at
+    // a vanishing film is N A_e P_s: the supply pressure W / (N A_e) lifts the load W.
+    let tiny = model(b, &[p], 81).at_film(1e-7, &rest(), 1.0, &nw).unwrap();
+    let w_closed = n_pads * model_ae[2] * ps;
+    assert!(rel(tiny.outputs.load_n, w_closed) < 1e-5, "{} vs {w_closed}", tiny.outputs.load_n);
+}
