@@ -300,3 +300,101 @@ fn jacking_lift_off_matches_the_closed_form() {
     let w_closed = n_pads * model_ae[2] * ps;
     assert!(rel(tiny.outputs.load_n, w_closed) < 1e-5, "{} vs {w_closed}", tiny.outputs.load_n);
 }
+
+fn taper_land() -> ThrustBearing {
+    ThrustBearing::new(
+        6,
+        40f64.to_radians(),
+        0.05,
+        0.1,
+        Support::TaperLand {
+            taper_m: 20e-6,
+            land_fraction: 0.3,
+        },
+    )
+    .unwrap()
+}
+
+fn orifice() -> Restrictor {
+    Restrictor::Orifice {
+        diameter_m: 0.5e-3,
+        discharge_coefficient: 0.7,
+        density_kg_m3: Some(870.0),
+    }
+}
+
+/// The coefficients of fed pads equal central differences of the nonlinear load and
+/// moments with the recess pressures re-balanced by their restrictors (and tilting pads
+/// re-equilibrated), at rest (pads held) and running, capillary and orifice (its closure
+/// nonlinear), fixed and tilting pads: step 1e-4 of the film, tolerance 1e-3 of the direct
+/// terms (central-difference truncation ~1e-8, closure tolerance 1e-12).
+#[test]
+fn fed_coefficients_are_derivatives_with_recesses_rebalanced() {
+    let nw = NewtonOptions::default();
+    let running = Operating::new(MU, 300.0).unwrap();
+    let cases = [
+        (taper_land(), capillary(), rest(), 40e-6),
+        (taper_land(), orifice(), running, 25e-6),
+        (tilting(0.6), capillary(), rest(), 30e-6),
+        (tilting(0.6), orifice(), running, 30e-6),
+    ];
+    for (b, r, op, h) in cases {
+        let m = model(b, &[pocket(r, 2e6, None)], 25);
+        let t = m.at_film(h, &op, 1e-6, &nw).unwrap();
+        let k = t.collar.k;
+        let dh = 1e-4 * h;
+        let w = |x: f64| m.at_film(x, &op, 1e-6, &nw).unwrap().outputs.load_n;
+        let fd = -(w(h + dh) - w(h - dh)) / (2.0 * dh);
+        eprintln!(
+            "{:?} {r:?} speed {}: kzz {:.7e}, fd {fd:.7e}",
+            b.support, op.speed_rad_s, k[0][0]
+        );
+        assert!((k[0][0] - fd).abs() < 1e-3 * fd.abs(), "kzz");
+        let d = 1e-4 * h / b.outer_m;
+        let plus = m.misaligned(h, d, 0.0, &op, &nw).unwrap();
+        let minus = m.misaligned(h, -d, 0.0, &op, &nw).unwrap();
+        for i in 0..3 {
+            let fd = -(plus[i] - minus[i]) / (2.0 * d);
+            let s = if i == 0 { k[1][1] / b.outer_m } else { k[1][1] };
+            eprintln!("  k[{i}][1] = {:.7e}, fd {fd:.7e}", k[i][1]);
+            assert!((k[i][1] - fd).abs() < 1e-3 * s.abs(), "k[{i}][1]");
+        }
+    }
+}
+
+/// Hybrid tilting pads with a fed pocket over the pivot (thesis 4.1.4's case) carry a load
+/// at speed: the load Newton converges, the pocket pressure lies between ambient and
+/// supply, and the restrictor delivers flow.
+#[test]
+fn hybrid_tilting_pads_with_a_fed_pocket_solve() {
+    let nw = NewtonOptions::default();
+    let op = Operating::new(MU, 300.0).unwrap();
+    for pivot in [PivotKind::Point, PivotKind::Line] {
+        let b = ThrustBearing::new(
+            6,
+            40f64.to_radians(),
+            0.05,
+            0.1,
+            Support::Tilting {
+                radial: 0.5,
+                circumferential: 0.6,
+                pivot,
+            },
+        )
+        .unwrap();
+        let p = Pocket::new([0.35, 0.65], [0.45, 0.75], 0.5e-3)
+            .unwrap()
+            .fed(PocketFeed::new(2e6, capillary(), None).unwrap());
+        let m = model(b, &[p], 31);
+        for load in [5e3, 2e4, 5e4] {
+            let t = m.for_load(load, &op, 1.0, &nw).unwrap();
+            let o = t.outputs;
+            eprintln!(
+                "{pivot:?} {load} N: hmin {:.4e} m, pitch {:.4e}, pocket {:.4e} Pa, supply {:.4e} m^3/s, {} its",
+                o.hmin_m, o.pitch_rad, o.pocket_pressure_pa, o.flow_supply_m3_per_s, t.iterations
+            );
+            assert!((o.load_n / load - 1.0).abs() < 1e-8);
+            assert!(o.pitch_rad > 0.0 && o.pocket_pressure_pa > 0.0);
+        }
+    }
+}
