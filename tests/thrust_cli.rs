@@ -272,7 +272,11 @@ fn bad_input_exits_2_naming_the_key() {
 #[test]
 fn golden_thrust_tables_are_reproduced_and_a_perturbation_is_reported() {
     let golden = repo_root().join("tables/golden");
-    for stem in ["thrust_8pad_tilting", "thrust_6pad_taper_land"] {
+    for stem in [
+        "thrust_8pad_tilting",
+        "thrust_6pad_taper_land",
+        "thrust_6pad_jacking_hybrid",
+    ] {
         let (r, tmp) = sweep_text(&config(&format!("{stem}.toml")), stem);
         r.expect_code(0);
         let out = tmp.path().join("out");
@@ -339,5 +343,82 @@ fn central_pivot_fails_every_point_with_the_reason_and_keeps_the_columns() {
     for r in &rows {
         assert!(r["status"].contains("carry no load"), "{}", r["status"]);
         assert!(value(r, "kzz_n_per_m").is_nan());
+    }
+}
+
+/// The jacking/hybrid config: rows at rest (speed 0) are hydrostatic with the pads held
+/// level (pitch 0, hmin = hpivot), no load number or frequency ratio (NaN), no friction
+/// power, the pocket below its supply and fed by it; rows at speed have a load number and
+/// tilted pads; a heavier load than the pockets lift at rest fails its row with the lift-off
+/// supply pressure; fed-pocket rules exit 2 naming the key.
+#[test]
+fn jacking_table_has_rest_and_hybrid_rows() {
+    let text = config("thrust_6pad_jacking_hybrid.toml");
+    let (r, tmp) = sweep_text(&text, "jack");
+    r.expect_code(0);
+    let (header, table) = rows(&tmp.path().join("out/thrust_6pad_jacking_hybrid.csv"));
+    for c in ["flow_supply_m3_per_s", "pocket_pressure_pa", "frequency_hz"] {
+        assert!(header.iter().any(|h| h == c), "no column {c}");
+    }
+    for row in &table {
+        assert_eq!(row["status"], "ok");
+        let rest = value(row, "speed_rpm") == 0.0;
+        if rest {
+            assert!(value(row, "load_number").is_nan() && value(row, "freq_ratio").is_nan());
+            assert_eq!(value(row, "pitch_rad"), 0.0);
+            assert_eq!(row["hmin_m"], row["hpivot_m"]);
+            assert_eq!(value(row, "friction_power_w"), 0.0);
+            let p = value(row, "pocket_pressure_pa");
+            assert!(p > 0.0 && p < 2.0e6 && value(row, "flow_supply_m3_per_s") > 0.0);
+        } else {
+            assert!(value(row, "load_number") > 0.0 && value(row, "pitch_rad") > 0.0);
+        }
+        assert!(value(row, "kzz_n_per_m") > 0.0 && value(row, "czz_n_s_per_m") > 0.0);
+    }
+    let heavy = text.replacen(
+        "load-n = [4000.0, 10000.0]",
+        "load-n = [4000.0, 20000.0]",
+        1,
+    );
+    let (r, tmp) = sweep_text(&heavy, "heavy");
+    r.expect_code(0);
+    let (_, heavy_rows) = rows(&tmp.path().join("out/thrust_6pad_jacking_hybrid.csv"));
+    let failed: Vec<_> = heavy_rows.iter().filter(|r| r["status"] != "ok").collect();
+    assert_eq!(failed.len(), 2, "the 20 kN rows at rest (two frequencies)");
+    for f in failed {
+        assert_eq!(value(f, "speed_rpm"), 0.0);
+        assert!(f["status"].contains("needs a supply of"), "{}", f["status"]);
+    }
+    let cases = [
+        (
+            text.replacen(", restrictor = { type = \"capillary\", diameter-m = 0.8e-3, length-m = 0.05 }", "", 1),
+            "bearing.pockets[0].restrictor",
+        ),
+        (
+            text.replacen("length-m = 0.05", "length-m = -0.05", 1),
+            "bearing.pockets[0].restrictor.length-m",
+        ),
+        (
+            text.replacen("frequency-hz = [25.0, 50.0]", "frequency-ratio = [1.0]", 1),
+            "sweep.frequency-hz",
+        ),
+        (
+            text.replacen("type = \"capillary\", diameter-m = 0.8e-3, length-m = 0.05", "type = \"orifice\", diameter-m = 0.5e-3, discharge-coefficient = 0.7", 1),
+            "operating.density-kg-m3",
+        ),
+        (
+            text.replacen(", supply-pressure-pa = 2.0e6, restrictor = { type = \"capillary\", diameter-m = 0.8e-3, length-m = 0.05 }", "", 1),
+            "operating.speed-rpm",
+        ),
+    ];
+    for (bad, key) in cases {
+        assert_ne!(bad, text, "{key}: the edit did not apply");
+        let (r, tmp) = sweep_text(&bad, "bad");
+        r.expect_code(2).expect_stderr(&[key]);
+        let out = tmp.path().join("out");
+        assert!(
+            !out.exists() || file_names(&out).is_empty(),
+            "{key}: a table was written"
+        );
     }
 }

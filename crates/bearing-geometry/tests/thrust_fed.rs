@@ -3,8 +3,8 @@
 //! finite differences with the recess pressures re-balanced, hybrid tilting pads.
 
 use bearing_geometry::thrust::{
-    Operating, PivotKind, Pocket, PocketFeed, Restrictor, RestrictorKind, Support,
-    ThrustBearing, ThrustModel,
+    Operating, PivotKind, Pocket, PocketFeed, Restrictor, RestrictorKind, Support, ThrustBearing,
+    ThrustModel,
 };
 use bearing_geometry::NewtonOptions;
 use reynolds_core::Cavitation;
@@ -76,7 +76,6 @@ fn fed_pad_conserves_mass() {
     }
 }
 
-
 /// The land of a recessed sector pad at rest, an independent computation: in `(theta, s =
 /// ln r)` the parallel film's Reynolds equation is Laplace's (the map is conformal), so the
 /// pressure is `p_r phi` with `phi = 1` on the recess, `0` on the pad's edges, and the
@@ -96,7 +95,15 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
         v
     };
     let ra = |f: f64| (r1 + f * (r2 - r1)).ln();
-    let t = seg([0.0, p.circumferential[0] * beta, p.circumferential[1] * beta, beta], n);
+    let t = seg(
+        [
+            0.0,
+            p.circumferential[0] * beta,
+            p.circumferential[1] * beta,
+            beta,
+        ],
+        n,
+    );
     let s = seg([r1.ln(), ra(p.radial[0]), ra(p.radial[1]), r2.ln()], n);
     let (nt, ns) = (t.len(), s.len());
     let tol = 1e-12;
@@ -108,9 +115,7 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
     };
     let edge = |i: usize, j: usize| i == 0 || j == 0 || i == nt - 1 || j == ns - 1;
     let free = |i: usize, j: usize| !edge(i, j) && !recess(i, j);
-    let cv = |x: &[f64], i: usize| {
-        0.5 * (x[(i + 1).min(x.len() - 1)] - x[i.saturating_sub(1)])
-    };
+    let cv = |x: &[f64], i: usize| 0.5 * (x[(i + 1).min(x.len() - 1)] - x[i.saturating_sub(1)]);
     // Face conductances of free node (i, j) to its 4 neighbours.
     let nb = |i: usize, j: usize| {
         [
@@ -166,7 +171,9 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
         let rn = dot(&r, &r);
         let bcoef = rn / rr;
         rr = rn;
-        d.iter_mut().zip(&r).for_each(|(di, ri)| *di = ri + bcoef * *di);
+        d.iter_mut()
+            .zip(&r)
+            .for_each(|(di, ri)| *di = ri + bcoef * *di);
     }
     assert!(rr <= stop, "CG did not converge");
     let phi = |i: usize, j: usize| {
@@ -194,12 +201,28 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
     // A_e: phi over the control volumes, exact int e^{2s} ds per volume.
     let mut ae = 0.0;
     for j in 0..ns {
-        let lo = if j == 0 { s[0] } else { 0.5 * (s[j - 1] + s[j]) };
-        let hi = if j == ns - 1 { s[ns - 1] } else { 0.5 * (s[j] + s[j + 1]) };
+        let lo = if j == 0 {
+            s[0]
+        } else {
+            0.5 * (s[j - 1] + s[j])
+        };
+        let hi = if j == ns - 1 {
+            s[ns - 1]
+        } else {
+            0.5 * (s[j] + s[j + 1])
+        };
         let w = 0.5 * ((2.0 * hi).exp() - (2.0 * lo).exp());
         for i in 0..nt {
-            let lo_t = if i == 0 { t[0] } else { 0.5 * (t[i - 1] + t[i]) };
-            let hi_t = if i == nt - 1 { t[nt - 1] } else { 0.5 * (t[i] + t[i + 1]) };
+            let lo_t = if i == 0 {
+                t[0]
+            } else {
+                0.5 * (t[i - 1] + t[i])
+            };
+            let hi_t = if i == nt - 1 {
+                t[nt - 1]
+            } else {
+                0.5 * (t[i] + t[i + 1])
+            };
             ae += phi(i, j) * (hi_t - lo_t) * w;
         }
     }
@@ -264,7 +287,10 @@ fn jacking_lift_off_matches_the_closed_form() {
     // correction).
     let unc_ae = (ae_ref - ae[2]).abs() + (mae - model_ae[2]).abs();
     let unc_k = (k_ref - k[2]).abs() + (mk - model_k[2]).abs();
-    assert!((mae - ae_ref).abs() < unc_ae, "A_e {mae} vs {ae_ref} (+- {unc_ae})");
+    assert!(
+        (mae - ae_ref).abs() < unc_ae,
+        "A_e {mae} vs {ae_ref} (+- {unc_ae})"
+    );
     assert!((mk - k_ref).abs() < unc_k, "K {mk} vs {k_ref} (+- {unc_k})");
     // The closed form against the finest model.
     let o = finest.unwrap();
@@ -298,7 +324,11 @@ fn jacking_lift_off_matches_the_closed_form() {
     // a vanishing film is N A_e P_s: the supply pressure W / (N A_e) lifts the load W.
     let tiny = model(b, &[p], 81).at_film(1e-7, &rest(), 1.0, &nw).unwrap();
     let w_closed = n_pads * model_ae[2] * ps;
-    assert!(rel(tiny.outputs.load_n, w_closed) < 1e-5, "{} vs {w_closed}", tiny.outputs.load_n);
+    assert!(
+        rel(tiny.outputs.load_n, w_closed) < 1e-5,
+        "{} vs {w_closed}",
+        tiny.outputs.load_n
+    );
 }
 
 fn taper_land() -> ThrustBearing {

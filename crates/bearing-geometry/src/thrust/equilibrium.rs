@@ -30,6 +30,9 @@ use crate::error::GeometryError;
 use crate::newton::NewtonOptions;
 use nalgebra::{DMatrix, DVector};
 
+/// The film (units of `C`) at which the hydrostatic capacity at rest is taken.
+pub const LIFT_OFF_FILM: f64 = 1e-3;
+
 /// A solved operating point.
 #[derive(Debug, Clone)]
 pub struct ThrustPoint {
@@ -116,8 +119,36 @@ impl ThrustModel {
             )));
         }
         let w = load_n / (self.bearing.pads as f64 * self.force_unit(op));
+        if !op.running() {
+            self.check_lift_off(load_n, w, op, newton)?;
+        }
         let eq = self.equilibrium(1.0, Some(w), [0.0, 0.0], op, newton)?;
         self.point(eq, op, frequency_ratio)
+    }
+
+    /// At rest: refuse a load beyond the hydrostatic capacity, the load at a closing film
+    /// ([`LIFT_OFF_FILM`] of `C`), where every pocket is at its supply pressure. The error
+    /// gives the lift-off supply pressure of the load (every supply scaled in proportion).
+    fn check_lift_off(
+        &self,
+        load_n: f64,
+        w: f64,
+        op: &Operating,
+        newton: &NewtonOptions,
+    ) -> Result<(), GeometryError> {
+        let eq = self.equilibrium(LIFT_OFF_FILM, None, [0.0, 0.0], op, newton)?;
+        let cap = eq.pad.q[0];
+        if w < cap {
+            return Ok(());
+        }
+        let cap_n = cap * self.bearing.pads as f64 * self.force_unit(op);
+        let ps = self.feeds.max_supply_pa();
+        Err(GeometryError::Invalid(format!(
+            "{load_n} N exceeds the hydrostatic capacity at rest, {cap_n:.6e} N (the load at a \
+             closing film, every pocket at its supply pressure): the pads do not lift; lifting \
+             {load_n} N needs a supply of {:.6e} Pa",
+            ps * w / cap
+        )))
     }
 
     /// The point's outputs and coefficients from a pad in equilibrium under the aligned

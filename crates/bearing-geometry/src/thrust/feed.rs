@@ -48,9 +48,7 @@ use crate::error::GeometryError;
 pub use crate::multirecess::restrictor::Law;
 pub use crate::multirecess::{Restrictor, RestrictorKind};
 use reynolds_core::grid::{Field, Grid, RadialMap};
-use reynolds_core::{
-    Cavitation, Edges, Injection, LcpOptions, Orifice, Port, StaticSolution,
-};
+use reynolds_core::{Cavitation, Edges, Injection, LcpOptions, Orifice, Port, StaticSolution};
 
 /// Film thickness (units of `C`) added over a fed pocket in the solve.
 pub const DEEP_FILM: f64 = 100.0;
@@ -256,7 +254,6 @@ impl Feeds {
         out
     }
 
-
     /// The injection of a linearization (ports held at `lin.port`, or at zero with
     /// `zero_ports`).
     pub fn injection(&self, lin: &Linearized, zero_ports: bool) -> Injection {
@@ -344,7 +341,11 @@ impl ThrustModel {
                  that the lands do not surround?)"
             )));
         }
-        let p: Vec<f64> = s2.p.iter().zip(&s1.p).map(|(a, b)| (a - b) / LIFT).collect();
+        let p: Vec<f64> =
+            s2.p.iter()
+                .zip(&s1.p)
+                .map(|(a, b)| (a - b) / LIFT)
+                .collect();
         Ok((s2, s1, p))
     }
 
@@ -391,7 +392,10 @@ impl ThrustModel {
             };
             factorizations += sol.factorizations;
             let r = self.feeds.means(&p);
-            let change = r.iter().zip(&r0).fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+            let change = r
+                .iter()
+                .zip(&r0)
+                .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
             let scale = supply.iter().copied().fold(0.0, f64::max);
             if linear || change <= CLOSURE_TOL * scale {
                 let recess = (0..r.len())

@@ -11,7 +11,6 @@ use super::pocket::Pocket;
 use crate::error::GeometryError;
 use reynolds_core::{polar, Cavitation, Edges, Reynolds, StaticSolution};
 
-
 /// Lubricant and running speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Operating {

@@ -21,8 +21,9 @@ pub const MAY_BE_INFINITE: &[&str] = &["mcrit"];
 /// Quantities undefined, and written NaN, in a table of a journal at rest (root attribute
 /// `at_rest`: multirecess hydrostatic tables, or rows at speed 0 of a speed axis):
 /// `flow_in = Q / (R C N L)` divides by the speed, and so does `freq_ratio` = excitation /
-/// running speed of a row over `frequency_hz`. That NaN is not an overflow.
-pub const UNDEFINED_AT_REST: &[&str] = &["flow_in", "freq_ratio"];
+/// running speed of a row over `frequency_hz`, and so does a thrust table's `load_number`.
+/// That NaN is not an overflow.
+pub const UNDEFINED_AT_REST: &[&str] = &["flow_in", "freq_ratio", "load_number"];
 
 /// Start of the status of a row failed by this guard.
 pub const NON_FINITE: &str = "non-finite result";

@@ -26,7 +26,9 @@ use super::{rule, ConfigError, Section};
 use crate::family::thrust::ThrustPads;
 use crate::family::Family;
 use crate::number::num;
-use bearing_geometry::thrust::{PivotKind, Pocket, Support, ThrustBearing};
+use bearing_geometry::thrust::{
+    PivotKind, Pocket, PocketFeed, Restrictor, RestrictorKind, Support, ThrustBearing,
+};
 use serde::Deserialize;
 use std::sync::Arc;
 
@@ -51,7 +53,28 @@ struct RawPocket {
     circumferential: [f64; 2],
     depth_m: f64,
     supply_pressure_pa: Option<f64>,
-    restrictor: Option<toml::Value>,
+    restrictor: Option<RawRestrictor>,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+enum RawKind {
+    Capillary,
+    Orifice,
+}
+
+/// A fed pocket's restrictor: the multirecess keys, and `design-film-m` (the level film at
+/// rest at which a design pressure ratio holds).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawRestrictor {
+    #[serde(rename = "type")]
+    kind: RawKind,
+    design_pressure_ratio: Option<f64>,
+    design_film_m: Option<f64>,
+    diameter_m: Option<f64>,
+    length_m: Option<f64>,
+    discharge_coefficient: Option<f64>,
 }
 
 /// A validated thrust `[bearing]`: the pads and their pockets.
@@ -94,7 +117,8 @@ enum RawSupport {
 
 /// The thrust family of a config (see the module doc).
 pub fn read(section: &Section) -> Result<Arc<dyn Family>, ConfigError> {
-    let config = bearing(section.bearing)?;
+    let density = section.raw.operating.as_ref().and_then(|o| o.density_kg_m3);
+    let config = bearing_with(section.bearing, density)?;
     let Some(op) = section.operating else {
         return Err(rule(
             "operating",
@@ -145,28 +169,43 @@ pub fn read(section: &Section) -> Result<Arc<dyn Family>, ConfigError> {
             "is not read by a thrust bearing",
         ));
     }
-    Ok(Arc::new(ThrustPads::new(config, op.viscosity_pa_s)))
+    let fed = config.pockets.iter().any(|p| p.feed.is_some());
+    let rest = super::operating::at_rest(section.raw)
+        || sweep.speed_rpm.iter().flatten().any(|&n| n == 0.0);
+    if rest && !fed {
+        return Err(rule(
+            "operating.speed-rpm",
+            "a thrust pad at rest (speed 0) carries load only through fed pockets: give a pocket supply-pressure-pa and restrictor, or positive speeds",
+        ));
+    }
+    if rest && sweep.frequency_hz.is_none() {
+        return Err(rule(
+            "sweep.frequency-hz",
+            "rows at rest (speed 0) have no frequency ratio: give the excitation in sweep.frequency-hz",
+        ));
+    }
+    let mut family = ThrustPads::new(config, op.viscosity_pa_s);
+    family.speeds_include_rest = rest;
+    family.frequency_hz = sweep.frequency_hz.clone().unwrap_or_default();
+    Ok(Arc::new(family))
 }
 
 /// The thrust bearing of a `[bearing]` table; every rule names its key.
 pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
+    bearing_with(table, None)
+}
+
+/// The same with the lubricant's density (`operating.density-kg-m3`, for orifices).
+pub fn bearing_with(
+    table: &toml::Table,
+    density: Option<f64>,
+) -> Result<ThrustConfig, ConfigError> {
     let raw: RawThrust = toml::Value::Table(table.clone())
         .try_into()
         .map_err(|e: toml::de::Error| ConfigError::Parse(format!("[bearing]: {}", e.message())))?;
     let mut pockets = Vec::new();
     for (k, p) in raw.pockets.iter().enumerate() {
         let key = |s: &str| format!("bearing.pockets[{k}].{s}");
-        if p.supply_pressure_pa.is_some() || p.restrictor.is_some() {
-            let which = if p.supply_pressure_pa.is_some() {
-                "supply-pressure-pa"
-            } else {
-                "restrictor"
-            };
-            return Err(rule(
-                &key(which),
-                "fed pockets (jacking, hybrid operation) are not implemented yet",
-            ));
-        }
         for (name, [a, b]) in [("radial", p.radial), ("circumferential", p.circumferential)] {
             if !(a > 0.0 && b < 1.0 && b > a) {
                 return Err(rule(
@@ -185,8 +224,11 @@ pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
                 format!("must be positive and finite, got {}", num(p.depth_m)),
             ));
         }
-        let pocket = Pocket::new(p.radial, p.circumferential, p.depth_m)
+        let mut pocket = Pocket::new(p.radial, p.circumferential, p.depth_m)
             .map_err(|e| rule(&key("radial"), e.to_string()))?;
+        if let Some(feed) = feed(p, density, &key)? {
+            pocket = pocket.fed(feed);
+        }
         if let Some(j) = pockets.iter().position(|q: &Pocket| q.overlaps(&pocket)) {
             return Err(rule(
                 "bearing.pockets",
@@ -302,6 +344,131 @@ pub fn bearing(table: &toml::Table) -> Result<ThrustConfig, ConfigError> {
     )
     .map_err(|e| rule("bearing", e.to_string()))?;
     Ok(ThrustConfig { bearing, pockets })
+}
+
+/// A pocket's feed: `supply-pressure-pa` and `restrictor` together, or neither.
+fn feed(
+    p: &RawPocket,
+    density: Option<f64>,
+    key: &dyn Fn(&str) -> String,
+) -> Result<Option<PocketFeed>, ConfigError> {
+    let (ps, r) = match (p.supply_pressure_pa, &p.restrictor) {
+        (None, None) => return Ok(None),
+        (Some(_), None) => {
+            return Err(rule(
+                &key("restrictor"),
+                "missing: a fed pocket (supply-pressure-pa) needs its restrictor { type = \"capillary\" | \"orifice\", ... }",
+            ))
+        }
+        (None, Some(_)) => {
+            return Err(rule(
+                &key("supply-pressure-pa"),
+                "missing: a pocket with a restrictor needs its supply pressure (Pa, gauge)",
+            ))
+        }
+        (Some(ps), Some(r)) => (ps, r),
+    };
+    if !(ps > 0.0) || !ps.is_finite() {
+        return Err(rule(
+            &key("supply-pressure-pa"),
+            format!("must be positive and finite, got {}", num(ps)),
+        ));
+    }
+    let rk = |k: &str| key(&format!("restrictor.{k}"));
+    let positive = |k: &str, v: Option<f64>| -> Result<f64, ConfigError> {
+        match v {
+            None => Err(rule(
+                &rk(k),
+                "missing: give design-pressure-ratio (with design-film-m) or the physical restrictor",
+            )),
+            Some(v) if v > 0.0 && v.is_finite() => Ok(v),
+            Some(v) => Err(rule(&rk(k), format!("must be positive and finite, got {}", num(v)))),
+        }
+    };
+    let physical =
+        r.diameter_m.is_some() || r.length_m.is_some() || r.discharge_coefficient.is_some();
+    let (restrictor, design) = if let Some(beta) = r.design_pressure_ratio {
+        if physical {
+            return Err(rule(
+                &rk("design-pressure-ratio"),
+                "give the design pressure ratio or the physical restrictor (diameter-m, ...), not both",
+            ));
+        }
+        if !(beta > 0.0 && beta < 1.0) {
+            return Err(rule(
+                &rk("design-pressure-ratio"),
+                format!(
+                    "beta = P_pocket / P_supply must lie in (0, 1), got {}",
+                    num(beta)
+                ),
+            ));
+        }
+        let film = positive("design-film-m", r.design_film_m)?;
+        let kind = match r.kind {
+            RawKind::Capillary => RestrictorKind::Capillary,
+            RawKind::Orifice => RestrictorKind::Orifice,
+        };
+        (
+            Restrictor::Design {
+                kind,
+                pressure_ratio: beta,
+            },
+            Some(film),
+        )
+    } else {
+        if r.design_film_m.is_some() {
+            return Err(rule(
+                &rk("design-film-m"),
+                "only with design-pressure-ratio",
+            ));
+        }
+        match r.kind {
+            RawKind::Capillary => {
+                if r.discharge_coefficient.is_some() {
+                    return Err(rule(&rk("discharge-coefficient"), "only for an orifice"));
+                }
+                let d = positive("diameter-m", r.diameter_m)?;
+                let l = positive("length-m", r.length_m)?;
+                (
+                    Restrictor::Capillary {
+                        diameter_m: d,
+                        length_m: l,
+                    },
+                    None,
+                )
+            }
+            RawKind::Orifice => {
+                if r.length_m.is_some() {
+                    return Err(rule(&rk("length-m"), "only for a capillary"));
+                }
+                let d = positive("diameter-m", r.diameter_m)?;
+                let cd = positive("discharge-coefficient", r.discharge_coefficient)?;
+                if cd > 1.0 {
+                    return Err(rule(
+                        &rk("discharge-coefficient"),
+                        format!("must lie in (0, 1], got {}", num(cd)),
+                    ));
+                }
+                let Some(rho) = density.filter(|d| *d > 0.0 && d.is_finite()) else {
+                    return Err(rule(
+                        "operating.density-kg-m3",
+                        "an orifice restrictor (flow ~ sqrt(2 dP / rho)) needs the lubricant density (positive)",
+                    ));
+                };
+                (
+                    Restrictor::Orifice {
+                        diameter_m: d,
+                        discharge_coefficient: cd,
+                        density_kg_m3: Some(rho),
+                    },
+                    None,
+                )
+            }
+        }
+    };
+    PocketFeed::new(ps, restrictor, design)
+        .map(Some)
+        .map_err(|e| rule(&key("restrictor"), e.to_string()))
 }
 
 #[cfg(test)]
@@ -421,7 +588,23 @@ support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, p
             ),
             (
                 "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4, supply-pressure-pa = 1e6 }",
+                "bearing.pockets[0].restrictor",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4, supply-pressure-pa = -1e6, restrictor = { type = \"capillary\", diameter-m = 1e-3, length-m = 0.05 } }",
                 "bearing.pockets[0].supply-pressure-pa",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4, supply-pressure-pa = 1e6, restrictor = { type = \"capillary\", design-pressure-ratio = 0.5 } }",
+                "bearing.pockets[0].restrictor.design-film-m",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4, supply-pressure-pa = 1e6, restrictor = { type = \"orifice\", diameter-m = 1e-3, discharge-coefficient = 0.7 } }",
+                "operating.density-kg-m3",
+            ),
+            (
+                "{ radial = [0.2, 0.8], circumferential = [0.4, 0.8], depth-m = 2e-4, supply-pressure-pa = 1e6, restrictor = { type = \"capillary\", diameter-m = 1e-3 } }",
+                "bearing.pockets[0].restrictor.length-m",
             ),
             (
                 "{ radial = [0.2, 0.5], circumferential = [0.4, 0.8], depth-m = 2e-4 }, { radial = [0.4, 0.8], circumferential = [0.5, 0.9], depth-m = 2e-4 }",

@@ -36,6 +36,10 @@ pub struct ThrustPads {
     pub config: ThrustConfig,
     pub viscosity_pa_s: f64,
     pub description: String,
+    /// Rows at rest (speed 0: fed pockets only, hydrostatic, pads held level).
+    pub speeds_include_rest: bool,
+    /// `sweep.frequency-hz` (empty for a ratio axis): the excitation of rows at rest.
+    pub frequency_hz: Vec<f64>,
 }
 
 impl ThrustPads {
@@ -46,9 +50,11 @@ impl ThrustPads {
             Support::TaperLand { .. } => "taper-land".to_string(),
             Support::Step { .. } => "Rayleigh step".to_string(),
         };
-        let pockets = match config.pockets.len() {
-            0 => String::new(),
-            n => format!(", {n} pocket(s) per pad"),
+        let fed = config.pockets.iter().filter(|p| p.feed.is_some()).count();
+        let pockets = match (config.pockets.len(), fed) {
+            (0, _) => String::new(),
+            (n, 0) => format!(", {n} pocket(s) per pad"),
+            (n, f) => format!(", {n} pocket(s) per pad, {f} fed"),
         };
         let description = format!(
             "thrust-pad ({} {support} pads of {} deg, r {} to {} m{pockets})",
@@ -61,7 +67,32 @@ impl ThrustPads {
             config,
             viscosity_pa_s,
             description,
+            speeds_include_rest: false,
+            frequency_hz: Vec::new(),
         }
+    }
+
+    /// The root attributes of every thrust table.
+    fn common_attributes(&self) -> Vec<(String, String)> {
+        vec![
+            (
+                "frame".into(),
+                "collar coordinates z (axial, away from the pads: every film grows by z), phix, phiy (tilts about x and y, right-handed: the film grows by phix y - phiy x); pad k's leading edge at 2 pi k / N from x, the collar turning from x towards y; k = -dQ/dq (Q the film's force and moments on the collar)".into(),
+            ),
+            (
+                "definitions".into(),
+                "load_number = (W/N) h_min^2 / (mu U L^2 B), U = Omega r_m, L = beta r_m, B = r2 - r1, r_m = (r1 + r2)/2 (slider load coefficient; Rayleigh 1918, Hamrock et al. Fundamentals of Fluid Film Lubrication ch. 8); friction_coefficient = T / (W r_m); freq_ratio = excitation / running speed".into(),
+            ),
+            (
+                "full_matrix_coordinates".into(),
+                "z, phix, phiy: k_<i>_<j> and c_<i>_<j> are the force or moment along i per displacement (m) or tilt (rad) along j (per rate for c), the pad tilts condensed per excitation frequency (no pad inertia, rigid pivots)".into(),
+            ),
+        ]
+    }
+
+    /// Whether a pocket is fed (the table then has the pocket columns).
+    pub fn fed(&self) -> bool {
+        self.config.pockets.iter().any(|p| p.feed.is_some())
     }
 }
 
@@ -87,21 +118,23 @@ impl Family for ThrustPads {
         RowKind::Own
     }
 
+    fn runs_at_rest(&self) -> bool {
+        self.fed()
+    }
+
+    fn operating_keys(&self) -> Vec<&'static str> {
+        vec!["operating.density-kg-m3"]
+    }
+
     fn attributes(&self) -> Vec<(String, String)> {
-        vec![
-            (
-                "frame".into(),
-                "collar coordinates z (axial, away from the pads: every film grows by z), phix, phiy (tilts about x and y, right-handed: the film grows by phix y - phiy x); pad k's leading edge at 2 pi k / N from x, the collar turning from x towards y; k = -dQ/dq (Q the film's force and moments on the collar)".into(),
-            ),
-            (
-                "definitions".into(),
-                "load_number = (W/N) h_min^2 / (mu U L^2 B), U = Omega r_m, L = beta r_m, B = r2 - r1, r_m = (r1 + r2)/2 (slider load coefficient; Rayleigh 1918, Hamrock et al. Fundamentals of Fluid Film Lubrication ch. 8); friction_coefficient = T / (W r_m); freq_ratio = excitation / running speed".into(),
-            ),
-            (
-                "full_matrix_coordinates".into(),
-                "z, phix, phiy: k_<i>_<j> and c_<i>_<j> are the force or moment along i per displacement (m) or tilt (rad) along j (per rate for c), the pad tilts condensed per excitation frequency (no pad inertia, rigid pivots)".into(),
-            ),
-        ]
+        let mut a = self.common_attributes();
+        if self.speeds_include_rest {
+            a.push((
+                "at_rest".into(),
+                "rows at speed 0: hydrostatic (fed pockets only), pads held level, the collar's film for the load; load_number and freq_ratio are undefined (NaN), friction power 0 (friction_coefficient is then the pressure-driven shear's torque over W r_m); a load beyond the hydrostatic capacity fails its row (the status gives the lift-off supply pressure); the coefficients at each row's frequency_hz, pad coordinates held".into(),
+            ));
+        }
+        a
     }
 
     fn row_template(&self) -> Option<PointRow> {
@@ -126,7 +159,12 @@ impl Family for ThrustPads {
             k: [[nan; 3]; 3],
             c: [[nan; 3]; 3],
         };
-        Some(thrust_row(&outputs, (nan, nan), &[coefficients]))
+        Some(thrust_row(
+            &outputs,
+            (nan, nan),
+            &[coefficients],
+            self.fed(),
+        ))
     }
 
     fn film_domains(&self, _n_speeds: usize) -> FilmDomains {
@@ -152,6 +190,8 @@ impl Family for ThrustPads {
             model,
             viscosity_pa_s: self.viscosity_pa_s,
             newton: *ctx.newton,
+            fed: self.fed(),
+            frequency_hz: self.frequency_hz.clone(),
         }))
     }
 }
@@ -160,6 +200,8 @@ struct ThrustSolver {
     model: ThrustModel,
     viscosity_pa_s: f64,
     newton: NewtonOptions,
+    fed: bool,
+    frequency_hz: Vec<f64>,
 }
 
 impl PointSolver for ThrustSolver {
@@ -170,14 +212,29 @@ impl PointSolver for ThrustSolver {
             ));
         };
         let op = Operating::new(self.viscosity_pa_s, speed)?;
-        let first = point.frequency_ratio.first().copied().unwrap_or(1.0);
+        // The excitation in the model's time unit: the frequency ratio when running, the
+        // frequency (rad/s) times t_u at rest.
+        let nus: Vec<f64> = if op.running() {
+            point.frequency_ratio.clone()
+        } else {
+            let t_u = self.model.units(&op).time_s;
+            self.frequency_hz
+                .iter()
+                .map(|f| 2.0 * std::f64::consts::PI * f * t_u)
+                .collect()
+        };
+        let first = nus.first().copied().unwrap_or(1.0);
         let tp = self.model.for_load(load, &op, first, &self.newton)?;
-        let per_frequency = point
-            .frequency_ratio
+        let per_frequency = nus
             .iter()
             .map(|&nu| self.model.collar_coefficients(&tp.matrices, nu, &op))
             .collect::<Result<Vec<_>, _>>()?;
-        let row = thrust_row(&tp.outputs, groups(&self.model, &tp, &op), &per_frequency);
+        let row = thrust_row(
+            &tp.outputs,
+            groups(&self.model, &tp, &op),
+            &per_frequency,
+            self.fed,
+        );
         Ok((row, tp.factorizations))
     }
 }
@@ -224,13 +281,21 @@ pub fn groups(model: &ThrustModel, tp: &ThrustPoint, op: &Operating) -> (f64, f6
     let (u, l, w) = (op.speed_rad_s * rm, b.arc_rad * rm, b.outer_m - b.inner_m);
     let o = &tp.outputs;
     let per_pad = o.load_n / b.pads as f64;
-    let load_number = per_pad * o.hmin_m * o.hmin_m / (op.viscosity_pa_s * u * l * l * w);
+    let load_number = match op.running() {
+        true => per_pad * o.hmin_m * o.hmin_m / (op.viscosity_pa_s * u * l * l * w),
+        false => f64::NAN,
+    };
     (load_number, o.friction_torque_nm / (o.load_n * rm))
 }
 
 /// The row of a point's outputs, its (load number, friction coefficient) and its collar
 /// coefficients per frequency.
-fn thrust_row(o: &Outputs, groups: (f64, f64), per_frequency: &[CollarCoefficients]) -> PointRow {
+fn thrust_row(
+    o: &Outputs,
+    groups: (f64, f64),
+    per_frequency: &[CollarCoefficients],
+    fed: bool,
+) -> PointRow {
     let (load_number, friction_coefficient) = groups;
     let s = |n: &str| n.to_string();
     let point = |name: &str, unit: &str, description: &str, v: f64| {
@@ -307,6 +372,26 @@ fn thrust_row(o: &Outputs, groups: (f64, f64), per_frequency: &[CollarCoefficien
             o.flow_outer_m3_per_s,
         ),
     ];
+    if fed {
+        extras.push(
+            point(
+                "flow_supply_m3_per_s",
+                "m^3/s",
+                "flow through the fed pockets' restrictors, all pads (negative: returned to the supply)",
+                o.flow_supply_m3_per_s,
+            )
+            .in_csv(),
+        );
+        extras.push(
+            point(
+                "pocket_pressure_pa",
+                "Pa",
+                "the highest fed-pocket pressure (gauge)",
+                o.pocket_pressure_pa,
+            )
+            .in_csv(),
+        );
+    }
     let rows = |get: &dyn Fn(&CollarCoefficients) -> f64| {
         per_frequency.iter().map(get).collect::<Vec<f64>>()
     };
