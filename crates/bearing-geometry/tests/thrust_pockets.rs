@@ -117,3 +117,54 @@ fn deep_recess_lowers_friction_more_on_short_pads() {
         "{reductions:?}"
     );
 }
+
+/// Tilting pads with a deep unfed recess over the pivot (0.35 to 0.8 of the arc around a
+/// 0.6 pivot, 0.2 mm deep): the pitch moment changes sign twice along the tilt (closing,
+/// opening, closing), and the stable tilt (the second change) exists only up to a pivot
+/// film of about 5.7 C. A heavy load (50 kN) has an equilibrium (found by the nested start
+/// when the coupled Newton fails); a light one (20 kN) has none, and the error says up to
+/// which film a stable tilt exists. Checked independently: beyond that film the moment
+/// closes the pad at every film ratio from 1.01 to 101 (direct solves).
+#[test]
+fn deep_recess_over_the_pivot_has_a_stable_tilt_only_for_heavy_loads() {
+    use bearing_geometry::thrust::{PadState, PivotKind};
+    let op = op();
+    let nw = NewtonOptions::default();
+    let b = ThrustBearing::new(
+        8,
+        36f64.to_radians(),
+        0.06,
+        0.12,
+        Support::Tilting {
+            radial: 0.5,
+            circumferential: 0.6,
+            pivot: PivotKind::Line,
+        },
+    )
+    .unwrap();
+    let p = [Pocket::new([0.2, 0.8], [0.35, 0.8], 0.2e-3).unwrap()];
+    let m = ThrustModel::with_pockets(b, &p, 31, 31, Cavitation::SwiftStieber).unwrap();
+    let t = m.for_load(50e3, &op, 1.0, &nw).unwrap();
+    assert!((t.outputs.load_n / 50e3 - 1.0).abs() < 1e-8);
+    assert!(t.pad.q[1].abs() < 1e-8 * t.pad.q[0] && t.outputs.pitch_rad > 0.0);
+    assert!(
+        t.matrices.k[1][1] > 0.0,
+        "stable: the pitch stiffness is positive"
+    );
+    let e = m.for_load(20e3, &op, 1.0, &nw).unwrap_err().to_string();
+    eprintln!("20 kN: {e}");
+    assert!(e.contains("stable tilt only at pivot films up to"), "{e}");
+    let g = &m.pad;
+    let (xl, xt) = (g.xy(0.0, 1.0).0, g.xy(g.beta, 1.0).0);
+    let worst = (0..30)
+        .map(|i| {
+            let k = 1e-2 * 10f64.powf(i as f64 * 4.0 / 29.0);
+            let h = 6.0;
+            let st = PadState::aligned(h, k * h / ((1.0 + k) * xt - xl), 0.0);
+            let ps = m.solve_pad(&st, None, &op).unwrap();
+            ps.q[1] / ps.q[0]
+        })
+        .fold(f64::NEG_INFINITY, f64::max);
+    eprintln!("largest pitch moment over load at the pivot film 6 C: {worst:.3e}");
+    assert!(worst < 0.0);
+}

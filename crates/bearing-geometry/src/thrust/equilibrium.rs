@@ -309,7 +309,19 @@ impl ThrustModel {
             return first;
         }
         let (pitch, spent) = self.scan_pitch(h0, collar, target, op)?;
-        let mut eq = self.newton_from(h0, pitch, target, collar, op, newton)?;
+        let second = self.newton_from(h0, pitch, target, collar, op, newton);
+        let Some(w) = target else {
+            let mut eq = second?;
+            eq.factorizations += spent;
+            return Ok(eq);
+        };
+        if let Ok(mut eq) = second {
+            eq.factorizations += spent;
+            return Ok(eq);
+        }
+        // Last: the tilt for each film, then the film for the load ([`super::nested`]).
+        let (h, pitch) = self.nested_start(h0, w, collar, op)?;
+        let mut eq = self.newton_from(h, pitch, target, collar, op, newton)?;
         eq.factorizations += spent;
         Ok(eq)
     }

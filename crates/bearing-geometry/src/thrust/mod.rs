@@ -21,6 +21,7 @@ pub mod equilibrium;
 pub mod feed;
 pub mod film;
 pub mod model;
+pub mod nested;
 pub mod pocket;
 
 pub use bearing::{PivotKind, Support, ThrustBearing};
