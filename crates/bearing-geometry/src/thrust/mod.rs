@@ -11,6 +11,7 @@
 //! - [`coefficients`]: the collar's 3 x 3 coefficients (axial, two tilts), pad coordinates
 //!   condensed exactly per excitation frequency.
 //!
+//! - [`support`]: an elastic pivot, the pad's mass and inertia (condensed per frequency);
 //! - [`feed`]: fed pockets (jacking, hybrid): lumped recesses closed by their restrictors.
 //!
 //! Not modelled yet: thermal films (docs/thrust.md).
@@ -23,6 +24,7 @@ pub mod film;
 pub mod model;
 pub mod nested;
 pub mod pocket;
+pub mod support;
 
 pub use bearing::{PivotKind, Support, ThrustBearing};
 pub use coefficients::CollarCoefficients;
@@ -31,3 +33,4 @@ pub use feed::{PocketFeed, Restrictor, RestrictorKind};
 pub use film::{PadGeometry, PadState};
 pub use model::{Operating, Outputs, PadMatrices, PadSolve, Recess, ThrustModel, Units};
 pub use pocket::Pocket;
+pub use support::PadDynamics;

@@ -8,6 +8,7 @@ use super::bearing::ThrustBearing;
 use super::feed::{Feeds, DEEP_FILM, LIFT};
 use super::film::{PadGeometry, PadState, MODES};
 use super::pocket::Pocket;
+use super::support::PadDynamics;
 use crate::error::GeometryError;
 use reynolds_core::{polar, Cavitation, Edges, Reynolds, StaticSolution};
 
@@ -100,6 +101,8 @@ pub struct ThrustModel {
     pub feeds: Feeds,
     /// With fed pockets: the pad with their physical depths (for the friction).
     pub phys: Option<PadGeometry>,
+    /// The pads' pivot stiffness, mass and inertia ([`super::support`]; default rigid).
+    pub dynamics: PadDynamics,
 }
 
 impl ThrustModel {
@@ -147,9 +150,21 @@ impl ThrustModel {
             cavitation,
             feeds,
             phys,
+            dynamics: PadDynamics::default(),
         };
         model.size_design_restrictors()?;
         Ok(model)
+    }
+
+    /// The same model with the pads' pivot stiffness, mass and inertia (tilting pads only).
+    pub fn with_dynamics(mut self, d: PadDynamics) -> Result<ThrustModel, GeometryError> {
+        if self.free_dofs().is_empty() && d != PadDynamics::default() {
+            return Err(GeometryError::Invalid(
+                "pivot stiffness, pad mass and inertia are for tilting pads".into(),
+            ));
+        }
+        self.dynamics = d;
+        Ok(self)
     }
 
     /// The solver units at `op` (NaN at rest without fed pockets: no load then).

@@ -27,7 +27,7 @@ use crate::family::thrust::ThrustPads;
 use crate::family::Family;
 use crate::number::num;
 use bearing_geometry::thrust::{
-    PivotKind, Pocket, PocketFeed, Restrictor, RestrictorKind, Support, ThrustBearing,
+    PadDynamics, PivotKind, Pocket, PocketFeed, Restrictor, RestrictorKind, Support, ThrustBearing,
 };
 use serde::Deserialize;
 use std::sync::Arc;
@@ -82,6 +82,8 @@ struct RawRestrictor {
 pub struct ThrustConfig {
     pub bearing: ThrustBearing,
     pub pockets: Vec<Pocket>,
+    /// Tilting pads: pivot stiffness, pad mass and inertia (default rigid, massless).
+    pub dynamics: PadDynamics,
 }
 
 #[derive(Debug, Deserialize)]
@@ -108,6 +110,9 @@ enum RawSupport {
         pivot_radial: f64,
         pivot_circumferential: f64,
         pivot: RawPivot,
+        pivot_stiffness_n_per_m: Option<f64>,
+        pad_mass_kg: Option<f64>,
+        pad_inertia_kg_m2: Option<f64>,
     },
     #[serde(rename_all = "kebab-case")]
     TaperLand { taper_m: f64, land_fraction: f64 },
@@ -287,12 +292,17 @@ pub fn bearing_with(
             ))
         }
     };
+    let mut dynamics = PadDynamics::default();
     let support = match raw.support {
         RawSupport::Tilting {
             pivot_radial,
             pivot_circumferential,
             pivot,
+            pivot_stiffness_n_per_m,
+            pad_mass_kg,
+            pad_inertia_kg_m2,
         } => {
+            dynamics = pad_dynamics(pivot_stiffness_n_per_m, pad_mass_kg, pad_inertia_kg_m2)?;
             open_fraction("bearing.support.pivot-radial", pivot_radial)?;
             open_fraction(
                 "bearing.support.pivot-circumferential",
@@ -343,7 +353,52 @@ pub fn bearing_with(
         support,
     )
     .map_err(|e| rule("bearing", e.to_string()))?;
-    Ok(ThrustConfig { bearing, pockets })
+    Ok(ThrustConfig {
+        bearing,
+        pockets,
+        dynamics,
+    })
+}
+
+/// `support.pivot-stiffness-n-per-m` (N/m, positive; absent: rigid), `pad-mass-kg` (with an
+/// elastic pivot only), `pad-inertia-kg-m2` (about the pivot, pitch and roll).
+fn pad_dynamics(
+    stiffness: Option<f64>,
+    mass: Option<f64>,
+    inertia: Option<f64>,
+) -> Result<PadDynamics, ConfigError> {
+    let key = |k: &str| format!("bearing.support.{k}");
+    if let Some(k) = stiffness {
+        if !(k > 0.0) || !k.is_finite() {
+            return Err(rule(
+                &key("pivot-stiffness-n-per-m"),
+                format!(
+                    "must be positive and finite (leave it out for a rigid pivot), got {}",
+                    num(k)
+                ),
+            ));
+        }
+    }
+    if mass.is_some() && stiffness.is_none() {
+        return Err(rule(
+            &key("pad-mass-kg"),
+            "moves only on an elastic pivot: give pivot-stiffness-n-per-m",
+        ));
+    }
+    for (name, v) in [("pad-mass-kg", mass), ("pad-inertia-kg-m2", inertia)] {
+        if let Some(v) = v.filter(|v| !(*v >= 0.0) || !v.is_finite()) {
+            return Err(rule(
+                &key(name),
+                format!("must be non-negative and finite, got {}", num(v)),
+            ));
+        }
+    }
+    PadDynamics::new(
+        stiffness.unwrap_or(f64::INFINITY),
+        mass.unwrap_or(0.0),
+        inertia.unwrap_or(0.0),
+    )
+    .map_err(|e| rule(&key("pivot-stiffness-n-per-m"), e.to_string()))
 }
 
 /// A pocket's feed: `supply-pressure-pa` and `restrictor` together, or neither.
@@ -618,5 +673,28 @@ support = { type = "tilting", pivot-radial = 0.5, pivot-circumferential = 0.6, p
         }
         let pivot = TILTING.replace("\"point\"", "\"ball\"");
         assert!(parse(&pivot).is_err());
+        let elastic = TILTING.replace(
+            "pivot = \"point\"",
+            "pivot = \"point\", pivot-stiffness-n-per-m = 2e9, pad-mass-kg = 1.5, pad-inertia-kg-m2 = 2e-3",
+        );
+        let d = parse_all(&elastic).unwrap().dynamics;
+        assert_eq!(d, PadDynamics::new(2e9, 1.5, 2e-3).unwrap());
+        for (edit, key) in [
+            ("pad-mass-kg = 1.5", "bearing.support.pad-mass-kg"),
+            (
+                "pivot-stiffness-n-per-m = -1.0",
+                "bearing.support.pivot-stiffness-n-per-m",
+            ),
+            (
+                "pad-inertia-kg-m2 = -1.0",
+                "bearing.support.pad-inertia-kg-m2",
+            ),
+        ] {
+            let text = TILTING.replace("pivot = \"point\"", &format!("pivot = \"point\", {edit}"));
+            match parse_all(&text) {
+                Err(ConfigError::Rule { key: k, .. }) => assert_eq!(k, key, "{edit}"),
+                other => panic!("{edit}: {other:?}"),
+            }
+        }
     }
 }

@@ -85,7 +85,7 @@ impl ThrustPads {
             ),
             (
                 "full_matrix_coordinates".into(),
-                "z, phix, phiy: k_<i>_<j> and c_<i>_<j> are the force or moment along i per displacement (m) or tilt (rad) along j (per rate for c), the pad tilts condensed per excitation frequency (no pad inertia, rigid pivots)".into(),
+                "z, phix, phiy: k_<i>_<j> and c_<i>_<j> are the force or moment along i per displacement (m) or tilt (rad) along j (per rate for c), the pad coordinates (tilts; the axial motion on an elastic pivot) condensed per excitation frequency, with the pads' pivot stiffness, mass and inertia where given (bearing.support)".into(),
             ),
         ]
     }
@@ -185,7 +185,8 @@ impl Family for ThrustPads {
             ctx.grid.circumferential,
             ctx.grid.axial,
             ctx.cavitation,
-        )?;
+        )?
+        .with_dynamics(self.config.dynamics)?;
         Ok(Box::new(ThrustSolver {
             model,
             viscosity_pa_s: self.viscosity_pa_s,
