@@ -3,8 +3,7 @@
 //! finite differences with the recess pressures re-balanced, hybrid tilting pads.
 
 use bearing_geometry::thrust::{
-    Operating, PivotKind, Pocket, PocketFeed, Restrictor, RestrictorKind, Support, ThrustBearing,
-    ThrustModel,
+    Operating, PivotKind, Pocket, PocketFeed, Restrictor, Support, ThrustBearing, ThrustModel,
 };
 use bearing_geometry::NewtonOptions;
 use reynolds_core::Cavitation;
@@ -84,6 +83,15 @@ fn fed_pad_conserves_mass() {
 /// invariant). Vertex-centred finite volumes on a piecewise-uniform grid with nodes on the
 /// recess edges (recess nodes Dirichlet), conjugate gradients to 1e-13.
 fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
+    let (ae, k, _) = land_solve(b, p, n, false);
+    (ae, k)
+}
+
+/// The land problem on `n` cells: `phi` (recess 1, no source) or, with `squeeze`, `psi`
+/// (recess 0, source `e^{2s}` = r^2: the squeeze film `-lap psi = r^2`); returns the
+/// integral `int f r dr dtheta`, the flux out of the recess (into it for `psi`, as a
+/// positive number), and the recess's area.
+fn land_solve(b: &ThrustBearing, p: &Pocket, n: usize, squeeze: bool) -> (f64, f64, f64) {
     let (r1, r2) = (b.inner_m, b.outer_m);
     let beta = b.arc_rad;
     let seg = |pts: [f64; 4], n: usize| -> Vec<f64> {
@@ -142,15 +150,43 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
         }
         y
     };
+    let vol = |i: usize, j: usize| {
+        let lo = if j == 0 {
+            s[0]
+        } else {
+            0.5 * (s[j - 1] + s[j])
+        };
+        let hi = if j == ns - 1 {
+            s[ns - 1]
+        } else {
+            0.5 * (s[j] + s[j + 1])
+        };
+        let lo_t = if i == 0 {
+            t[0]
+        } else {
+            0.5 * (t[i - 1] + t[i])
+        };
+        let hi_t = if i == nt - 1 {
+            t[nt - 1]
+        } else {
+            0.5 * (t[i] + t[i + 1])
+        };
+        (hi_t - lo_t) * 0.5 * ((2.0 * hi).exp() - (2.0 * lo).exp())
+    };
+    let fixed = if squeeze { 0.0 } else { 1.0 };
     let mut rhs = vec![0.0; nt * ns];
     for j in 0..ns {
         for i in 0..nt {
             if free(i, j) {
-                rhs[idx(i, j)] = nb(i, j)
-                    .iter()
-                    .filter(|(a, c, _)| recess(*a, *c))
-                    .map(|x| x.2)
-                    .sum();
+                rhs[idx(i, j)] = if squeeze {
+                    vol(i, j)
+                } else {
+                    nb(i, j)
+                        .iter()
+                        .filter(|(a, c, _)| recess(*a, *c))
+                        .map(|x| x.2)
+                        .sum()
+                };
             }
         }
     }
@@ -178,7 +214,7 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
     assert!(rr <= stop, "CG did not converge");
     let phi = |i: usize, j: usize| {
         if recess(i, j) {
-            1.0
+            fixed
         } else if edge(i, j) {
             0.0
         } else {
@@ -192,7 +228,7 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
             if free(i, j) {
                 for (a, c, g) in nb(i, j) {
                     if recess(a, c) {
-                        k += g * (1.0 - phi(i, j));
+                        k += g * (fixed - phi(i, j)).abs();
                     }
                 }
             }
@@ -201,32 +237,13 @@ fn land_reference(b: &ThrustBearing, p: &Pocket, n: usize) -> (f64, f64) {
     // A_e: phi over the control volumes, exact int e^{2s} ds per volume.
     let mut ae = 0.0;
     for j in 0..ns {
-        let lo = if j == 0 {
-            s[0]
-        } else {
-            0.5 * (s[j - 1] + s[j])
-        };
-        let hi = if j == ns - 1 {
-            s[ns - 1]
-        } else {
-            0.5 * (s[j] + s[j + 1])
-        };
-        let w = 0.5 * ((2.0 * hi).exp() - (2.0 * lo).exp());
         for i in 0..nt {
-            let lo_t = if i == 0 {
-                t[0]
-            } else {
-                0.5 * (t[i - 1] + t[i])
-            };
-            let hi_t = if i == nt - 1 {
-                t[nt - 1]
-            } else {
-                0.5 * (t[i] + t[i + 1])
-            };
-            ae += phi(i, j) * (hi_t - lo_t) * w;
+            ae += phi(i, j) * vol(i, j);
         }
     }
-    (ae, k)
+    let [ta, tb] = p.circumferential.map(|f| f * beta);
+    let [ra2, rb2] = p.radial.map(|f| (r1 + f * (r2 - r1)).powi(2));
+    (ae, k, 0.5 * (rb2 - ra2) * (tb - ta))
 }
 
 /// Richardson extrapolation of three values on grids halved each time; returns the
@@ -427,4 +444,44 @@ fn hybrid_tilting_pads_with_a_fed_pocket_solve() {
             assert!(o.pitch_rad > 0.0 && o.pocket_pressure_pa > 0.0);
         }
     }
+}
+
+/// The axial damping of a jacking pad at rest against the squeeze film of the recessed pad
+/// (an independent computation, as [`jacking_lift_off_matches_the_closed_form`]): with the
+/// collar approaching at `v`, the pressure is `12 mu v psi / h^3 + dp_r phi` (`-lap psi = r^2`
+/// on the land, `psi = 0` on the recess and the edges); the recess balance, restrictor
+/// `-g dp_r` plus the recess's squeezed volume `v A_r` plus the land's squeeze flow into the
+/// recess `v J` equal to the land flow `dp_r h^3 K / (12 mu)`, gives
+/// `dp_r = v (A_r + J) / (g + h^3 K / (12 mu))`, and `c_zz = N (12 mu Psi / h^3 + A_e
+/// dp_r / v)` with `Psi = int psi dA`. The shape factors extrapolated from 80, 160, 320
+/// cells; the model's czz (pads held, at rest, velocity responses of the two linear solves)
+/// on 21, 41, 81 nodes extrapolated to the same limit within the extrapolations' last
+/// corrections.
+#[test]
+fn jacking_squeeze_damping_matches_the_recessed_pad() {
+    let b = tilting(0.6);
+    let p = pocket(capillary(), 2e6, None);
+    let (h, n_pads): (f64, f64) = (30e-6, 6.0);
+    let g = std::f64::consts::PI * 0.8e-3f64.powi(4) / (128.0 * MU * 0.05);
+    let czz_ref = |n: usize| {
+        let (ae, k, _) = land_solve(&b, &p, n, false);
+        let (psi, j, ar) = land_solve(&b, &p, n, true);
+        let dpr = (ar + j) / (g + h.powi(3) * k / (12.0 * MU));
+        n_pads * (12.0 * MU * psi / h.powi(3) + ae * dpr)
+    };
+    let r = [czz_ref(80), czz_ref(160), czz_ref(320)];
+    let (cref, qr) = extrapolate(r);
+    let nw = NewtonOptions::default();
+    let mut c = [0.0; 3];
+    for (i, n) in [21, 41, 81].into_iter().enumerate() {
+        c[i] = model(b, &[p], n)
+            .at_film(h, &rest(), 1e-3, &nw)
+            .unwrap()
+            .czz_n_s_per_m;
+    }
+    let (cm, qm) = extrapolate(c);
+    eprintln!("czz reference {r:?} -> {cref:.6e} (order {qr:.2}); model {c:?} -> {cm:.6e} (order {qm:.2})");
+    let unc = (cref - r[2]).abs() + (cm - c[2]).abs();
+    assert!((cm - cref).abs() < unc, "czz {cm} vs {cref} (+- {unc})");
+    assert!((c[2] / cref - 1.0).abs() < 0.01);
 }
