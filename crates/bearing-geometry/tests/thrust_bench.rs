@@ -77,10 +77,15 @@ fn eight_pad_fed_pocket_point_30x30() {
         None,
     )
     .unwrap();
-    let p = Pocket::new([0.35, 0.65], [0.45, 0.75], 0.5e-3).unwrap().fed(feed);
+    let p = Pocket::new([0.35, 0.65], [0.45, 0.75], 0.5e-3)
+        .unwrap()
+        .fed(feed);
     let m = ThrustModel::with_pockets(b, &[p], 30, 30, Cavitation::SwiftStieber).unwrap();
     let nw = NewtonOptions::default();
-    for (what, speed, load) in [("hybrid 300 rad/s", 300.0, 20000.0), ("at rest", 0.0, 10000.0)] {
+    for (what, speed, load) in [
+        ("hybrid 300 rad/s", 300.0, 20000.0),
+        ("at rest", 0.0, 10000.0),
+    ] {
         let op = Operating::new(0.03, speed).unwrap();
         let mut times = Vec::new();
         let mut last = None;

@@ -115,9 +115,10 @@ impl PocketFeed {
                 discharge_coefficient,
                 density_kg_m3,
             } => {
-                if !(diameter_m > 0.0 && discharge_coefficient > 0.0)
-                    || !density_kg_m3.is_some_and(|d| d > 0.0)
-                {
+                let ok = diameter_m > 0.0
+                    && discharge_coefficient > 0.0
+                    && density_kg_m3.is_some_and(|d| d > 0.0);
+                if !ok {
                     return bad(
                         "restrictor: an orifice needs a positive diameter, discharge \
                          coefficient and lubricant density"

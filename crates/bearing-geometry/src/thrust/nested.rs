@@ -95,7 +95,7 @@ impl ThrustModel {
         op: &Operating,
     ) -> Result<(f64, f64), GeometryError> {
         let mut a = h0.ln();
-        let (mut pa, wa) = self.stable_pitch(a.exp(), collar, op)?;
+        let (_, wa) = self.stable_pitch(a.exp(), collar, op)?;
         let mut fa = (wa / target).ln();
         // A film's load falls about as h^-2: the second point.
         let mut b = a + (0.5 * fa).clamp(-1.0, 1.0);
@@ -132,10 +132,9 @@ impl ThrustModel {
             }
             let slope = if fb != fa { (fb - fa) / (b - a) } else { -2.0 };
             let next = b - fb / slope.min(-1e-3);
-            (a, fa, pa) = (b, fb, pb);
+            (a, fa) = (b, fb);
             b = next.clamp(a - 1.0, a + 1.0);
         }
-        let _ = pa;
         Err(GeometryError::NotConverged {
             target: format!("the pivot film for the pad load {target} on the stable tilt"),
             residual: fa,

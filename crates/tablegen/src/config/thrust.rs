@@ -12,12 +12,17 @@
 //!
 //! Fractions are of the pad's radial width from the inner radius and of its arc from the
 //! leading edge. `pockets = [{ radial = [a, b], circumferential = [c, d], depth-m }]` (the
-//! same on every pad, strictly inside it, not overlapping); a pocket's `supply-pressure-pa`
-//! and `restrictor` (jacking) are not modelled yet and are refused by name.
+//! same on every pad, strictly inside it, not overlapping); a pocket with
+//! `supply-pressure-pa` and `restrictor = { type = "capillary" | "orifice", diameter-m,
+//! length-m | discharge-coefficient }` or `{ type, design-pressure-ratio, design-film-m }` is
+//! fed (jacking, hybrid: `bearing_geometry::thrust::feed`; an orifice reads
+//! `operating.density-kg-m3`). A tilting support takes `pivot-stiffness-n-per-m`,
+//! `pad-mass-kg` and `pad-inertia-kg-m2` (`bearing_geometry::thrust::support`).
 //!
 //! The rest of a thrust config ([`read`]): `[operating]` gives the lubricant
 //! (`viscosity-pa-s`; no `diameter-m` or `clearance-m`, the geometry is in `[bearing]`), the
-//! points are `sweep.speed-rpm` (or `operating.speed-rpm`) x `sweep.load-n`, the excitation
+//! points are `sweep.speed-rpm` (or `operating.speed-rpm`; 0, at rest, only with fed
+//! pockets, and then `sweep.frequency-hz`) x `sweep.load-n`, the excitation
 //! `sweep.frequency-ratio` or `sweep.frequency-hz` (positive: the tilts are condensed at a
 //! nonzero frequency), and `solver.grid` is the nodes per pad (circumferential x radial,
 //! `axial` in the key). Rotation y-to-x and pad thickness are refused (not modelled).
