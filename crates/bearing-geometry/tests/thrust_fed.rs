@@ -3,7 +3,8 @@
 //! finite differences with the recess pressures re-balanced, hybrid tilting pads.
 
 use bearing_geometry::thrust::{
-    Operating, PivotKind, Pocket, PocketFeed, Restrictor, Support, ThrustBearing, ThrustModel,
+    Operating, PivotKind, Pocket, PocketFeed, Restrictor, RestrictorKind, Support, ThrustBearing,
+    ThrustModel,
 };
 use bearing_geometry::NewtonOptions;
 use reynolds_core::Cavitation;
@@ -484,4 +485,41 @@ fn jacking_squeeze_damping_matches_the_recessed_pad() {
     let unc = (cref - r[2]).abs() + (cm - c[2]).abs();
     assert!((cm - cref).abs() < unc, "czz {cm} vs {cref} (+- {unc})");
     assert!((c[2] / cref - 1.0).abs() < 0.01);
+}
+
+/// A restrictor sized by its design pressure ratio: at rest, at the level design film, the
+/// pocket sits at that ratio of the supply (capillary and orifice; 1e-6, the held recess of
+/// the sizing solve), and at another film it moves away from it the way the law says
+/// (thinner film: higher pocket pressure).
+#[test]
+fn design_ratio_restrictors_hold_the_ratio_at_the_design_film() {
+    let nw = NewtonOptions::default();
+    let (ps, hd, beta) = (2e6, 40e-6, 0.4);
+    for kind in [RestrictorKind::Capillary, RestrictorKind::Orifice] {
+        let r = Restrictor::Design {
+            kind,
+            pressure_ratio: beta,
+        };
+        let m = model(tilting(0.6), &[pocket(r, ps, Some(hd))], 31);
+        let at = |h: f64| {
+            m.at_film(h, &rest(), 1.0, &nw)
+                .unwrap()
+                .outputs
+                .pocket_pressure_pa
+                / ps
+        };
+        let (design, thin) = (at(hd), at(0.7 * hd));
+        eprintln!("{kind:?}: p_r/P_s {design:.8} at the design film, {thin:.6} at 0.7 of it");
+        assert!((design - beta).abs() < 1e-6, "{design}");
+        assert!(thin > beta);
+    }
+    assert!(PocketFeed::new(
+        ps,
+        Restrictor::Design {
+            kind: RestrictorKind::Capillary,
+            pressure_ratio: 0.5
+        },
+        None
+    )
+    .is_err());
 }

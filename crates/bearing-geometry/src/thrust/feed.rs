@@ -284,9 +284,11 @@ impl Feeds {
 
 impl ThrustModel {
     /// Size the restrictors given by a design pressure ratio: the land conductance `m` of
-    /// each fed pocket with the pad level at its design film, at rest, every fed pocket held
-    /// at one pressure (orifices of conductance `1e6 h^3` against held ports: the recess
-    /// within `1e-6` of the port), `m = G (P - p_r) / p_r`.
+    /// each fed pocket with the pad level at its design film, at rest, every fed pocket fed
+    /// through an orifice of conductance `G = h^3` from a port at unit pressure:
+    /// `m = G (1 - p_r) / p_r`, exact for any `G` since the land is linear; a `G` of the
+    /// land's order keeps `1 - p_r` well conditioned (with `G = 1e6 h^3` the ratio came out
+    /// 2e-5 off).
     pub(crate) fn size_design_restrictors(&mut self) -> Result<(), GeometryError> {
         let c = self.c();
         for k in 0..self.feeds.len() {
@@ -294,7 +296,7 @@ impl ThrustModel {
                 continue;
             };
             let h = hd / c;
-            let g0 = 1e6 * h.powi(3);
+            let g0 = h.powi(3);
             let n = self.feeds.len();
             let lin = Linearized {
                 g: vec![g0; n],
