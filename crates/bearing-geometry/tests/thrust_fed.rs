@@ -411,8 +411,9 @@ fn fed_coefficients_are_derivatives_with_recesses_rebalanced() {
 }
 
 /// Hybrid tilting pads with a fed pocket over the pivot (thesis 4.1.4's case) carry a load
-/// at speed: the load Newton converges, the pocket pressure lies between ambient and
-/// supply, and the restrictor delivers flow.
+/// at speed: the load Newton converges to the load (1e-8) with the pads tilted (converging
+/// films) and the pocket pressurized (above the supply at the heavier loads, where the
+/// pocket returns oil through its restrictor).
 #[test]
 fn hybrid_tilting_pads_with_a_fed_pocket_solve() {
     let nw = NewtonOptions::default();
