@@ -30,6 +30,9 @@ use crate::error::GeometryError;
 use crate::newton::NewtonOptions;
 use nalgebra::{DMatrix, DVector};
 
+/// The film (units of `C`) at which the hydrostatic capacity at rest is taken.
+pub const LIFT_OFF_FILM: f64 = 1e-3;
+
 /// A solved operating point.
 #[derive(Debug, Clone)]
 pub struct ThrustPoint {
@@ -58,6 +61,15 @@ pub struct PadEquilibrium {
 }
 
 impl ThrustModel {
+    /// The free pad coordinates at `op`: none at rest (the pads held level for the
+    /// hydrostatic lift-off), else [`ThrustModel::free_dofs`].
+    pub fn free_for(&self, op: &Operating) -> Vec<usize> {
+        match op.running() {
+            true => self.free_dofs(),
+            false => Vec::new(),
+        }
+    }
+
     /// The free pad coordinates (indices into the pad's three).
     pub fn free_dofs(&self) -> Vec<usize> {
         match self.bearing.support {
@@ -82,6 +94,7 @@ impl ThrustModel {
         frequency_ratio: f64,
         newton: &NewtonOptions,
     ) -> Result<ThrustPoint, GeometryError> {
+        self.check_operating(op)?;
         if !(film_m > 0.0) {
             return Err(GeometryError::Invalid(format!(
                 "film thickness must be positive, got {film_m} m"
@@ -99,14 +112,43 @@ impl ThrustModel {
         frequency_ratio: f64,
         newton: &NewtonOptions,
     ) -> Result<ThrustPoint, GeometryError> {
+        self.check_operating(op)?;
         if !(load_n > 0.0) || !load_n.is_finite() {
             return Err(GeometryError::Invalid(format!(
                 "load must be positive, got {load_n} N"
             )));
         }
         let w = load_n / (self.bearing.pads as f64 * self.force_unit(op));
+        if !op.running() {
+            self.check_lift_off(load_n, w, op, newton)?;
+        }
         let eq = self.equilibrium(1.0, Some(w), [0.0, 0.0], op, newton)?;
         self.point(eq, op, frequency_ratio)
+    }
+
+    /// At rest: refuse a load beyond the hydrostatic capacity, the load at a closing film
+    /// ([`LIFT_OFF_FILM`] of `C`), where every pocket is at its supply pressure. The error
+    /// gives the lift-off supply pressure of the load (every supply scaled in proportion).
+    fn check_lift_off(
+        &self,
+        load_n: f64,
+        w: f64,
+        op: &Operating,
+        newton: &NewtonOptions,
+    ) -> Result<(), GeometryError> {
+        let eq = self.equilibrium(LIFT_OFF_FILM, None, [0.0, 0.0], op, newton)?;
+        let cap = eq.pad.q[0];
+        if w < cap {
+            return Ok(());
+        }
+        let cap_n = cap * self.bearing.pads as f64 * self.force_unit(op);
+        let ps = self.feeds.max_supply_pa();
+        Err(GeometryError::Invalid(format!(
+            "{load_n} N exceeds the hydrostatic capacity at rest, {cap_n:.6e} N (the load at a \
+             closing film, every pocket at its supply pressure): the pads do not lift; lifting \
+             {load_n} N needs a supply of {:.6e} Pa",
+            ps * w / cap
+        )))
     }
 
     /// The point's outputs and coefficients from a pad in equilibrium under the aligned
@@ -164,8 +206,8 @@ impl ThrustModel {
     }
 
     /// The starting pitch: leading-edge film twice the trailing one at the pivot film `h`.
-    fn start_pitch(&self, h: f64) -> f64 {
-        if self.free_dofs().is_empty() {
+    fn start_pitch(&self, h: f64, op: &Operating) -> f64 {
+        if self.free_for(op).is_empty() {
             return 0.0;
         }
         let p = &self.pad;
@@ -202,7 +244,7 @@ impl ThrustModel {
             let pitch = k * h / ((1.0 + k) * xt - xl);
             let mut st = PadState::aligned(h, pitch, 0.0);
             st.collar = collar;
-            let ps = self.solve_pad(&st, warm.as_deref())?;
+            let ps = self.solve_pad(&st, warm.as_deref(), op)?;
             factorizations += ps.sol.factorizations;
             let m = ps.q[1] / ps.q[0].max(1e-300);
             worst = worst.max(m);
@@ -238,12 +280,12 @@ impl ThrustModel {
         })
     }
 
-    fn residual(&self, ps: &PadSolve, target: Option<f64>) -> Vec<f64> {
+    fn residual(&self, ps: &PadSolve, target: Option<f64>, op: &Operating) -> Vec<f64> {
         let mut r = Vec::new();
         if let Some(w) = target {
             r.push((ps.q[0].max(1e-300) / w).ln());
         }
-        for &k in &self.free_dofs() {
+        for &k in &self.free_for(op) {
             r.push(ps.q[k] / ps.q[0].max(1e-300));
         }
         r
@@ -262,12 +304,24 @@ impl ThrustModel {
         op: &Operating,
         newton: &NewtonOptions,
     ) -> Result<PadEquilibrium, GeometryError> {
-        let first = self.newton_from(h0, self.start_pitch(h0), target, collar, op, newton);
-        if first.is_ok() || self.free_dofs().is_empty() {
+        let first = self.newton_from(h0, self.start_pitch(h0, op), target, collar, op, newton);
+        if first.is_ok() || self.free_for(op).is_empty() {
             return first;
         }
         let (pitch, spent) = self.scan_pitch(h0, collar, target, op)?;
-        let mut eq = self.newton_from(h0, pitch, target, collar, op, newton)?;
+        let second = self.newton_from(h0, pitch, target, collar, op, newton);
+        let Some(w) = target else {
+            let mut eq = second?;
+            eq.factorizations += spent;
+            return Ok(eq);
+        };
+        if let Ok(mut eq) = second {
+            eq.factorizations += spent;
+            return Ok(eq);
+        }
+        // Last: the tilt for each film, then the film for the load ([`super::nested`]).
+        let (h, pitch) = self.nested_start(h0, w, collar, op)?;
+        let mut eq = self.newton_from(h, pitch, target, collar, op, newton)?;
         eq.factorizations += spent;
         Ok(eq)
     }
@@ -281,7 +335,7 @@ impl ThrustModel {
         op: &Operating,
         newton: &NewtonOptions,
     ) -> Result<PadEquilibrium, GeometryError> {
-        let free = self.free_dofs();
+        let free = self.free_for(op);
         let mut st = PadState {
             h_pivot: h0,
             pitch: pitch0,
@@ -289,10 +343,10 @@ impl ThrustModel {
             collar,
         };
         let mut factorizations = 0;
-        let mut ps = self.solve_pad(&st, None)?;
+        let mut ps = self.solve_pad(&st, None, op)?;
         factorizations += ps.sol.factorizations;
         let mut mats = self.matrices(&ps, PAD_DOFS)?;
-        let mut res = self.residual(&ps, target);
+        let mut res = self.residual(&ps, target, op);
         let norm = |r: &[f64]| r.iter().fold(0.0f64, |a, b| a.max(b.abs()));
         let mut iterations = 0;
         let describe = || match self.bearing.support {
@@ -358,9 +412,9 @@ impl ThrustModel {
                         _ => trial.roll += t * step[b],
                     }
                 }
-                if let Ok(tp) = self.solve_pad(&trial, Some(ps.sol.active_set())) {
+                if let Ok(tp) = self.solve_pad(&trial, Some(ps.sol.active_set()), op) {
                     factorizations += tp.sol.factorizations;
-                    let tr = self.residual(&tp, target);
+                    let tr = self.residual(&tp, target, op);
                     if tp.q[0] > 0.0 && norm(&tr) < norm(&res) {
                         st = trial;
                         ps = tp;
