@@ -495,14 +495,21 @@ impl MultirecessModel {
         // Without a warm start the first solve settles its cavitation set (started from the
         // coarse grids' set); otherwise, and after it, one active-set step per closure step,
         // so that the set and the port pressures settle together (one factorization each).
+        // Refined solves: without, the force carries a round-off noise of ~1e-9 of the load
+        // (the deep film's conductance contrast with the held ports), at the load Newton's
+        // default tolerance.
+        let settle_set = LcpOptions {
+            refine: true,
+            ..LcpOptions::default()
+        };
         let step = LcpOptions {
             max_iterations: 1,
             return_unsettled: true,
-            ..LcpOptions::default()
+            ..settle_set
         };
         for it in 0..MAX_CLOSURE {
             let opts = if it == 0 && cold_start {
-                LcpOptions::default()
+                settle_set
             } else {
                 step
             };
@@ -543,7 +550,11 @@ impl MultirecessModel {
         let per = ls.sol.perturb(&[&dh[0], &dh[1]])?;
         let mut field = ls.sol.p.clone();
         let mut r = ls.r.clone();
-        if provisional {
+        // A closed state is moved too: by at most the closure tolerance, so that its recess
+        // balances hold to round-off instead of to `CLOSURE_TOL` (without it the force of a
+        // settled state carried a noise of that order, ~1e-9 of the load, which cost the
+        // load Newton two more positions at the default tolerance).
+        {
             let dp: Vec<f64> = next.iter().zip(p).map(|(a, b)| a - b).collect();
             for (phi, d) in ls.phi.iter().zip(&dp) {
                 for (f, v) in field.iter_mut().zip(phi) {

@@ -104,7 +104,7 @@ impl Reynolds {
         loop {
             let llt = self.factorize(&prob.gt, &prob.gz, &active)?;
             factorizations += 1;
-            let woodbury = self.linear_solve(&mut prob, &active, &llt)?;
+            let woodbury = self.linear_solve(&mut prob, &active, &llt, opts.refine)?;
             if cavitation == Cavitation::Gumbel {
                 return Ok(self.finish_gumbel(h, prob.p, active, factorizations, llt, woodbury));
             }
@@ -234,37 +234,75 @@ impl Reynolds {
     }
 
     /// Solve the linear problem with the cavitated set `active` (its unknowns held at zero)
-    /// on the factorization `llt`, the injection by the Woodbury identity; the pressures go to
-    /// `prob.p`. Returns the Woodbury factors of the injection.
+    /// on the factorization `llt`, the injection by the Woodbury identity, with one step of
+    /// iterative refinement if asked ([`LcpOptions::refine`]); the pressures go to `prob.p`.
+    /// Returns the Woodbury factors of the injection.
+    ///
+    /// The refinement step (the residual in the difference form of the fluxes, one more
+    /// triangular solve) matters where face conductances differ by orders of magnitude (the
+    /// deep-film recesses of a multirecess bearing, `DEEP_FILM^3 = 1e6` times the land):
+    /// there the factorization's forward error put a noise of ~1e-9 of the load on the
+    /// film force, which after refinement is ~1e-13 (measured at the table benchmark point
+    /// of docs/multirecess.md).
     fn linear_solve(
         &self,
         prob: &mut Problem,
         active: &[bool],
         llt: &Llt<usize, f64>,
+        refine: bool,
     ) -> Result<Option<Woodbury>, ReynoldsError> {
         let pat = &*self.pattern;
         let n = pat.node.len();
-        let mut x = Mat::<f64>::zeros(n, 1);
+        let woodbury = prob
+            .lumped
+            .as_ref()
+            .map(|l| Woodbury::build(l.clone(), n, active, &|cols| solve_columns(llt, cols)));
+        let rhs: Vec<f64> = (0..n)
+            .map(|u| if active[u] { 0.0 } else { prob.b[u] })
+            .collect();
+        let x = solve_static(llt, woodbury.as_ref(), &prob.c_static, rhs)?;
         for u in 0..n {
-            x[(u, 0)] = if active[u] { 0.0 } else { prob.b[u] };
+            prob.p[pat.node[u]] = x[u];
         }
-        llt.solve_in_place(x.as_mut());
-        let woodbury = match &prob.lumped {
-            Some(l) => {
-                let wb = Woodbury::build(l.clone(), n, active, &|cols| solve_columns(llt, cols));
-                let mut y: Vec<f64> = (0..n).map(|u| x[(u, 0)]).collect();
-                wb.correct(&prob.c_static, &mut y)?;
-                for u in 0..n {
-                    x[(u, 0)] = y[u];
-                }
-                Some(wb)
-            }
-            None => None,
-        };
+        if !refine {
+            return Ok(woodbury);
+        }
+        let r = self.residual(prob, active);
+        let d = solve_static(llt, woodbury.as_ref(), &prob.c_static, r)?;
         for u in 0..n {
-            prob.p[pat.node[u]] = x[(u, 0)];
+            prob.p[pat.node[u]] += d[u];
         }
         Ok(woodbury)
+    }
+
+    /// Residual `b - M x` of the linear problem of set `active` at the unknowns of `prob.p`
+    /// (zero on the cavitated rows): `M` the operator with the cavitated rows and columns
+    /// reduced to their diagonal plus the injection term, applied in the difference form
+    /// of the fluxes (no cancellation of large diagonal entries).
+    fn residual(&self, prob: &Problem, active: &[bool]) -> Vec<f64> {
+        let pat = &*self.pattern;
+        let n = pat.node.len();
+        let mut q = vec![0.0; pat.grid.len()];
+        for u in (0..n).filter(|&u| !active[u]) {
+            q[pat.node[u]] = prob.p[pat.node[u]];
+        }
+        let ax = pat.apply(&prob.gt, &prob.gz, &q);
+        let mut r: Vec<f64> = (0..n)
+            .map(|u| if active[u] { 0.0 } else { prob.b[u] - ax[u] })
+            .collect();
+        if let Some(l) = &prob.lumped {
+            let xu: Vec<f64> = pat.node.iter().map(|&m| q[m]).collect();
+            let a = l.means(&xu);
+            let no = l.n();
+            let ca: Vec<f64> = (0..no)
+                .map(|o| (0..no).map(|k| prob.c_static[o * no + k] * a[k]).sum())
+                .collect();
+            let extra = l.spread(&ca, n, active);
+            for u in 0..n {
+                r[u] -= extra[u];
+            }
+        }
+        r
     }
 
     /// The static pressures with the ghost values of the sub-cell rupture boundary at the
@@ -574,6 +612,23 @@ thread_local! {
 /// included): lets a test show that some work needs none.
 pub fn factorizations_on_this_thread() -> u64 {
     FACTORIZATIONS.with(|c| c.get())
+}
+
+/// `(A + U C U^T)^-1 rhs` (one value per unknown) on the factorization of `A` with the
+/// Woodbury factors of the injection (`C` = `c`), or `A^-1 rhs` without injection.
+fn solve_static(
+    llt: &Llt<usize, f64>,
+    woodbury: Option<&Woodbury>,
+    c: &[f64],
+    rhs: Vec<f64>,
+) -> Result<Vec<f64>, ReynoldsError> {
+    let mut cols = vec![rhs];
+    solve_columns(llt, &mut cols);
+    let mut y = cols.pop().expect("one column");
+    if let Some(wb) = woodbury {
+        wb.correct(c, &mut y)?;
+    }
+    Ok(y)
 }
 
 /// Solve each column (one value per unknown) in place with a factorization.

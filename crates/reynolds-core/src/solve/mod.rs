@@ -20,6 +20,8 @@
 
 mod anderson;
 mod dense;
+#[cfg(test)]
+mod ordering_bench;
 mod front;
 #[cfg(test)]
 mod injection_tests;
@@ -77,6 +79,14 @@ pub struct LcpOptions {
     /// [`cut_volume_statistics_on_this_thread`]); takes precedence over `subcell_rupture`. Off
     /// by default (see [`with_cut_volume_rupture_default`]).
     pub cut_volume_rupture: bool,
+    /// One step of iterative refinement after every linear solve of the static problem
+    /// (the residual in the difference form of the fluxes, one more triangular solve). For
+    /// films whose face conductances differ by orders of magnitude (deep recesses, 1e6
+    /// times the land's) fed through held ports: there the forward error of the solve put
+    /// a noise of ~1e-9 of the force on the solution, ~1e-13 after refinement
+    /// (tests/deep_film_refinement.rs). Off by default (it changes other films' results at
+    /// round-off, and their goldens hold near-zero values at that level).
+    pub refine: bool,
 }
 
 impl Default for LcpOptions {
@@ -87,6 +97,7 @@ impl Default for LcpOptions {
             return_unsettled: false,
             subcell_rupture: SUBCELL_DEFAULT.with(|c| c.get()),
             cut_volume_rupture: CUT_VOLUME_DEFAULT.with(|c| c.get()),
+            refine: false,
         }
     }
 }
