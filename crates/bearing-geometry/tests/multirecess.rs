@@ -558,8 +558,8 @@ fn bench_hybrid_point() {
         }
         let (s, _) = last.unwrap();
         println!(
-            "{kind:?}, cold: {:.2} ms per point ({} x {} nodes), {} land solves, {} factorizations (+{} coarse)",
-            dt * 1e3, g.nt(), g.nz(), s.land_solves, s.factorizations, s.coarse_factorizations
+            "{kind:?}, cold: {:.2} ms per point ({} x {} nodes), {} land solves, {} factorizations (+{} coarse), {} set updates",
+            dt * 1e3, g.nt(), g.nz(), s.land_solves, s.factorizations, s.coarse_factorizations, s.set_updates
         );
         // Along a sweep: warm-started from the neighbouring point (attitude 0.01 rad away).
         let mut w = None;
@@ -575,11 +575,12 @@ fn bench_hybrid_point() {
         }
         let (n, _) = w.unwrap();
         println!(
-            "{kind:?}, warm: {:.2} ms per point, {} land solves, {} factorizations (+{} coarse)",
+            "{kind:?}, warm: {:.2} ms per point, {} land solves, {} factorizations (+{} coarse), {} set updates",
             dt * 1e3,
             n.land_solves,
             n.factorizations,
-            n.coarse_factorizations
+            n.coarse_factorizations,
+            n.set_updates
         );
     }
 }
@@ -953,13 +954,14 @@ fn bench_table_point() {
         }
         let s = last.unwrap();
         println!(
-            "{kind:?} table point: best {:.2} ms, mean {:.2} ms, eps {:.6}, {} land solves, {} factorizations (+{} coarse)",
+            "{kind:?} table point: best {:.2} ms, mean {:.2} ms, eps {:.6}, {} land solves, {} factorizations (+{} coarse), {} set updates",
             best * 1e3,
             mean * 1e3,
             s.eccentricity(),
             s.land_solves,
             s.factorizations,
-            s.coarse_factorizations
+            s.coarse_factorizations,
+            s.set_updates
         );
     }
 }

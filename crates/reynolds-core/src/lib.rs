@@ -42,5 +42,5 @@ pub use inject::{Injection, Orifice, Port};
 pub use solve::{
     cut_volume_statistics_on_this_thread, factorizations_on_this_thread,
     with_cut_volume_rupture_default, with_subcell_rupture_default, Cavitation, DenseOrifice,
-    DenseSystem, LcpOptions, Perturbation, StaticSolution,
+    DenseSystem, LcpOptions, Perturbation, StaticSolution, DEFAULT_SET_UPDATE,
 };

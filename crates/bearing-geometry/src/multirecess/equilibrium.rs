@@ -90,6 +90,10 @@ pub struct MultirecessSolution {
     pub factorizations: usize,
     /// Factorizations of the coarser grids that found the starting cavitation sets.
     pub coarse_factorizations: usize,
+    /// Active-set steps of those solves made on an existing factorization by a correction
+    /// of the few changed nodes instead of a new factorization (reynolds-core's
+    /// `LcpOptions::max_set_update`).
+    pub set_updates: usize,
     pub(crate) lin: Linearization,
 }
 
@@ -136,6 +140,7 @@ struct Tally {
     solves: usize,
     fine: usize,
     coarse: usize,
+    updates: usize,
 }
 
 impl Tally {
@@ -143,14 +148,15 @@ impl Tally {
         self.solves += 1;
         self.fine += ls.facts.0;
         self.coarse += ls.facts.1;
+        self.updates += ls.facts.2;
     }
 }
 
 /// One land solve: the factorized static solution and the means the closure needs.
 pub(crate) struct LandSolve {
     pub sol: StaticSolution,
-    /// (fine, coarse) factorizations.
-    pub facts: (usize, usize),
+    /// (fine, coarse) factorizations and set updates.
+    pub facts: (usize, usize, usize),
     pub r: Vec<f64>,
     pub phi: Vec<Vec<f64>>,
     pub j: DMatrix<f64>,
@@ -201,10 +207,17 @@ impl MultirecessModel {
         cav: Cavitation,
         warm: Option<&[bool]>,
     ) -> Result<LandSolve, GeometryError> {
-        self.land_solve_with(x, y, g, p, cav, warm, &LcpOptions::default())
+        // Swift-Stieber (running) solves refined, as the closure's (`running_closure`), so
+        // that a prescribed-pressure solve (`lands_at`) sees the same film to round-off.
+        let opts = LcpOptions {
+            refine: cav == Cavitation::SwiftStieber,
+            ..LcpOptions::default()
+        };
+        self.land_solve_with(x, y, g, p, cav, warm, &opts, None)
     }
 
-    /// [`MultirecessModel::land_solve`] with explicit active-set options.
+    /// [`MultirecessModel::land_solve`] with explicit active-set options; with `prev` (a
+    /// land solve at the same position) on its film and from its factorization.
     #[allow(clippy::too_many_arguments)]
     fn land_solve_with(
         &self,
@@ -215,16 +228,28 @@ impl MultirecessModel {
         cav: Cavitation,
         warm: Option<&[bool]>,
         opts: &LcpOptions,
+        prev: Option<&StaticSolution>,
     ) -> Result<LandSolve, GeometryError> {
-        let h = self.film_with(x, y, super::model::DEEP_FILM);
         let inj = self.injection(g, p);
-        let sol = self
-            .solver
-            .solve_injected(&h, cav, &Edges::ambient(), Some(&inj), warm, opts)?;
+        let e = Edges::ambient();
+        let sol = match prev {
+            Some(prev) => self
+                .solver
+                .resolve_injected(prev, &e, Some(&inj), warm, opts)?,
+            None => {
+                let h = self.film_with(x, y, super::model::DEEP_FILM);
+                self.solver
+                    .solve_injected(&h, cav, &e, Some(&inj), warm, opts)?
+            }
+        };
         let r = self.means(&sol.p);
         let phi = sol.port_responses()?;
         let j = self.means_matrix(&phi);
-        let facts = (sol.factorizations, sol.coarse_factorizations);
+        let facts = (
+            sol.factorizations,
+            sol.coarse_factorizations,
+            sol.set_updates,
+        );
         Ok(LandSolve {
             sol,
             facts,
@@ -498,8 +523,11 @@ impl MultirecessModel {
         // Refined solves: without, the force carries a round-off noise of ~1e-9 of the load
         // (the deep film's conductance contrast with the held ports), at the load Newton's
         // default tolerance.
+        // An active-set step whose set is within 16 nodes of a factored one at the same
+        // position is solved on that factorization (exact; reynolds-core's set update).
         let settle_set = LcpOptions {
             refine: true,
+            max_set_update: reynolds_core::DEFAULT_SET_UPDATE,
             ..LcpOptions::default()
         };
         let step = LcpOptions {
@@ -507,13 +535,15 @@ impl MultirecessModel {
             return_unsettled: true,
             ..settle_set
         };
+        let mut prev: Option<StaticSolution> = None;
         for it in 0..MAX_CLOSURE {
             let opts = if it == 0 && cold_start {
                 settle_set
             } else {
                 step
             };
-            let ls = self.land_solve_with(x, y, &g, &p, self.cavitation, warm.as_deref(), &opts)?;
+            let (cav, w) = (self.cavitation, warm.as_deref());
+            let ls = self.land_solve_with(x, y, &g, &p, cav, w, &opts, prev.as_ref())?;
             tally.add(&ls);
             let next = self.close(&ls.r, &p, &ls.j, &g)?;
             let moved = next
@@ -528,6 +558,7 @@ impl MultirecessModel {
             }
             p = next;
             warm = Some(ls.sol.active_set().to_vec());
+            prev = Some(ls.sol);
         }
         Err(GeometryError::NotConverged {
             target: format!("recess closure at ({x}, {y})"),
@@ -638,6 +669,7 @@ impl MultirecessModel {
             land_solves: tally.solves,
             factorizations: tally.fine,
             coarse_factorizations: tally.coarse,
+            set_updates: tally.updates,
             lin,
         }
     }
@@ -692,12 +724,13 @@ impl MultirecessModel {
         let target = format!("load {load_n} N");
         let mut s = self.at_position(0.0, 0.0)?;
         // Work of every closure of the Newton iteration, reported with the solution.
-        let mut work = (0, 0, 0);
+        let mut work = (0, 0, 0, 0);
         for it in 0..opts.max_iterations {
             work = (
                 work.0 + s.land_solves,
                 work.1 + s.factorizations,
                 work.2 + s.coarse_factorizations,
+                work.3 + s.set_updates,
             );
             let res = [s.force_n[0] + load_n, s.force_n[1]];
             let rel = res[0].hypot(res[1]) / load_n.abs().max(1e-300);
@@ -712,7 +745,12 @@ impl MultirecessModel {
                     s = self.at_position_with(s.x, s.y, start, true)?;
                     continue;
                 }
-                (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
+                (
+                    s.land_solves,
+                    s.factorizations,
+                    s.coarse_factorizations,
+                    s.set_updates,
+                ) = work;
                 return Ok(s);
             }
             // Provisional steps far from the solution only: the last steps are taken
@@ -732,7 +770,12 @@ impl MultirecessModel {
                 && dx.hypot(dy) <= settled_step
             {
                 // The position is settled to the force residual's noise floor.
-                (s.land_solves, s.factorizations, s.coarse_factorizations) = work;
+                (
+                    s.land_solves,
+                    s.factorizations,
+                    s.coarse_factorizations,
+                    s.set_updates,
+                ) = work;
                 return Ok(s);
             }
             let mut t = 1.0;

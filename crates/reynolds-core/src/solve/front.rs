@@ -444,14 +444,14 @@ impl<'a> Ctx<'a> {
 
 /// Dense LU with partial pivoting (the Schur complement on the crossings).
 #[derive(Debug, Clone)]
-struct DenseLu {
+pub(super) struct DenseLu {
     n: usize,
     a: Vec<f64>,
     piv: Vec<usize>,
 }
 
 impl DenseLu {
-    fn new(n: usize, mut a: Vec<f64>) -> Option<DenseLu> {
+    pub(super) fn new(n: usize, mut a: Vec<f64>) -> Option<DenseLu> {
         let mut piv: Vec<usize> = (0..n).collect();
         for k in 0..n {
             let (mut best, mut r) = (0.0, k);
@@ -480,7 +480,15 @@ impl DenseLu {
         }
         Some(DenseLu { n, a, piv })
     }
-    fn solve(&self, b: &[f64]) -> Vec<f64> {
+    /// Largest over smallest magnitude of the pivots (`U`'s diagonal): a cheap lower bound
+    /// of the condition number.
+    pub(super) fn pivot_ratio(&self) -> f64 {
+        let d = (0..self.n).map(|i| self.a[i * self.n + i].abs());
+        let (lo, hi) = d.fold((f64::INFINITY, 0.0f64), |(l, h), v| (l.min(v), h.max(v)));
+        hi / lo
+    }
+
+    pub(super) fn solve(&self, b: &[f64]) -> Vec<f64> {
         let n = self.n;
         let mut x: Vec<f64> = self.piv.iter().map(|&q| b[q]).collect();
         for i in 0..n {

@@ -3,6 +3,7 @@
 //! [`super`] docs), with injection eliminated by the Woodbury identity.
 
 use super::anderson::Anderson;
+use super::update::Factor;
 use super::{front, rupture, Cavitation, LcpOptions, StaticSolution};
 
 /// Most solves of the ghost-value iteration of a settled Swift-Stieber solution, and the
@@ -16,7 +17,6 @@ use crate::assembly::{Edges, Entry, Pattern, Reynolds};
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
 use crate::inject::{Injection, Lumped, Woodbury};
-use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::Llt;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Mat, Side};
@@ -79,6 +79,45 @@ impl Reynolds {
         warm: Option<&[bool]>,
         opts: &LcpOptions,
     ) -> Result<StaticSolution, ReynoldsError> {
+        self.solve_from(h, cavitation, edges, injection, warm, opts, None)
+    }
+
+    /// [`Reynolds::solve_injected`] again on the film of `prev` (a solution of this solver)
+    /// with another injection (other port pressures, for example) and edge pressures, from
+    /// `prev`'s factorization: its first active-set step needs no new factorization when
+    /// its set is within [`LcpOptions::max_set_update`] nodes of the factored one (corrected,
+    /// see the `update` module, as every later step of every solve).
+    pub fn resolve_injected(
+        &self,
+        prev: &StaticSolution,
+        edges: &Edges,
+        injection: Option<&Injection>,
+        warm: Option<&[bool]>,
+        opts: &LcpOptions,
+    ) -> Result<StaticSolution, ReynoldsError> {
+        if !std::sync::Arc::ptr_eq(&prev.pattern, &self.pattern) {
+            return Err(ReynoldsError::Grid(
+                "resolve_injected: the previous solution is of another solver".into(),
+            ));
+        }
+        let reuse = (prev.front.is_none()).then_some(&prev.factor);
+        let (h, cavitation) = (&prev.film, prev.cavitation);
+        self.solve_from(h, cavitation, edges, injection, warm, opts, reuse)
+    }
+
+    /// [`Reynolds::solve_injected`], starting from the factorization `reuse` of the same
+    /// film if given.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_from(
+        &self,
+        h: &Field,
+        cavitation: Cavitation,
+        edges: &Edges,
+        injection: Option<&Injection>,
+        warm: Option<&[bool]>,
+        opts: &LcpOptions,
+        reuse: Option<&Factor>,
+    ) -> Result<StaticSolution, ReynoldsError> {
         let mut prob = self.problem(h, edges, injection)?;
         let n = self.pattern.node.len();
         // Cold start: the set of the same problem on the next coarser grid (recursively),
@@ -99,14 +138,34 @@ impl Reynolds {
             }
             _ => vec![false; n],
         };
-        let mut factorizations = 0;
+        let (mut factorizations, mut set_updates) = (0, 0);
         let mut iterations = 0;
+        let mut last: Option<Factor> = reuse.cloned();
         loop {
-            let llt = self.factorize(&prob.gt, &prob.gz, &active)?;
-            factorizations += 1;
+            let corrected = last.as_ref().and_then(|f| {
+                f.updated(
+                    &self.pattern,
+                    (&prob.gt, &prob.gz),
+                    &active,
+                    opts.max_set_update,
+                )
+            });
+            let llt = match corrected {
+                Some(f) => {
+                    set_updates += usize::from(f.is_corrected());
+                    f
+                }
+                None => {
+                    factorizations += 1;
+                    Factor::new(self.factorize(&prob.gt, &prob.gz, &active)?, &active)
+                }
+            };
+            last = Some(llt.clone());
             let woodbury = self.linear_solve(&mut prob, &active, &llt, opts.refine)?;
             if cavitation == Cavitation::Gumbel {
-                return Ok(self.finish_gumbel(h, prob.p, active, factorizations, llt, woodbury));
+                let mut sol = self.finish_gumbel(h, prob.p, active, factorizations, llt, woodbury);
+                sol.set_updates = set_updates;
+                return Ok(sol);
             }
             iterations += 1;
             let (next, changed) = self.update_set(&prob, &active, opts);
@@ -164,6 +223,7 @@ impl Reynolds {
                 }
                 sol.set_injection(woodbury);
                 sol.coarse_factorizations = coarse_factorizations;
+                sol.set_updates = set_updates;
                 sol.subcell = opts.subcell_rupture;
                 sol.front = front_state;
                 return Ok(sol);
@@ -248,7 +308,7 @@ impl Reynolds {
         &self,
         prob: &mut Problem,
         active: &[bool],
-        llt: &Llt<usize, f64>,
+        llt: &Factor,
         refine: bool,
     ) -> Result<Option<Woodbury>, ReynoldsError> {
         let pat = &*self.pattern;
@@ -311,7 +371,7 @@ impl Reynolds {
     /// (only the right-hand side changes) and `Phi` the double-root fit, by Anderson
     /// acceleration (the map's derivative is near -1 where the boundary lies well before the
     /// cavitated node, so plain iteration oscillates).
-    fn ghost_correct(&self, prob: &mut Problem, active: &[bool], llt: &Llt<usize, f64>) {
+    fn ghost_correct(&self, prob: &mut Problem, active: &[bool], llt: &Factor) {
         let pat = &*self.pattern;
         let pscale = prob
             .p
@@ -343,7 +403,7 @@ impl Reynolds {
         &self,
         prob: &mut Problem,
         active: &[bool],
-        llt: &Llt<usize, f64>,
+        llt: &Factor,
         cuts: &[rupture::Cut],
         g: &[f64],
     ) -> f64 {
@@ -419,7 +479,7 @@ impl Reynolds {
         mut p: Vec<f64>,
         active: Vec<bool>,
         factorizations: usize,
-        llt: Llt<usize, f64>,
+        llt: Factor,
         woodbury: Option<Woodbury>,
     ) -> StaticSolution {
         let p_linear = p.clone();
@@ -465,7 +525,7 @@ impl Reynolds {
         active: Vec<bool>,
         cavitated: Vec<bool>,
         factorizations: usize,
-        llt: Llt<usize, f64>,
+        llt: Factor,
         settled: bool,
     ) -> StaticSolution {
         StaticSolution {
@@ -479,9 +539,10 @@ impl Reynolds {
             cavitated,
             factorizations,
             coarse_factorizations: 0,
+            set_updates: 0,
             settled,
             subcell: false,
-            llt,
+            factor: llt,
             woodbury: None,
             port_pressures: Vec::new(),
             orifice_flows: Vec::new(),
@@ -617,7 +678,7 @@ pub fn factorizations_on_this_thread() -> u64 {
 /// `(A + U C U^T)^-1 rhs` (one value per unknown) on the factorization of `A` with the
 /// Woodbury factors of the injection (`C` = `c`), or `A^-1 rhs` without injection.
 fn solve_static(
-    llt: &Llt<usize, f64>,
+    llt: &Factor,
     woodbury: Option<&Woodbury>,
     c: &[f64],
     rhs: Vec<f64>,
@@ -632,7 +693,7 @@ fn solve_static(
 }
 
 /// Solve each column (one value per unknown) in place with a factorization.
-fn solve_columns(llt: &Llt<usize, f64>, cols: &mut [Vec<f64>]) {
+fn solve_columns(llt: &Factor, cols: &mut [Vec<f64>]) {
     if cols.is_empty() {
         return;
     }

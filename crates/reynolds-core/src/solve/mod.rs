@@ -20,25 +20,26 @@
 
 mod anderson;
 mod dense;
-#[cfg(test)]
-mod ordering_bench;
 mod front;
 #[cfg(test)]
 mod injection_tests;
 mod lcp;
+#[cfg(test)]
+mod ordering_bench;
 mod perturb;
 mod rupture;
+mod update;
 
 pub use dense::{DenseOrifice, DenseSystem};
 pub use front::cut_volume_statistics_on_this_thread;
 pub use lcp::factorizations_on_this_thread;
 
 pub use perturb::Perturbation;
+pub use update::DEFAULT_SET_UPDATE;
 
 use crate::assembly::Pattern;
 use crate::grid::{Field, Grid};
 use crate::inject::Woodbury;
-use faer::sparse::linalg::solvers::Llt;
 use std::sync::Arc;
 
 /// Cavitation condition of a static solve.
@@ -87,6 +88,15 @@ pub struct LcpOptions {
     /// (tests/deep_film_refinement.rs). Off by default (it changes other films' results at
     /// round-off, and their goldens hold near-zero values at that level).
     pub refine: bool,
+    /// Most nodes by which an active-set step's set may differ from the set of the last
+    /// numeric factorization and still be solved on it, by a capacitance correction of
+    /// those nodes (exact to round-off: the `update` module, tests/set_update.rs); beyond,
+    /// the step is refactored. 0 (the default): a factorization per step. 16
+    /// ([`DEFAULT_SET_UPDATE`]) is what the multirecess closure uses. Off by default only
+    /// because it moves, at round-off, values of other families' goldens that are zero by
+    /// symmetry (cross-couplings of tilting pads with chambers, 1e-7 of the direct ones),
+    /// beyond `compare`'s relative tolerance on them.
+    pub max_set_update: usize,
 }
 
 impl Default for LcpOptions {
@@ -98,6 +108,7 @@ impl Default for LcpOptions {
             subcell_rupture: SUBCELL_DEFAULT.with(|c| c.get()),
             cut_volume_rupture: CUT_VOLUME_DEFAULT.with(|c| c.get()),
             refine: false,
+            max_set_update: 0,
         }
     }
 }
@@ -162,13 +173,16 @@ pub struct StaticSolution {
     /// Factorizations of the coarser grids used to find the starting cavitation set (each
     /// a quarter or half the size of the next finer one).
     pub coarse_factorizations: usize,
+    /// Active-set steps of this grid solved by a correction of an existing factorization
+    /// for a few changed nodes instead of a new factorization (see the `update` module).
+    pub set_updates: usize,
     /// Whether the perturbation solves use the sub-cell rupture boundary
     /// ([`LcpOptions::subcell_rupture`]).
     subcell: bool,
     /// Whether the active set satisfied the complementarity conditions (always true for
     /// Gumbel and unless [`LcpOptions::return_unsettled`] was asked for).
     pub settled: bool,
-    llt: Llt<usize, f64>,
+    factor: update::Factor,
     /// Orifices and ports, with the Woodbury factors of the factored set.
     woodbury: Option<Woodbury>,
     /// Static port pressures (solver units), one per port of the injection.

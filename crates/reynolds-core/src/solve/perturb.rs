@@ -55,7 +55,7 @@ impl StaticSolution {
         let cuts = self.rupture_cuts();
         let mut rhs = self.perturbation_rhs(dh, &cuts)?;
         if cuts.is_empty() {
-            self.llt.solve_in_place(rhs.as_mut());
+            self.factor.solve_in_place(rhs.as_mut());
         } else {
             // The cut-cell operator: the static one with the cut faces' diagonal terms.
             let (gt, gz) = pat.conductances(&self.film, None);
