@@ -321,16 +321,16 @@ impl Reynolds {
             .map(|u| if active[u] { 0.0 } else { prob.b[u] })
             .collect();
         let x = solve_static(llt, woodbury.as_ref(), &prob.c_static, rhs)?;
-        for u in 0..n {
-            prob.p[pat.node[u]] = x[u];
+        for (&m, &v) in pat.node.iter().zip(&x) {
+            prob.p[m] = v;
         }
         if !refine {
             return Ok(woodbury);
         }
         let r = self.residual(prob, active);
         let d = solve_static(llt, woodbury.as_ref(), &prob.c_static, r)?;
-        for u in 0..n {
-            prob.p[pat.node[u]] += d[u];
+        for (&m, &v) in pat.node.iter().zip(&d) {
+            prob.p[m] += v;
         }
         Ok(woodbury)
     }

@@ -16,6 +16,9 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Mat, Par, Side};
 
+/// A permutation and its inverse.
+type Perm = (Vec<usize>, Vec<usize>);
+
 fn values(pat: &Pattern, gt: &[f64], gz: &[f64]) -> Vec<f64> {
     let n = pat.node.len();
     let mut diag = vec![0.0; n];
@@ -87,7 +90,6 @@ fn ordering_bench() {
     // Orderings: AMD, and the identity of theta-fastest / z-fastest numberings.
     let nz = n / nt;
     let zfast: Vec<usize> = (0..n).map(|k| (k % nz) * nt + k / nz).collect();
-    // perm[new] = old? faer: perm forward maps old -> new.
     let mut zfast_inv = vec![0; n];
     for (new, &old) in zfast.iter().enumerate() {
         zfast_inv[old] = new;
@@ -108,12 +110,11 @@ fn ordering_bench() {
     for (new, &old) in nd.iter().enumerate() {
         nd_inv[old] = new;
     }
-    let orderings: Vec<(&str, Option<(Vec<usize>, Vec<usize>)>)> = vec![
+    // (forward, inverse) permutations in faer's convention.
+    let orderings: Vec<(&str, Option<Perm>)> = vec![
         ("amd", None),
-        ("z-fastest", Some((zfast.clone(), zfast_inv.clone()))),
-        ("z-fastest'", Some((zfast_inv.clone(), zfast.clone()))),
-        ("nd", Some((nd.clone(), nd_inv.clone()))),
-        ("nd'", Some((nd_inv.clone(), nd.clone()))),
+        ("z-fastest", Some((zfast, zfast_inv))),
+        ("nd", Some((nd, nd_inv))),
     ];
     for (name, ord) in &orderings {
         for (sname, thr) in [
