@@ -3,6 +3,7 @@
 //! [`super`] docs), with injection eliminated by the Woodbury identity.
 
 use super::anderson::Anderson;
+use super::update::Factor;
 use super::{front, rupture, Cavitation, LcpOptions, StaticSolution};
 
 /// Most solves of the ghost-value iteration of a settled Swift-Stieber solution, and the
@@ -16,7 +17,6 @@ use crate::assembly::{Edges, Entry, Pattern, Reynolds};
 use crate::error::ReynoldsError;
 use crate::grid::{Field, Grid};
 use crate::inject::{Injection, Lumped, Woodbury};
-use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::Llt;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Mat, Side};
@@ -79,6 +79,45 @@ impl Reynolds {
         warm: Option<&[bool]>,
         opts: &LcpOptions,
     ) -> Result<StaticSolution, ReynoldsError> {
+        self.solve_from(h, cavitation, edges, injection, warm, opts, None)
+    }
+
+    /// [`Reynolds::solve_injected`] again on the film of `prev` (a solution of this solver)
+    /// with another injection (other port pressures, for example) and edge pressures, from
+    /// `prev`'s factorization: its first active-set step needs no new factorization when
+    /// its set is within [`LcpOptions::max_set_update`] nodes of the factored one (corrected,
+    /// see the `update` module, as every later step of every solve).
+    pub fn resolve_injected(
+        &self,
+        prev: &StaticSolution,
+        edges: &Edges,
+        injection: Option<&Injection>,
+        warm: Option<&[bool]>,
+        opts: &LcpOptions,
+    ) -> Result<StaticSolution, ReynoldsError> {
+        if !std::sync::Arc::ptr_eq(&prev.pattern, &self.pattern) {
+            return Err(ReynoldsError::Grid(
+                "resolve_injected: the previous solution is of another solver".into(),
+            ));
+        }
+        let reuse = (prev.front.is_none()).then_some(&prev.factor);
+        let (h, cavitation) = (&prev.film, prev.cavitation);
+        self.solve_from(h, cavitation, edges, injection, warm, opts, reuse)
+    }
+
+    /// [`Reynolds::solve_injected`], starting from the factorization `reuse` of the same
+    /// film if given.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_from(
+        &self,
+        h: &Field,
+        cavitation: Cavitation,
+        edges: &Edges,
+        injection: Option<&Injection>,
+        warm: Option<&[bool]>,
+        opts: &LcpOptions,
+        reuse: Option<&Factor>,
+    ) -> Result<StaticSolution, ReynoldsError> {
         let mut prob = self.problem(h, edges, injection)?;
         let n = self.pattern.node.len();
         // Cold start: the set of the same problem on the next coarser grid (recursively),
@@ -99,14 +138,34 @@ impl Reynolds {
             }
             _ => vec![false; n],
         };
-        let mut factorizations = 0;
+        let (mut factorizations, mut set_updates) = (0, 0);
         let mut iterations = 0;
+        let mut last: Option<Factor> = reuse.cloned();
         loop {
-            let llt = self.factorize(&prob.gt, &prob.gz, &active)?;
-            factorizations += 1;
-            let woodbury = self.linear_solve(&mut prob, &active, &llt)?;
+            let corrected = last.as_ref().and_then(|f| {
+                f.updated(
+                    &self.pattern,
+                    (&prob.gt, &prob.gz),
+                    &active,
+                    opts.max_set_update,
+                )
+            });
+            let llt = match corrected {
+                Some(f) => {
+                    set_updates += usize::from(f.is_corrected());
+                    f
+                }
+                None => {
+                    factorizations += 1;
+                    Factor::new(self.factorize(&prob.gt, &prob.gz, &active)?, &active)
+                }
+            };
+            last = Some(llt.clone());
+            let woodbury = self.linear_solve(&mut prob, &active, &llt, opts.refine)?;
             if cavitation == Cavitation::Gumbel {
-                return Ok(self.finish_gumbel(h, prob.p, active, factorizations, llt, woodbury));
+                let mut sol = self.finish_gumbel(h, prob.p, active, factorizations, llt, woodbury);
+                sol.set_updates = set_updates;
+                return Ok(sol);
             }
             iterations += 1;
             let (next, changed) = self.update_set(&prob, &active, opts);
@@ -164,6 +223,7 @@ impl Reynolds {
                 }
                 sol.set_injection(woodbury);
                 sol.coarse_factorizations = coarse_factorizations;
+                sol.set_updates = set_updates;
                 sol.subcell = opts.subcell_rupture;
                 sol.front = front_state;
                 return Ok(sol);
@@ -234,37 +294,75 @@ impl Reynolds {
     }
 
     /// Solve the linear problem with the cavitated set `active` (its unknowns held at zero)
-    /// on the factorization `llt`, the injection by the Woodbury identity; the pressures go to
-    /// `prob.p`. Returns the Woodbury factors of the injection.
+    /// on the factorization `llt`, the injection by the Woodbury identity, with one step of
+    /// iterative refinement if asked ([`LcpOptions::refine`]); the pressures go to `prob.p`.
+    /// Returns the Woodbury factors of the injection.
+    ///
+    /// The refinement step (the residual in the difference form of the fluxes, one more
+    /// triangular solve) matters where face conductances differ by orders of magnitude (the
+    /// deep-film recesses of a multirecess bearing, `DEEP_FILM^3 = 1e6` times the land):
+    /// there the factorization's forward error put a noise of ~1e-9 of the load on the
+    /// film force, which after refinement is ~1e-13 (measured at the table benchmark point
+    /// of docs/multirecess.md).
     fn linear_solve(
         &self,
         prob: &mut Problem,
         active: &[bool],
-        llt: &Llt<usize, f64>,
+        llt: &Factor,
+        refine: bool,
     ) -> Result<Option<Woodbury>, ReynoldsError> {
         let pat = &*self.pattern;
         let n = pat.node.len();
-        let mut x = Mat::<f64>::zeros(n, 1);
-        for u in 0..n {
-            x[(u, 0)] = if active[u] { 0.0 } else { prob.b[u] };
+        let woodbury = prob
+            .lumped
+            .as_ref()
+            .map(|l| Woodbury::build(l.clone(), n, active, &|cols| solve_columns(llt, cols)));
+        let rhs: Vec<f64> = (0..n)
+            .map(|u| if active[u] { 0.0 } else { prob.b[u] })
+            .collect();
+        let x = solve_static(llt, woodbury.as_ref(), &prob.c_static, rhs)?;
+        for (&m, &v) in pat.node.iter().zip(&x) {
+            prob.p[m] = v;
         }
-        llt.solve_in_place(x.as_mut());
-        let woodbury = match &prob.lumped {
-            Some(l) => {
-                let wb = Woodbury::build(l.clone(), n, active, &|cols| solve_columns(llt, cols));
-                let mut y: Vec<f64> = (0..n).map(|u| x[(u, 0)]).collect();
-                wb.correct(&prob.c_static, &mut y)?;
-                for u in 0..n {
-                    x[(u, 0)] = y[u];
-                }
-                Some(wb)
-            }
-            None => None,
-        };
-        for u in 0..n {
-            prob.p[pat.node[u]] = x[(u, 0)];
+        if !refine {
+            return Ok(woodbury);
+        }
+        let r = self.residual(prob, active);
+        let d = solve_static(llt, woodbury.as_ref(), &prob.c_static, r)?;
+        for (&m, &v) in pat.node.iter().zip(&d) {
+            prob.p[m] += v;
         }
         Ok(woodbury)
+    }
+
+    /// Residual `b - M x` of the linear problem of set `active` at the unknowns of `prob.p`
+    /// (zero on the cavitated rows): `M` the operator with the cavitated rows and columns
+    /// reduced to their diagonal plus the injection term, applied in the difference form
+    /// of the fluxes (no cancellation of large diagonal entries).
+    fn residual(&self, prob: &Problem, active: &[bool]) -> Vec<f64> {
+        let pat = &*self.pattern;
+        let n = pat.node.len();
+        let mut q = vec![0.0; pat.grid.len()];
+        for u in (0..n).filter(|&u| !active[u]) {
+            q[pat.node[u]] = prob.p[pat.node[u]];
+        }
+        let ax = pat.apply(&prob.gt, &prob.gz, &q);
+        let mut r: Vec<f64> = (0..n)
+            .map(|u| if active[u] { 0.0 } else { prob.b[u] - ax[u] })
+            .collect();
+        if let Some(l) = &prob.lumped {
+            let xu: Vec<f64> = pat.node.iter().map(|&m| q[m]).collect();
+            let a = l.means(&xu);
+            let no = l.n();
+            let ca: Vec<f64> = (0..no)
+                .map(|o| (0..no).map(|k| prob.c_static[o * no + k] * a[k]).sum())
+                .collect();
+            let extra = l.spread(&ca, n, active);
+            for u in 0..n {
+                r[u] -= extra[u];
+            }
+        }
+        r
     }
 
     /// The static pressures with the ghost values of the sub-cell rupture boundary at the
@@ -273,7 +371,7 @@ impl Reynolds {
     /// (only the right-hand side changes) and `Phi` the double-root fit, by Anderson
     /// acceleration (the map's derivative is near -1 where the boundary lies well before the
     /// cavitated node, so plain iteration oscillates).
-    fn ghost_correct(&self, prob: &mut Problem, active: &[bool], llt: &Llt<usize, f64>) {
+    fn ghost_correct(&self, prob: &mut Problem, active: &[bool], llt: &Factor) {
         let pat = &*self.pattern;
         let pscale = prob
             .p
@@ -305,7 +403,7 @@ impl Reynolds {
         &self,
         prob: &mut Problem,
         active: &[bool],
-        llt: &Llt<usize, f64>,
+        llt: &Factor,
         cuts: &[rupture::Cut],
         g: &[f64],
     ) -> f64 {
@@ -381,7 +479,7 @@ impl Reynolds {
         mut p: Vec<f64>,
         active: Vec<bool>,
         factorizations: usize,
-        llt: Llt<usize, f64>,
+        llt: Factor,
         woodbury: Option<Woodbury>,
     ) -> StaticSolution {
         let p_linear = p.clone();
@@ -427,7 +525,7 @@ impl Reynolds {
         active: Vec<bool>,
         cavitated: Vec<bool>,
         factorizations: usize,
-        llt: Llt<usize, f64>,
+        llt: Factor,
         settled: bool,
     ) -> StaticSolution {
         StaticSolution {
@@ -441,9 +539,10 @@ impl Reynolds {
             cavitated,
             factorizations,
             coarse_factorizations: 0,
+            set_updates: 0,
             settled,
             subcell: false,
-            llt,
+            factor: llt,
             woodbury: None,
             port_pressures: Vec::new(),
             orifice_flows: Vec::new(),
@@ -576,8 +675,25 @@ pub fn factorizations_on_this_thread() -> u64 {
     FACTORIZATIONS.with(|c| c.get())
 }
 
+/// `(A + U C U^T)^-1 rhs` (one value per unknown) on the factorization of `A` with the
+/// Woodbury factors of the injection (`C` = `c`), or `A^-1 rhs` without injection.
+fn solve_static(
+    llt: &Factor,
+    woodbury: Option<&Woodbury>,
+    c: &[f64],
+    rhs: Vec<f64>,
+) -> Result<Vec<f64>, ReynoldsError> {
+    let mut cols = vec![rhs];
+    solve_columns(llt, &mut cols);
+    let mut y = cols.pop().expect("one column");
+    if let Some(wb) = woodbury {
+        wb.correct(c, &mut y)?;
+    }
+    Ok(y)
+}
+
 /// Solve each column (one value per unknown) in place with a factorization.
-fn solve_columns(llt: &Llt<usize, f64>, cols: &mut [Vec<f64>]) {
+fn solve_columns(llt: &Factor, cols: &mut [Vec<f64>]) {
     if cols.is_empty() {
         return;
     }

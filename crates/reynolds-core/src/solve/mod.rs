@@ -24,19 +24,22 @@ mod front;
 #[cfg(test)]
 mod injection_tests;
 mod lcp;
+#[cfg(test)]
+mod ordering_bench;
 mod perturb;
 mod rupture;
+mod update;
 
 pub use dense::{DenseOrifice, DenseSystem};
 pub use front::cut_volume_statistics_on_this_thread;
 pub use lcp::factorizations_on_this_thread;
 
 pub use perturb::Perturbation;
+pub use update::DEFAULT_SET_UPDATE;
 
 use crate::assembly::Pattern;
 use crate::grid::{Field, Grid};
 use crate::inject::Woodbury;
-use faer::sparse::linalg::solvers::Llt;
 use std::sync::Arc;
 
 /// Cavitation condition of a static solve.
@@ -77,6 +80,23 @@ pub struct LcpOptions {
     /// [`cut_volume_statistics_on_this_thread`]); takes precedence over `subcell_rupture`. Off
     /// by default (see [`with_cut_volume_rupture_default`]).
     pub cut_volume_rupture: bool,
+    /// One step of iterative refinement after every linear solve of the static problem
+    /// (the residual in the difference form of the fluxes, one more triangular solve). For
+    /// films whose face conductances differ by orders of magnitude (deep recesses, 1e6
+    /// times the land's) fed through held ports: there the forward error of the solve put
+    /// a noise of ~1e-9 of the force on the solution, ~1e-13 after refinement
+    /// (tests/deep_film_refinement.rs). Off by default (it changes other films' results at
+    /// round-off, and their goldens hold near-zero values at that level).
+    pub refine: bool,
+    /// Most nodes by which an active-set step's set may differ from the set of the last
+    /// numeric factorization and still be solved on it, by a capacitance correction of
+    /// those nodes (exact to round-off: the `update` module, tests/set_update.rs); beyond,
+    /// the step is refactored. 0 (the default): a factorization per step. 16
+    /// ([`DEFAULT_SET_UPDATE`]) is what the multirecess closure uses. Off by default only
+    /// because it moves, at round-off, values of other families' goldens that are zero by
+    /// symmetry (cross-couplings of tilting pads with chambers, 1e-7 of the direct ones),
+    /// beyond `compare`'s relative tolerance on them.
+    pub max_set_update: usize,
 }
 
 impl Default for LcpOptions {
@@ -87,6 +107,8 @@ impl Default for LcpOptions {
             return_unsettled: false,
             subcell_rupture: SUBCELL_DEFAULT.with(|c| c.get()),
             cut_volume_rupture: CUT_VOLUME_DEFAULT.with(|c| c.get()),
+            refine: false,
+            max_set_update: 0,
         }
     }
 }
@@ -151,13 +173,16 @@ pub struct StaticSolution {
     /// Factorizations of the coarser grids used to find the starting cavitation set (each
     /// a quarter or half the size of the next finer one).
     pub coarse_factorizations: usize,
+    /// Active-set steps of this grid solved by a correction of an existing factorization
+    /// for a few changed nodes instead of a new factorization (see the `update` module).
+    pub set_updates: usize,
     /// Whether the perturbation solves use the sub-cell rupture boundary
     /// ([`LcpOptions::subcell_rupture`]).
     subcell: bool,
     /// Whether the active set satisfied the complementarity conditions (always true for
     /// Gumbel and unless [`LcpOptions::return_unsettled`] was asked for).
     pub settled: bool,
-    llt: Llt<usize, f64>,
+    factor: update::Factor,
     /// Orifices and ports, with the Woodbury factors of the factored set.
     woodbury: Option<Woodbury>,
     /// Static port pressures (solver units), one per port of the injection.
