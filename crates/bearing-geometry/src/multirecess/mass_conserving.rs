@@ -337,6 +337,8 @@ impl MultirecessModel {
             land_solves: t.solves,
             factorizations: t.fine,
             coarse_factorizations: t.coarse,
+            // The JFO closure refactors every active-set step (no set corrections).
+            set_updates: 0,
             lin,
         }
     }
