@@ -100,6 +100,11 @@ fn without_family_columns(
             || h.starts_with("recess_flow_")
             || h == "supply_flow_m3_per_s"
             || h == "pumping_power_w"
+            // A thermal table's columns (README, "Thermal tables").
+            || matches!(
+                h,
+                "tmax_c" | "tpad_max_c" | "tout_c" | "effective_viscosity_pa_s" | "flow_required_m3_per_s"
+            )
     };
     let keep: Vec<bool> = header.iter().map(|h| !family(h)).collect();
     let pick = |r: Vec<String>| {

@@ -374,12 +374,14 @@ name = "mr"
     assert_eq!(mixed.attribute("equilibrium_axes"), Some("4"));
     assert_rows_equal(&mixed, &sweep(&text(r#""reynolds""#)), 0);
     assert_rows_equal(&mixed, &sweep(&text(r#""gumbel""#)), 1);
-    // JFO is refused for this family, in a list as alone.
-    match tablegen::parse(&text(r#"["reynolds", "jfo"]"#)) {
-        Err(ConfigError::Rule { key, rule }) => {
-            assert_eq!(key, "solver.cavitation");
-            assert!(rule.contains("multirecess"), "{rule}");
-        }
-        other => panic!("{other:?}"),
-    }
+    // JFO beside Swift-Stieber (positive frequencies: a JFO row's damping is Im Z / w): the
+    // JFO rows' cavity angles are declared by the family, NaN on the Swift-Stieber rows.
+    let positive = |c: &str| text(c).replace("frequency-hz = [0.0, 50.0]", "frequency-hz = [50.0]");
+    let mixed = sweep(&positive(r#"["reynolds", "jfo"]"#));
+    assert_rows_equal(&mixed, &sweep(&positive(r#""reynolds""#)), 0);
+    assert_rows_equal(&mixed, &sweep(&positive(r#""jfo""#)), 1);
+    assert!(mixed
+        .quantities
+        .iter()
+        .any(|q| q.name == "cavity_start_deg_1"));
 }

@@ -671,7 +671,7 @@ pub fn check_cavitation(
             } else {
                 format!("bearing.type = \"{kind}\"")
             };
-            format!("is implemented for fixed-geometry journal bearings only (type = \"plain\" with grooves or a partial arc, \"lobed\"), not yet for {what}; use \"reynolds\"")
+            format!("is not implemented yet for {what} (it is for fixed-geometry journal bearings with grooves or a partial arc, passive tilting-pad and passive multirecess bearings); use \"reynolds\"")
         } else {
             why
         };

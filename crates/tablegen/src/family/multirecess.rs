@@ -160,6 +160,15 @@ impl Family for Multirecess {
         Ok(())
     }
 
+    fn model_extras(&self, model: CavitationModel) -> Vec<Extra> {
+        if model != CavitationModel::Jfo {
+            return Vec::new();
+        }
+        (1..=self.bearing.recess_count)
+            .flat_map(|l| cavity_pair(l, [f64::NAN; 2]))
+            .collect()
+    }
+
     fn equilibrium_axes(&self) -> Vec<Axis> {
         if self.supply_pressure_pa.is_empty() {
             return Vec::new();
@@ -434,28 +443,29 @@ fn cavity_extras(
     let solved = |k: usize| if family.mirrored { (n - k) % n } else { k };
     let mut out = Vec::new();
     for k in 0..n {
-        let [a, b] = film.cavities_deg[solved(k)];
-        let l = k + 1;
-        out.push(
-            Extra::new(
-                format!("cavity_start_deg_{l}"),
-                "deg",
-                format!("JFO: angle of the first cavitated node of land {l} (from recess {l} to the next) on the row nearest the mid-plane (the next recess's edge without a cavity there)"),
-                a,
-            )
-            .odd_if(true),
-        );
-        out.push(
-            Extra::new(
-                format!("cavity_end_deg_{l}"),
-                "deg",
-                format!("JFO: angle of the first full-film node after the cavity of land {l} on the row nearest the mid-plane (reformation), or of the next recess's edge"),
-                b,
-            )
-            .odd_if(true),
-        );
+        out.extend(cavity_pair(k + 1, film.cavities_deg[solved(k)]));
     }
     Ok(out)
+}
+
+/// The cavity angles `[start, end]` of land `l` (numbered from 1) as HDF5-only values.
+fn cavity_pair(l: usize, [a, b]: [f64; 2]) -> [Extra; 2] {
+    [
+        Extra::new(
+            format!("cavity_start_deg_{l}"),
+            "deg",
+            format!("JFO: angle of the first cavitated node of land {l} (from recess {l} to the next) on the row nearest the mid-plane (the next recess's edge without a cavity there)"),
+            a,
+        )
+        .odd_if(true),
+        Extra::new(
+            format!("cavity_end_deg_{l}"),
+            "deg",
+            format!("JFO: angle of the first full-film node after the cavity of land {l} on the row nearest the mid-plane (reformation), or of the next recess's edge"),
+            b,
+        )
+        .odd_if(true),
+    ]
 }
 
 /// Smallest recess pressure, relative to the supply, of a point whose flows are reported.
