@@ -86,11 +86,8 @@ fn unsupported_jfo_configs_exit_2_naming_the_key_and_write_nothing() {
             vec!["solver.cavitation", "ungrooved 360-degree", "supply"],
         ),
         (
-            with_jfo("multirecess_orifice.toml"),
-            vec![
-                "solver.cavitation",
-                "not yet for bearing.type = \"multirecess\"",
-            ],
+            with_jfo("multirecess_active.toml"),
+            vec!["solver.cavitation", "not yet with active pockets"],
         ),
         (
             with_jfo("active_tpjb_4pad_lbp.toml"),
