@@ -244,6 +244,11 @@ impl TiltingPadModel {
             return Ok(blk);
         }
         if let (Some(jfo), FilmState::Loaded) = (&self.jfo, state) {
+            if let (Some(pi), Some(inj)) = (&self.injection[i], &inj) {
+                return super::jfo_injected::jfo_injected_block(
+                    &jfo[i], &h, der, pi, inj, warm, ports,
+                );
+            }
             return super::jfo::jfo_block(&jfo[i], &h, der, warm);
         }
         // A uniform film: no static pressure for any cavitation model; its linearization is

@@ -29,16 +29,13 @@ use reynolds_core::{integrate, Cavitation, Edges, LcpOptions};
 impl TiltingPadModel {
     /// Discretize a passive tilting-pad bearing with `grid` nodes per pad for
     /// mass-conserving (JFO) cavitation: every pad's leading edge supplied with full film.
-    /// Bearings with active lubrication (`bearing.active`) are refused (not implemented).
+    /// With active lubrication (`bearing.active`), pads with orifices are solved by
+    /// [`Jfo::solve_injected`] with their ports closed by the valves' static supply, and
+    /// hydraulic chambers keep their ports ([`super::jfo_injected`]).
     pub fn new_mass_conserving(
         bearing: &TiltingPadBearing,
         grid: &GridSpec,
     ) -> Result<TiltingPadModel, GeometryError> {
-        if bearing.active.is_some() {
-            return Err(GeometryError::Invalid(
-                "mass-conserving (JFO) cavitation is not implemented yet for active lubrication ([active])".into(),
-            ));
-        }
         let mut m = TiltingPadModel::new(bearing, grid, Cavitation::SwiftStieber)?;
         let jfo = m
             .solvers
@@ -62,6 +59,11 @@ impl TiltingPadModel {
         sol: &TiltingPadSolution,
     ) -> Result<Vec<JfoSolution>, GeometryError> {
         let jfo = self.jfo_solvers()?;
+        if self.injection.iter().any(|p| p.is_some()) {
+            return Err(GeometryError::Invalid(
+                "pads with injection have injected JFO films: use mass_conserving_pad_films".into(),
+            ));
+        }
         (0..self.bearing.pads.len())
             .map(|i| {
                 let pad = &self.bearing.pads[i];
@@ -342,6 +344,9 @@ impl TiltingPadModel {
         u: &[f64],
         rate: &[f64],
     ) -> Result<Vec<f64>, GeometryError> {
+        if self.injection.iter().any(|p| p.is_some()) {
+            return Ok(self.mass_conserving_forces_with_ports(u, rate, None)?.0);
+        }
         let jfo = self.jfo_solvers()?;
         let nd = self.dofs.len();
         if u.len() != nd || rate.len() != nd {

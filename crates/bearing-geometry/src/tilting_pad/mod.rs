@@ -13,6 +13,8 @@
 //! - [`reduction`]: the pad coordinates condensed per frequency;
 //! - [`jfo`]: mass-conserving (JFO) pad films, their harmonic linearization and cavities
 //!   (docs/jfo-tilting-pad.md);
+//! - [`jfo_injected`]: JFO films of pads with orifices fed by servo valves, their port
+//!   responses (docs/jfo-tilting-pad.md, "Active lubrication");
 //! - [`direct`]: an independent dense check of the actuation's superposition.
 
 pub mod bearing;
@@ -23,6 +25,7 @@ pub mod direct;
 pub mod equilibrium;
 mod injected;
 pub mod jfo;
+pub mod jfo_injected;
 pub mod kinematics;
 mod legacy;
 pub mod model;

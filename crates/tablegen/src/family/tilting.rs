@@ -15,12 +15,12 @@ use crate::table::Axis;
 use crate::whirl::whirl_fixed_point;
 use bearing_geometry::groups;
 use bearing_geometry::stability::{lund_stability, Stability};
-use bearing_geometry::tilting_pad::jfo::{couette_out, trailing_outflow};
+use bearing_geometry::tilting_pad::jfo::couette_out;
+use bearing_geometry::tilting_pad::jfo_injected::PadFilm;
 use bearing_geometry::{
     Dimensionless, GeometryError, Pivot, Reduced, TiltingPadBearing, TiltingPadModel,
     TiltingPadSolution,
 };
-use reynolds_core::jfo::JfoSolution;
 
 /// The mirror image y -> -y of a bearing's pads (each pad keeps its number): a pad from `a`
 /// to `b` with its pivot at `p` becomes one from `-b` to `-a` with its pivot at `-p`.
@@ -128,10 +128,12 @@ impl Family for TiltingPad {
     }
 
     fn mass_conserving(&self) -> Result<(), String> {
-        if self.bearing.active.is_some() {
-            return Err(
-                "is not implemented yet for active lubrication ([active]); use \"reynolds\"".into(),
-            );
+        // Active lubrication: orifices fed by servo valves (injected JFO pads) and hydraulic
+        // chambers (JFO pads, the chambers' ports as for Swift-Stieber); docs/
+        // jfo-tilting-pad.md, "Active lubrication". The lands of a grooved or lobed bearing
+        // with [active] (locked pads) are not validated with JFO.
+        if self.bearing.active.is_some() && self.bearing.lock_tilt {
+            return Err("is not validated yet for the lands of a grooved or lobed bearing with [active] (locked pads); use \"reynolds\"".into());
         }
         Ok(())
     }
@@ -225,6 +227,25 @@ impl PointSolver for TiltingSolver<'_> {
             Target::Eccentricity(e) => model.at_eccentricity(e, newton)?,
             Target::Sommerfeld(s) => model.at_sommerfeld(s, newton)?,
         };
+        if model.is_mass_conserving() && sol.ports.is_some() {
+            // Active lubrication with JFO pads: quasi-static film matrices (the injected
+            // films have no harmonic linearization with the cavity's storage), the gains by
+            // superposition as for Swift-Stieber, and each pad's cavity and outflow.
+            let films = model.mass_conserving_pad_films(&sol)?;
+            let f: usize = films.iter().map(|f| f.factorizations()).sum();
+            let mut row = tilting_row(model, &sol, &point.frequency_ratio, &mut |f| {
+                Ok(sol.reduced(f))
+            })?;
+            crate::actuation::active_rows(
+                model,
+                &sol,
+                self.ctx.gains,
+                &point.frequency_ratio,
+                &mut row,
+            )?;
+            row.extras.extend(jfo_extras(model.bearing(), &films));
+            return Ok((row, sol.factorizations + f));
+        }
         if model.is_mass_conserving() {
             let (row, f) = jfo_row(model, &sol, &point.frequency_ratio)?;
             return Ok((row, sol.factorizations + f));
@@ -400,7 +421,8 @@ fn jfo_row(
         factorizations += loaded;
         Ok(model.mass_conserving_harmonic(sol, &films, f)?.reduced(f))
     })?;
-    row.extras.extend(jfo_extras(model.bearing(), &films));
+    let pads: Vec<PadFilm> = films.into_iter().map(PadFilm::Plain).collect();
+    row.extras.extend(jfo_extras(model.bearing(), &pads));
     Ok((row, factorizations))
 }
 
@@ -417,7 +439,7 @@ fn jfo_row(
 ///   group of `flow_in` (Q / (R C N L)).
 /// - `film_fraction_out_k`: that flow over the Couette flow of a full film through the same
 ///   edge: the mean film fraction carried out (the oil a thermal model mixes).
-pub fn jfo_extras(bearing: &TiltingPadBearing, films: &[JfoSolution]) -> Vec<Extra> {
+pub fn jfo_extras(bearing: &TiltingPadBearing, films: &[PadFilm]) -> Vec<Extra> {
     let mut extras = Vec::new();
     for (k, (s, pad)) in films.iter().zip(&bearing.pads).enumerate() {
         let grid = s.grid();
@@ -432,7 +454,7 @@ pub fn jfo_extras(bearing: &TiltingPadBearing, films: &[JfoSolution]) -> Vec<Ext
         let after = (first..nt).find(|&i| !row[i]).unwrap_or(nt - 1);
         let shift = 360.0 * (pad.start.to_degrees() / 360.0).floor();
         let deg = |i: usize| grid.theta()[i].to_degrees() - shift;
-        let out = trailing_outflow(s);
+        let out = s.trailing_outflow();
         let n = k + 1;
         extras.push(
             Extra::new(
