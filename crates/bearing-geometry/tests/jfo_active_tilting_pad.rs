@@ -205,7 +205,8 @@ fn reformed_films_linearizations_equal_finite_differences() {
     assert!(lu[1] && lu[2], "upper pads not re-forming: {lu:?}");
     let differ = (a.x - j.x).abs().max((a.tilts[1] - j.tilts[1]).abs());
     assert!(differ > 1e-4, "JFO and Swift-Stieber agree to {differ:e}");
-    mass_balance(&jf, &j);
+    let mb = mass_balance(&jf, &j);
+    eprintln!("mass balance {mb:.1e}");
     let u0 = state(&j);
     let nd = u0.len();
     let zero = vec![0.0; nd];
@@ -226,8 +227,8 @@ fn reformed_films_linearizations_equal_finite_differences() {
     };
     // Held at P0, the nonlinear forces equal the closed state's.
     let (q0, pp0, _) = eval(&u0, &zero, &p0);
-    for k in 0..nd {
-        assert!((q0[k] - j.generalized_force[k]).abs() < 1e-9 * j.load());
+    for (a, b) in q0.iter().zip(&j.generalized_force) {
+        assert!((a - b).abs() < 1e-9 * j.load());
     }
     for k in 0..np {
         assert!((pp0[k] - p0[k]).abs() < 1e-9 * p0[k].abs(), "held port {k}");

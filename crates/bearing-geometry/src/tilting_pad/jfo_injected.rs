@@ -31,8 +31,8 @@ use reynolds_core::{integrate, Edges, Injection, Port};
 /// The JFO film of one pad at a state: plain (no orifices, or a passive mode) or injected.
 #[derive(Debug, Clone)]
 pub enum PadFilm {
-    Plain(JfoSolution),
-    Injected(JfoInjectedSolution),
+    Plain(Box<JfoSolution>),
+    Injected(Box<JfoInjectedSolution>),
 }
 
 impl PadFilm {
@@ -224,6 +224,10 @@ pub(super) fn jfo_injected_block(
     })
 }
 
+/// Generalized forces over the coordinates, and per port its pressure and the flow from it
+/// into the films ([`TiltingPadModel::mass_conserving_forces_with_ports`]).
+pub type ForcesWithPorts = (Vec<f64>, Vec<f64>, Vec<f64>);
+
 /// Port conductance, relative to the sum of a pad's orifice conductances, that holds a port
 /// at a prescribed pressure in [`TiltingPadModel::mass_conserving_forces_with_ports`].
 const HOLD: f64 = 1e12;
@@ -246,15 +250,17 @@ impl TiltingPadModel {
                 let pad = &self.bearing.pads[i];
                 let h = pad.film(jfo[i].grid(), sol.x, sol.y, sol.tilts[i], sol.radial[i]);
                 Ok(match self.pad_injection(i) {
-                    Some(inj) => PadFilm::Injected(injected_solve(&jfo[i], &h, None, &inj, None)?),
-                    None => PadFilm::Plain(jfo[i].solve(
+                    Some(inj) => {
+                        PadFilm::Injected(Box::new(injected_solve(&jfo[i], &h, None, &inj, None)?))
+                    }
+                    None => PadFilm::Plain(Box::new(jfo[i].solve(
                         &h,
                         None,
                         &Edges::ambient(),
                         &Supply::flooded(),
                         None,
                         &JfoOptions::default(),
-                    )?),
+                    )?)),
                 })
             })
             .collect()
@@ -273,7 +279,7 @@ impl TiltingPadModel {
         u: &[f64],
         rate: &[f64],
         held: Option<&[f64]>,
-    ) -> Result<(Vec<f64>, Vec<f64>, Vec<f64>), GeometryError> {
+    ) -> Result<ForcesWithPorts, GeometryError> {
         let jfo = self.jfo.as_deref().ok_or_else(|| {
             GeometryError::Invalid(
                 "this tilting-pad model was not built for mass-conserving cavitation".into(),

@@ -421,7 +421,10 @@ fn jfo_row(
         factorizations += loaded;
         Ok(model.mass_conserving_harmonic(sol, &films, f)?.reduced(f))
     })?;
-    let pads: Vec<PadFilm> = films.into_iter().map(PadFilm::Plain).collect();
+    let pads: Vec<PadFilm> = films
+        .into_iter()
+        .map(|f| PadFilm::Plain(Box::new(f)))
+        .collect();
     row.extras.extend(jfo_extras(model.bearing(), &pads));
     Ok((row, factorizations))
 }
