@@ -133,14 +133,18 @@ fn ferron_frene_boncompain_1983_temperatures_and_eccentricities() {
         ] {
             let s = solve(rpm, load, &walls, grid);
             println!(
-                "{rpm} rpm, {load} N, {name}: max bush {:.2} degC (measured {measured}, difference {:+.2} K), max film {:.2}, outlet {:.2}, e = {:.4}, {} Picard",
+                "{rpm} rpm, {load} N, {name}: max bush {:.2} degC (measured {measured}, difference {:+.2} K), max film {:.2}, outlet {:.2}, e = {:.4}, {} Picard, residual {:.1e}, {} frozen nodes at pressure {:.1e}",
                 s.tpad_max_c,
                 s.tpad_max_c - measured,
                 s.tmax_c,
                 s.tout_c,
                 s.point.x.hypot(s.point.y),
-                s.picard_iterations
+                s.picard_iterations,
+                s.picard_residual,
+                s.frozen_nodes,
+                s.frozen_pressure
             );
+            assert!(s.picard_residual <= 1e-9 && s.frozen_pressure <= 1e-5);
             // The measured rise over the supply is 9 K and 18 K; the computed one must be of
             // the same order (within half the measured rise plus the thermocouple's 1 K):
             // a check that the physics is right, not a fit.

@@ -104,15 +104,21 @@ fn beta_zero_gives_the_isoviscous_coefficients_and_the_global_energy_balance() {
     );
     assert!((rise - want).abs() < 1e-9 * want, "rise {rise} vs {want}");
     assert!(rise > 1.0);
-    // The friction power is the shaft's friction: torque (friction integral) times speed.
+    // The shaft's friction power (torque, the full-width friction integral, times speed)
+    // is the dissipation plus the cavitated regions' undissipated Couette shear (the same
+    // integrals discretized differently).
     let (r, c, om) = (op.radius_m, op.clearance_m, op.speed_rad_s);
     let area = r * (2.0 * r * 0.5) / 2.0;
     let shaft = s.point.friction * s.mu_ref_pa_s * om * om * r * r / c * area;
+    let film = s.friction_power_w + s.cavity_shear_w;
     println!(
-        "dissipation {:.4} W, shaft friction {shaft:.4} W",
-        s.friction_power_w
+        "dissipation {:.4} W + cavity shear {:.4} W = {film:.4} W, shaft friction {shaft:.4} W, rel {:.2e}",
+        s.friction_power_w,
+        s.cavity_shear_w,
+        (shaft - film) / shaft
     );
-    assert!((shaft - s.friction_power_w).abs() < 2e-3 * shaft);
+    assert!((shaft - film).abs() < 2e-3 * shaft);
+    assert!(s.cavity_shear_w > 0.0);
 }
 
 /// The balances of one converged point, to `tol` relative.
@@ -258,17 +264,16 @@ fn temperature_field_converges_with_the_grid() {
             s.point.x.hypot(s.point.y),
             s.picard_iterations
         );
+        println!(
+            "  residual {:.2e}, {} frozen nodes at pressure {:.2e}",
+            s.picard_residual, s.frozen_nodes, s.frozen_pressure
+        );
+        assert!(s.picard_residual <= 1e-9 && s.frozen_pressure <= 1e-5);
         tmax.push(s.tmax_c);
         tout.push(s.tout_c);
         ecc.push(s.point.x.hypot(s.point.y));
     }
-    // The mixed outlet temperature (an integral of the field) is grid independent to
-    // 3e-4 of its rise already at 40 x 17 (its differences change sign: not asymptotic).
-    let rise = tout[2] - op.supply_temperature_c;
-    for w in tout.windows(2) {
-        assert!((w[1] - w[0]).abs() < 5e-4 * rise, "Tout {tout:?}");
-    }
-    for (what, v) in [("Tmax", &tmax), ("e", &ecc)] {
+    for (what, v) in [("Tmax", &tmax), ("Tout", &tout), ("e", &ecc)] {
         let (d1, d2) = (v[1] - v[0], v[2] - v[1]);
         let order = (d1 / d2).abs().log2();
         println!("{what}: differences {d1:.4e}, {d2:.4e}, observed order {order:.2}");
@@ -280,13 +285,14 @@ fn temperature_field_converges_with_the_grid() {
     }
 }
 
-/// At 4000 rpm and 8000 N on 30 x 15 nodes a few nodes next to the bearing ends toggle
-/// between full film and rupture as the viscosity moves (the discrete problem has no fixed
-/// point on either side): the relaxation is damped, the iterate converges by its step, and
-/// the residual (the field's jump between the two sets) is reported. The balances of the
-/// reported field still hold; the neighbouring grids converge plainly.
+/// At 4000 rpm and 8000 N on 30 x 15 nodes two nodes next to the bearing ends, on the
+/// unloaded land's reformation, used to toggle between full film and rupture: cavitated,
+/// the full-width Couette shear heated the little oil left (film fraction 0.40) to 6.03
+/// (units of the temperature scale); reformed, 3.85: the temperature had no fixed point.
+/// With the striated film shearing in proportion to its oil, every grid reaches the
+/// tolerance plainly (no halving), the balances hold, and T_max rises with the grid.
 #[test]
-fn a_toggling_cavitation_set_converges_to_the_switching_state() {
+fn the_formerly_toggling_point_converges_plainly_on_every_grid() {
     let lub = Lubricant::iso_vg(IsoGrade::Vg32);
     let mut op = operating(8000.0, 0.7);
     op.speed_rad_s = 4000.0 * std::f64::consts::PI / 30.0;
@@ -302,15 +308,11 @@ fn a_toggling_cavitation_set_converges_to_the_switching_state() {
             )
             .unwrap();
         println!(
-            "{nt} x {nz}: {} iterations, {} halvings, residual {:.2e}, Tmax {:.3} C",
-            s.picard_iterations, s.relaxation_halvings, s.picard_residual, s.tmax_c
+            "{nt} x {nz}: {} iterations, residual {:.2e}, {} frozen nodes at pressure {:.2e}, Tmax {:.3} C",
+            s.picard_iterations, s.picard_residual, s.frozen_nodes, s.frozen_pressure, s.tmax_c
         );
         check_balances(&lub, &op, &s, 1e-6);
-        if nt == 30 {
-            assert!(s.relaxation_halvings > 0 && s.picard_residual < 0.05);
-        } else {
-            assert!(s.relaxation_halvings == 0 && s.picard_residual < 1e-9);
-        }
+        assert!(s.picard_residual < 1e-9 && s.frozen_nodes == 0);
         tmax.push(s.tmax_c);
     }
     assert!(tmax[0] < tmax[1] && tmax[1] < tmax[2], "{tmax:?}");
@@ -415,11 +417,11 @@ fn a_balanced_shaft_takes_no_net_heat() {
     };
     let g = tj.solve(&lub, &op, &given, &p, &n).unwrap();
     println!(
-        "shaft given {ts:.4} degC: Tmax {:.4}, shaft heat {:.3e} W, {} Picard, halvings {} / {}, residual {:.2e} / {:.2e}",
-        g.tmax_c, g.shaft_heat_w, g.picard_iterations, s.relaxation_halvings, g.relaxation_halvings, s.picard_residual, g.picard_residual
+        "shaft given {ts:.4} degC: Tmax {:.4}, shaft heat {:.3e} W, {} Picard, residual {:.2e} / {:.2e}, frozen nodes {} / {}",
+        g.tmax_c, g.shaft_heat_w, g.picard_iterations, s.picard_residual, g.picard_residual, s.frozen_nodes, g.frozen_nodes
     );
-    // Both points converge by their step (a few nodes next to the ends toggle between full
-    // film and rupture here, `relaxation_halvings` > 0): agreement to 1e-4, not round-off.
+    // Both points converge to the Picard tolerance (1e-9 of the rise); the two solves reach
+    // their fixed points from different iterates.
     assert!((g.tmax_c - s.tmax_c).abs() < 1e-4 * (s.tmax_c - 40.0));
     assert!(g.shaft_heat_w.abs() < 1e-4 * g.friction_power_w);
     // Refused: both a temperature and the balance.

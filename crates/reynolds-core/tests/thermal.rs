@@ -259,13 +259,16 @@ fn cavitated_land_with_conducting_walls_balances() {
     for (tb, t) in temp.bush_surface.iter().zip(&temp.t) {
         assert!(*tb <= *t + 1e-12 && *tb >= 0.0);
     }
-    // The dissipation is the shaft's friction power (ambient edges): the same integral
-    // discretized differently, equal to O(dx^2).
+    // The dissipation plus the cavitated region's undissipated Couette shear (the striated
+    // film shears in proportion to its oil) is the shaft's full-width friction power
+    // (ambient edges): the same integral discretized differently, equal to O(dx^2).
+    assert!(flows.undissipated_shear > 0.0);
+    assert!(flows.shear_fraction.iter().all(|f| (0.0..=1.0).contains(f)));
     let power = reynolds_core::integrate::friction(&g, &h, &sol.p);
-    let rel = (temp.dissipation - power).abs() / power;
+    let rel = (temp.dissipation + flows.undissipated_shear - power).abs() / power;
     println!(
-        "land: dissipation {} friction power {power} rel {rel:.2e}",
-        temp.dissipation
+        "land: dissipation {} + cavity shear {} against friction power {power}: rel {rel:.2e}",
+        temp.dissipation, flows.undissipated_shear
     );
     assert!(rel < 1e-2, "dissipation vs friction power {rel}");
 }

@@ -94,8 +94,8 @@ fn thermal_columns_equal_the_direct_solve() {
             .unwrap();
         let d = s.point.dimensionless();
         println!(
-            "{} rpm, {} N: Tmax {:.3}, Tpad {:.3}, Tout {:.3} degC, {} Picard, {} halvings, residual {:.2e}",
-            speeds[r], loads[r], s.tmax_c, s.tpad_max_c, s.tout_c, s.picard_iterations, s.relaxation_halvings, s.picard_residual
+            "{} rpm, {} N: Tmax {:.3}, Tpad {:.3}, Tout {:.3} degC, {} Picard, residual {:.2e}, {} frozen nodes at pressure {:.2e}",
+            speeds[r], loads[r], s.tmax_c, s.tpad_max_c, s.tout_c, s.picard_iterations, s.picard_residual, s.frozen_nodes, s.frozen_pressure
         );
         for (name, want) in [
             ("tmax_c", s.tmax_c),
@@ -120,13 +120,13 @@ fn thermal_columns_equal_the_direct_solve() {
             "load {w} vs {}",
             loads[r]
         );
-        // The friction power column is the variable-viscosity film's.
+        // The friction power column is the variable-viscosity film's full-width shear: the
+        // dissipation plus the cavitated regions' undissipated shear (to the discretization).
         let p = t.value("friction_power_w", r).unwrap();
-        assert!(
-            (p - s.friction_power_w).abs() < 1e-3 * p,
-            "{p} vs {}",
-            s.friction_power_w
-        );
+        let film = s.friction_power_w + s.cavity_shear_w;
+        assert!((p - film).abs() < 1e-3 * p, "{p} vs {film}");
+        assert_eq!(t.value("cavity_shear_w", r).unwrap(), s.cavity_shear_w);
+        assert_eq!(t.value("frozen_pressure", r).unwrap(), s.frozen_pressure);
     }
     let attrs: Vec<&str> = t.attributes.iter().map(|(k, _)| k.as_str()).collect();
     for a in [

@@ -15,6 +15,12 @@
 //! 4. Aitken's dynamic relaxation (Irons-Tuck) of all the lands' temperatures together;
 //! 5. stop when the temperature changes by less than `tol` times its largest rise.
 //!
+//! If the Reynolds cavitation set still changes after [`TOGGLE_AFTER`] iterations (a
+//! reformation node switching between full film and rupture), the energy equation's set is
+//! frozen (the union of the sets from then on) and checked at convergence: the nodes it has
+//! cavitated but the solve full film hold at most [`FROZEN_PRESSURE_TOL`] of the largest
+//! pressure, or the point is not converged (docs/thermal.md).
+//!
 //! Mixing at the groove ahead of land `k`: the oil leaving land `k - 1` through its trailing
 //! edge (flow `Q_tr`, mixed temperature `T_tr`) is carried over with the fraction
 //! `lambda` (capped at the land's inflow); the supply at `T_supply` makes up the rest of the
@@ -33,7 +39,9 @@ use crate::groups::sommerfeld_of_load;
 use crate::journal::{Model, PointSolution, WarmStart};
 use crate::newton::NewtonOptions;
 use reynolds_core::grid::{Field, Grid};
-use reynolds_core::thermal::{film_flows, Bush, EnergySolver, FilmFlows, Temperature, Walls};
+use reynolds_core::thermal::{
+    film_flows_with_set, Bush, EnergySolver, FilmFlows, Temperature, Walls,
+};
 use reynolds_core::StaticSolution;
 
 /// The operating point of a thermal journal bearing (SI).
@@ -106,32 +114,44 @@ pub struct ThermalJournalSolution {
     pub tout_c: f64,
     /// Mean viscosity over the full-film (load-carrying) nodes, area-weighted.
     pub effective_viscosity_pa_s: f64,
-    /// Viscous dissipation of the films (W): the friction power.
+    /// Viscous dissipation of the films (W), the energy equation's source: the shaft's
+    /// friction power (the full-width shear of `point.friction`) less `cavity_shear_w`.
     pub friction_power_w: f64,
     /// Fresh supply the lands take (m^3/s).
     pub flow_required_m3_per_s: f64,
     /// Heat conducted into the shaft and into the bush (W).
     pub shaft_heat_w: f64,
     pub bush_heat_w: f64,
+    /// The Couette shear power of the cavitated regions that the striated films do not
+    /// dissipate (W): the shaft friction power (full-width shear, the project's friction
+    /// convention) minus `friction_power_w`.
+    pub cavity_shear_w: f64,
     pub picard_iterations: usize,
     /// Numeric Cholesky factorizations (fine grid), energy column sweeps, and energy solves
     /// that fell back to the sparse LU.
     pub reynolds_factorizations: usize,
     pub energy_sweeps: usize,
     pub energy_factorizations: usize,
-    /// Times the relaxation was halved, from the first change of the cavitation set after
-    /// [`TOGGLE_AFTER`] iterations on (0: a plain Aitken-accelerated convergence).
-    pub relaxation_halvings: usize,
-    /// The last Picard residual `max |T_new - T| / max |T - T_supply|`: below the tolerance
-    /// for a plain convergence; with halvings, the jump of the field between the two
-    /// cavitation sets it switches between (the iterate converged by its step).
+    /// Nodes the energy equation treats as striated film (cavitated) while the converged
+    /// Reynolds solve has them full film: the energy equation's cavitation set is frozen
+    /// (the union of the sets seen from then on) once the set still changes after
+    /// [`TOGGLE_AFTER`] iterations (0: no frozen set, or a frozen set equal to the solve's).
+    pub frozen_nodes: usize,
+    /// The largest pressure at those nodes relative to the land's largest pressure (0 with
+    /// none): the consistency of the frozen set, below [`FROZEN_PRESSURE_TOL`].
+    pub frozen_pressure: f64,
+    /// The last Picard residual `max |T_new - T| / max |T - T_supply|` (below the tolerance).
     pub picard_residual: f64,
     /// The shaft's temperature (given, or balanced); `None`: adiabatic shaft.
     pub shaft_temperature_c: Option<f64>,
 }
 
-/// Iterations after which a change of the cavitation set damps the relaxation.
+/// Iterations after which a change of the cavitation set freezes the energy equation's set.
 pub const TOGGLE_AFTER: usize = 10;
+
+/// Largest pressure, relative to the land's largest, at a node of the frozen set that the
+/// Reynolds solve has full film: above it the point is refused as not converged.
+pub const FROZEN_PRESSURE_TOL: f64 = 1e-5;
 
 /// One land's energy at the current flows: the field's response to its inlet temperature.
 struct LandEnergy {
@@ -191,6 +211,47 @@ pub fn mix_around(c: &[f64], a: &[f64], b: &[f64]) -> Result<Vec<f64>, GeometryE
     }
     let t0 = c[0] * (a[n - 1] + b[n - 1] * u[n - 1]) / den;
     Ok((0..n).map(|k| u[k] + v[k] * t0).collect())
+}
+
+/// The energy equation's cavitation sets after an iteration whose Reynolds sets are `set`:
+/// once frozen, the union with `set`; frozen (the union of the last two) when `late` and
+/// the set changed; otherwise none (the solve's own sets).
+fn freeze(
+    frozen: Option<Vec<Vec<bool>>>,
+    prev: Option<&Vec<Vec<bool>>>,
+    set: &[Vec<bool>],
+    late: bool,
+) -> Option<Vec<Vec<bool>>> {
+    let union = |a: &[Vec<bool>]| -> Vec<Vec<bool>> {
+        a.iter()
+            .zip(set)
+            .map(|(x, y)| x.iter().zip(y).map(|(p, q)| *p || *q).collect())
+            .collect()
+    };
+    match (frozen, prev) {
+        (Some(f), _) => Some(union(&f)),
+        (None, Some(p)) if late && p.as_slice() != set => Some(union(p)),
+        _ => None,
+    }
+}
+
+/// Nodes of the frozen sets that the solves have full film, and their largest pressure
+/// relative to their land's largest.
+fn frozen_consistency(films: &[StaticSolution], frozen: Option<&[Vec<bool>]>) -> (usize, f64) {
+    let Some(sets) = frozen else {
+        return (0, 0.0);
+    };
+    let (mut nodes, mut worst) = (0, 0.0f64);
+    for (f, set) in films.iter().zip(sets) {
+        let pmax = f.p.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        for (m, (&fc, &sc)) in set.iter().zip(&f.cavitated).enumerate() {
+            if fc && !sc {
+                nodes += 1;
+                worst = worst.max(f.p[m].abs() / pmax.max(f64::MIN_POSITIVE));
+            }
+        }
+    }
+    (nodes, worst)
 }
 
 /// Friction integral with the viscosity ratio: `sum (m/h + (h/2) dp/dtheta) dA`, the
@@ -332,14 +393,16 @@ impl ThermalJournal {
         &self,
         frozen: &Model,
         films: &[StaticSolution],
+        sets: &[Vec<bool>],
         walls: &Walls,
     ) -> Result<Vec<LandEnergy>, GeometryError> {
         frozen
             .domain_solvers()
             .zip(films)
             .zip(&self.energy)
-            .map(|(((_, solver), sol), energy)| {
-                let flows = film_flows(solver, sol)?;
+            .zip(sets)
+            .map(|((((_, solver), sol), energy), set)| {
+                let flows = film_flows_with_set(solver, sol, set)?;
                 let film = sol.film().clone();
                 let t0 = energy.solve(&flows, &film, walls, 0.0)?;
                 let t1 = energy.solve(&flows, &film, walls, 1.0)?;
@@ -403,10 +466,11 @@ impl ThermalJournal {
         &self,
         frozen: &Model,
         films: &[StaticSolution],
+        sets: &[Vec<bool>],
         wall: &Walls,
         carry_over: f64,
     ) -> Result<EnergyStep, GeometryError> {
-        let lands = self.land_energy(frozen, films, wall)?;
+        let lands = self.land_energy(frozen, films, sets, wall)?;
         let (t_in, shares) = self.mixing(&lands, carry_over)?;
         let (mut sweeps, mut lu) = (0, 0);
         let mut fields = Vec::with_capacity(lands.len());
@@ -434,6 +498,7 @@ impl ThermalJournal {
         &self,
         frozen: &Model,
         films: &[StaticSolution],
+        sets: &[Vec<bool>],
         wall: &Walls,
         carry_over: f64,
     ) -> Result<EnergyStep, GeometryError> {
@@ -442,7 +507,7 @@ impl ThermalJournal {
                 shaft: Some(s),
                 ..*wall
             };
-            self.energy_step(frozen, films, &w, carry_over)
+            self.energy_step(frozen, films, sets, &w, carry_over)
         };
         let heat = |st: &EnergyStep| st.fields.iter().map(|f| f.shaft_heat).sum::<f64>();
         let (s0, s1) = (at(0.0)?, at(1.0)?);
@@ -490,7 +555,7 @@ impl ThermalJournal {
         let (mut omega, mut prev_res) = (picard.relaxation, None::<Vec<f64>>);
         let (mut nsweep, mut nlu) = (0, 0);
         let mut last_change = f64::NAN;
-        let (mut prev_set, mut damped) = (None::<Vec<bool>>, 0);
+        let (mut prev_set, mut frozen_set) = (None::<Vec<Vec<bool>>>, None::<Vec<Vec<bool>>>);
         let mut warm: Option<WarmStart> = None;
         for it in 1..=picard.max_iterations {
             let ratios: Vec<Vec<f64>> = temps
@@ -507,10 +572,19 @@ impl ThermalJournal {
             let films = frozen.film_solutions(q.0, q.1, warm.as_ref())?;
             warm = Some(films.iter().map(|f| f.active_set().to_vec()).collect());
             nfac += sol.factorizations + films.iter().map(|f| f.factorizations).sum::<usize>();
+            // A cavitation set that still changes late in the iteration (a node at a
+            // reformation switching between full film and rupture as the viscosity moves:
+            // reformed, it draws fresh oil, so its temperature jumps and the discrete problem
+            // has no fixed point on either side) freezes the energy equation's set: the
+            // union of the sets seen from then on. Checked at convergence.
+            let set: Vec<Vec<bool>> = films.iter().map(|f| f.cavitated.clone()).collect();
+            frozen_set = freeze(frozen_set, prev_set.as_ref(), &set, it > TOGGLE_AFTER);
+            prev_set = Some(set);
+            let sets = frozen_set.as_ref().or(prev_set.as_ref()).expect("set");
             let step = if walls.shaft_balanced {
-                self.balanced_step(&frozen, &films, &wall, op.carry_over)?
+                self.balanced_step(&frozen, &films, sets, &wall, op.carry_over)?
             } else {
-                self.energy_step(&frozen, &films, &wall, op.carry_over)?
+                self.energy_step(&frozen, &films, sets, &wall, op.carry_over)?
             };
             nsweep += step.sweeps;
             nlu += step.lu;
@@ -528,22 +602,18 @@ impl ThermalJournal {
             let change = res.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             let rise = new.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             last_change = change / rise.max(f64::MIN_POSITIVE);
-            // A cavitation set that keeps changing late in the iteration (nodes that toggle
-            // between full film and rupture as the viscosity moves: a discrete switch with no
-            // fixed point on either side) turns Aitken off and from then on halves the
-            // relaxation at every iteration: the temperature converges to the switching state.
-            let set: Vec<bool> = films
-                .iter()
-                .flat_map(|f| f.cavitated.iter().copied())
-                .collect();
-            if damped > 0 || (it > TOGGLE_AFTER && prev_set.as_ref().is_some_and(|p| *p != set)) {
-                damped += 1;
-                omega = 0.5 * omega.min(picard.relaxation);
-            }
-            prev_set = Some(set);
-            // Damped, the iterate converges by its step; the residual stays (reported).
-            let step = if damped > 0 { omega * change } else { change };
-            if step <= picard.tol * rise.max(f64::MIN_POSITIVE) {
+            if change <= picard.tol * rise.max(f64::MIN_POSITIVE) {
+                let (nodes, pressure) = frozen_consistency(&films, frozen_set.as_deref());
+                if pressure > FROZEN_PRESSURE_TOL {
+                    return Err(GeometryError::NotConverged {
+                        target: format!(
+                            "thermal journal bearing, {} N at {} rad/s: the frozen cavitation set holds a pressure {pressure:.2e} of the largest at {nodes} nodes",
+                            op.load_n, op.speed_rad_s
+                        ),
+                        residual: last_change,
+                        iterations: it,
+                    });
+                }
                 let ctx = Converged {
                     op,
                     mu_ref,
@@ -566,12 +636,13 @@ impl ThermalJournal {
                 out.reynolds_factorizations = nfac;
                 out.energy_sweeps = nsweep;
                 out.energy_factorizations = nlu;
-                out.relaxation_halvings = damped;
+                out.frozen_nodes = nodes;
+                out.frozen_pressure = pressure;
                 out.picard_residual = last_change;
                 out.shaft_temperature_c = shaft_bar.map(|sb| ts + dt0 * sb);
                 return Ok(out);
             }
-            if picard.aitken && damped == 0 {
+            if picard.aitken {
                 if let Some(prev) = &prev_res {
                     let (mut num, mut den) = (0.0, 0.0);
                     for (r1, r0) in res.iter().zip(prev) {
@@ -636,6 +707,7 @@ impl Converged<'_> {
         let (mut mu_area, mut full_area) = (0.0, 0.0);
         let (mut heat_out, mut flow_out) = (0.0, 0.0);
         let (mut diss, mut shaft, mut bush, mut supply_total) = (0.0, 0.0, 0.0, 0.0);
+        let mut cavity = 0.0;
         let mut out_lands = Vec::with_capacity(n);
         for (k, ((l, t), sol)) in lands.iter().zip(fields).zip(films).enumerate() {
             let g = sol.grid();
@@ -666,6 +738,7 @@ impl Converged<'_> {
             diss += t.dissipation;
             shaft += t.shaft_heat;
             bush += t.bush_heat;
+            cavity += l.flows.undissipated_shear;
             supply_total += supply;
             let tmax = t.t.iter().copied().fold(f64::MIN, f64::max);
             let tpad = t.bush_surface.iter().copied().fold(f64::MIN, f64::max);
@@ -701,12 +774,14 @@ impl Converged<'_> {
             flow_required_m3_per_s: supply_total * flow_unit,
             shaft_heat_w: shaft * heat_unit,
             bush_heat_w: bush * heat_unit,
+            cavity_shear_w: cavity * heat_unit,
             lands: out_lands,
             picard_iterations: 0,
             reynolds_factorizations: 0,
             energy_sweeps: 0,
             energy_factorizations: 0,
-            relaxation_halvings: 0,
+            frozen_nodes: 0,
+            frozen_pressure: 0.0,
             picard_residual: 0.0,
             shaft_temperature_c: None,
         }

@@ -39,8 +39,10 @@
 //! `rho c Omega R^2 / k` is of order 10^5 to 10^7). Dissipation: the Couette
 //! part `m_P / h_P` at the node times its area; the Poiseuille part face by face,
 //! `g_f (p_P - p_nb)^2 / 12` (the dissipation of the dual cell of the face), half to each
-//! node. In the cavitated region the Couette shear is counted over the full width (the
-//! convention of the project's friction, PHYSICS.md).
+//! node. In the cavitated region the striated film shears in proportion to the oil it holds:
+//! the Couette term times the node's shear fraction `F_arriving / (hb dz / 2)` clipped to
+//! [0, 1] ([`FilmFlows::shear_fraction`]); the project's friction keeps the full-width shear
+//! (PHYSICS.md), the difference is [`FilmFlows::undissipated_shear`].
 //!
 //! # Cavitated region (Swift-Stieber)
 //!
@@ -69,4 +71,4 @@ mod energy;
 mod flows;
 
 pub use energy::{Bush, EnergySolver, Temperature, Walls};
-pub use flows::{film_flows, FilmFlows};
+pub use flows::{film_flows, film_flows_with_set, FilmFlows};

@@ -103,7 +103,7 @@ impl Family for ThermalJournalFamily {
             ("thermal_walls".into(), walls_text(&s.walls)),
             (
                 "thermal_convention".into(),
-                "film-averaged energy equation per land (first-order upwind, docs/thermal.md); groove mixing of the supply with the carry-over of the previous land's trailing oil; viscosity reference (the groups' mu) at the supply temperature; coefficients with the temperature field frozen at the equilibrium; friction and flows of the variable-viscosity film; full-width grids (no mid-plane symmetry)".into(),
+                "film-averaged energy equation per land (first-order upwind, docs/thermal.md); groove mixing of the supply with the carry-over of the previous land's trailing oil; the striated film of a cavitated region dissipates in proportion to its oil (the friction keeps the full-width shear; the difference is cavity_shear_w); the energy equation's cavitation set frozen if the Reynolds set still changes after 10 Picard iterations (checked: frozen_pressure); viscosity reference (the groups' mu) at the supply temperature; coefficients with the temperature field frozen at the equilibrium; friction and flows of the variable-viscosity film; full-width grids (no mid-plane symmetry)".into(),
             ),
         ]
     }
@@ -233,8 +233,14 @@ fn extras(s: &ThermalJournalSolution) -> Vec<Extra> {
     e.push(Extra::new(
         "dissipation_w".into(),
         "W",
-        "viscous dissipation of the films (the energy equation's source; equals friction_power_w to the discretization)".into(),
+        "viscous dissipation of the films (the energy equation's source; the striated film of a cavitated region shears in proportion to its oil)".into(),
         s.friction_power_w,
+    ));
+    e.push(Extra::new(
+        "cavity_shear_w".into(),
+        "W",
+        "full-width Couette shear power of the cavitated regions not dissipated by the striated film: friction_power_w (full-width shear, the friction convention) = dissipation_w + cavity_shear_w to the discretization".into(),
+        s.cavity_shear_w,
     ));
     e.push(Extra::new(
         "shaft_heat_w".into(),
@@ -265,14 +271,20 @@ fn extras(s: &ThermalJournalSolution) -> Vec<Extra> {
     e.push(Extra::new(
         "picard_residual".into(),
         "1",
-        "last Picard residual max|T_new - T| / max|T - T_supply| (below 1e-9, or the jump between two cavitation sets the point switches between when relaxation_halvings > 0)".into(),
+        "last Picard residual max|T_new - T| / max|T - T_supply| (below 1e-9)".into(),
         s.picard_residual,
     ));
     e.push(Extra::new(
-        "relaxation_halvings".into(),
+        "frozen_nodes".into(),
         "1",
-        "halvings of the temperature relaxation after the cavitation set kept changing (0: plain convergence)".into(),
-        s.relaxation_halvings as f64,
+        "nodes the energy equation treats as cavitated (a frozen cavitation set, docs/thermal.md) while the Reynolds solve has them full film (0: none)".into(),
+        s.frozen_nodes as f64,
+    ));
+    e.push(Extra::new(
+        "frozen_pressure".into(),
+        "1",
+        "largest pressure at those nodes relative to the land's largest (below 1e-5, else the point fails)".into(),
+        s.frozen_pressure,
     ));
     e
 }
