@@ -32,17 +32,26 @@
 //! equilibrium: **temperature (viscosity) frozen**, the usual THD convention. The friction
 //! and the flows are those of the variable-viscosity film.
 
+mod finish;
+mod frozen_set;
+mod mixing;
+mod setup;
+
+pub use mixing::mix_around;
+
 use super::land::{PicardOptions, ThermalWalls};
 use super::lubricant::Lubricant;
 use crate::error::GeometryError;
 use crate::groups::sommerfeld_of_load;
 use crate::journal::{Model, PointSolution, WarmStart};
 use crate::newton::NewtonOptions;
-use reynolds_core::grid::{Field, Grid};
-use reynolds_core::thermal::{
-    film_flows_with_set, Bush, EnergySolver, FilmFlows, Temperature, Walls,
-};
+use finish::Converged;
+use frozen_set::{freeze, frozen_consistency};
+use mixing::trailing;
+use reynolds_core::grid::Field;
+use reynolds_core::thermal::{film_flows_with_set, EnergySolver, FilmFlows, Temperature, Walls};
 use reynolds_core::StaticSolution;
+use setup::{check_operating, check_walls, dimensionless_walls};
 
 /// The operating point of a thermal journal bearing (SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -177,171 +186,6 @@ struct EnergyStep {
     shaft: Option<f64>,
     sweeps: usize,
     lu: usize,
-}
-
-/// Heat carried through the trailing edge (last column) by `t`.
-fn trailing(g: &Grid, flows: &FilmFlows, t: &[f64]) -> (f64, f64) {
-    let nt = g.nt();
-    (0..g.nz())
-        .map(|j| g.idx(nt - 1, j))
-        .filter(|&m| flows.external[m] > 0.0)
-        .fold((0.0, 0.0), |(q, h), m| {
-            (q + flows.external[m], h + flows.external[m] * t[m])
-        })
-}
-
-/// The inlet temperatures of the lands (dimensionless, supply at 0) with land `k` fed by
-/// the carry-over of land `k - 1` (cyclic): `t_k = c_k (a_{k-1} + b_{k-1} t_{k-1})`, `a + b t`
-/// the trailing-edge temperature of a land at inlet temperature `t`, `c_k` the carried
-/// share of land `k`'s inflow. Solved around the cycle (affine in `t_0`).
-pub fn mix_around(c: &[f64], a: &[f64], b: &[f64]) -> Result<Vec<f64>, GeometryError> {
-    let n = c.len();
-    let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
-    v[0] = 1.0;
-    for k in 1..n {
-        u[k] = c[k] * (a[k - 1] + b[k - 1] * u[k - 1]);
-        v[k] = c[k] * b[k - 1] * v[k - 1];
-    }
-    let den = 1.0 - c[0] * b[n - 1] * v[n - 1];
-    if !(den > 1e-12) {
-        return Err(GeometryError::Invalid(format!(
-            "carry-over feeds back all the heat (loop gain {})",
-            1.0 - den
-        )));
-    }
-    let t0 = c[0] * (a[n - 1] + b[n - 1] * u[n - 1]) / den;
-    Ok((0..n).map(|k| u[k] + v[k] * t0).collect())
-}
-
-/// The energy equation's cavitation sets after an iteration whose Reynolds sets are `set`:
-/// once frozen, the union with `set`; frozen (the union of the last two) when `late` and
-/// the set changed; otherwise none (the solve's own sets).
-fn freeze(
-    frozen: Option<Vec<Vec<bool>>>,
-    prev: Option<&Vec<Vec<bool>>>,
-    set: &[Vec<bool>],
-    late: bool,
-) -> Option<Vec<Vec<bool>>> {
-    let union = |a: &[Vec<bool>]| -> Vec<Vec<bool>> {
-        a.iter()
-            .zip(set)
-            .map(|(x, y)| x.iter().zip(y).map(|(p, q)| *p || *q).collect())
-            .collect()
-    };
-    match (frozen, prev) {
-        (Some(f), _) => Some(union(&f)),
-        (None, Some(p)) if late && p.as_slice() != set => Some(union(p)),
-        _ => None,
-    }
-}
-
-/// Nodes of the frozen sets that the solves have full film, and their largest pressure
-/// relative to their land's largest.
-fn frozen_consistency(films: &[StaticSolution], frozen: Option<&[Vec<bool>]>) -> (usize, f64) {
-    let Some(sets) = frozen else {
-        return (0, 0.0);
-    };
-    let (mut nodes, mut worst) = (0, 0.0f64);
-    for (f, set) in films.iter().zip(sets) {
-        let pmax = f.p.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        for (m, (&fc, &sc)) in set.iter().zip(&f.cavitated).enumerate() {
-            if fc && !sc {
-                nodes += 1;
-                worst = worst.max(f.p[m].abs() / pmax.max(f64::MIN_POSITIVE));
-            }
-        }
-    }
-    (nodes, worst)
-}
-
-/// Friction integral with the viscosity ratio: `sum (m/h + (h/2) dp/dtheta) dA`, the
-/// formula of `reynolds_core::integrate::friction` (equal to it bit for bit at `m = 1`).
-fn viscous_friction(grid: &Grid, h: &Field, p: &[f64], ratio: Option<&[f64]>) -> f64 {
-    let nt = grid.nt();
-    let mut s = 0.0;
-    for j in 0..grid.nz() {
-        for i in 0..nt {
-            let m = grid.idx(i, j);
-            let hp = h.node[m];
-            let pe = if i + 1 < nt {
-                0.5 * (p[m] + p[grid.idx(i + 1, j)])
-            } else {
-                p[m]
-            };
-            let pw = if i > 0 {
-                0.5 * (p[m] + p[grid.idx(i - 1, j)])
-            } else {
-                p[m]
-            };
-            let mu = ratio.map_or(1.0, |r| r[m]);
-            s += mu * grid.area(i, j) / hp + 0.5 * hp * (pe - pw) * grid.dz(j);
-        }
-    }
-    s
-}
-
-/// The walls in the energy equation's units.
-fn dimensionless_walls(
-    lub: &Lubricant,
-    op: &JournalOperating,
-    walls: &ThermalWalls,
-    dt0: f64,
-) -> Walls {
-    let (rho, cp, k) = (
-        lub.density_kg_m3,
-        lub.specific_heat_j_per_kg_k,
-        lub.conductivity_w_per_m_k,
-    );
-    let (c, om, ts) = (op.clearance_m, op.speed_rad_s, op.supply_temperature_c);
-    let bar = |t_c: f64| (t_c - ts) / dt0;
-    Walls {
-        kappa: k / (rho * cp * om * c * c),
-        shaft: walls.shaft_temperature_c.map(bar),
-        bush: walls.bush.map(|b| Bush {
-            resistance: rho
-                * cp
-                * om
-                * c
-                * (b.thickness_m / b.conductivity_w_per_m_k + 1.0 / b.outer_htc_w_per_m2_k),
-            ambient: bar(b.ambient_c),
-        }),
-    }
-}
-
-fn check_walls(w: &ThermalWalls) -> Result<(), GeometryError> {
-    if w.shaft_balanced && w.shaft_temperature_c.is_some() {
-        return Err(GeometryError::Invalid(
-            "give the shaft a temperature or balance it, not both".into(),
-        ));
-    }
-    Ok(())
-}
-
-fn check_operating(op: &JournalOperating) -> Result<(), GeometryError> {
-    for (v, what) in [
-        (op.radius_m, "radius"),
-        (op.clearance_m, "clearance"),
-        (op.speed_rad_s, "speed"),
-        (op.load_n, "load"),
-    ] {
-        if !(v > 0.0) || !v.is_finite() {
-            return Err(GeometryError::Invalid(format!(
-                "{what} must be positive, got {v}"
-            )));
-        }
-    }
-    if !(0.0..1.0).contains(&op.carry_over) {
-        return Err(GeometryError::Invalid(format!(
-            "carry-over must lie in [0, 1), got {}",
-            op.carry_over
-        )));
-    }
-    if !op.supply_temperature_c.is_finite() {
-        return Err(GeometryError::Invalid(
-            "supply temperature must be finite".into(),
-        ));
-    }
-    Ok(())
 }
 
 impl ThermalJournal {
@@ -671,119 +515,5 @@ impl ThermalJournal {
             residual: last_change,
             iterations: picard.max_iterations,
         })
-    }
-}
-
-/// The scales of a converged point.
-struct Converged<'a> {
-    op: &'a JournalOperating,
-    mu_ref: f64,
-    dt0: f64,
-    area: f64,
-    len: f64,
-}
-
-impl Converged<'_> {
-    #[allow(clippy::too_many_arguments)]
-    fn finish(
-        &self,
-        mut point: PointSolution,
-        frozen: Model,
-        films: &[StaticSolution],
-        lands: &[LandEnergy],
-        fields: Vec<Temperature>,
-        t_in: &[f64],
-        shares: &[f64],
-        ratios: Vec<Vec<f64>>,
-        feeder: &[usize],
-    ) -> ThermalJournalSolution {
-        let (r, c, om) = (self.op.radius_m, self.op.clearance_m, self.op.speed_rad_s);
-        let ts = self.op.supply_temperature_c;
-        let to_c = |tb: f64| ts + self.dt0 * tb;
-        let flow_unit = om * r * c * self.len / 2.0;
-        let heat_unit = self.mu_ref * om * om * r * r / c * self.area;
-        let n = lands.len();
-        let (mut friction, mut flow_in, mut flow_side) = (0.0, 0.0, 0.0);
-        let (mut mu_area, mut full_area) = (0.0, 0.0);
-        let (mut heat_out, mut flow_out) = (0.0, 0.0);
-        let (mut diss, mut shaft, mut bush, mut supply_total) = (0.0, 0.0, 0.0, 0.0);
-        let mut cavity = 0.0;
-        let mut out_lands = Vec::with_capacity(n);
-        for (k, ((l, t), sol)) in lands.iter().zip(fields).zip(films).enumerate() {
-            let g = sol.grid();
-            let ratio = &ratios[k];
-            friction += viscous_friction(g, sol.film(), &sol.p, Some(ratio));
-            let nft = g.n_theta_faces();
-            let lead: f64 = (0..g.nz()).map(|j| l.flows.face_t[j * nft]).sum();
-            let (q_tr, h_tr) = trailing(g, &l.flows, &t.t);
-            flow_in += lead;
-            flow_side += t.outflow - q_tr;
-            for (m, &cav) in sol.cavitated.iter().enumerate() {
-                if !cav {
-                    let a = g.area(m % g.nt(), m / g.nt());
-                    mu_area += ratio[m] * a;
-                    full_area += a;
-                }
-            }
-            let prev = feeder[k];
-            let carried = shares[k] * l.q_in;
-            let supply = l.q_in - carried;
-            let prev_tr = if lands[prev].q_tr > 0.0 {
-                (lands[prev].heat_tr0 + lands[prev].heat_tr1 * t_in[prev]) / lands[prev].q_tr
-            } else {
-                0.0
-            };
-            heat_out += t.convected_out - carried * prev_tr;
-            flow_out += t.outflow - carried;
-            diss += t.dissipation;
-            shaft += t.shaft_heat;
-            bush += t.bush_heat;
-            cavity += l.flows.undissipated_shear;
-            supply_total += supply;
-            let tmax = t.t.iter().copied().fold(f64::MIN, f64::max);
-            let tpad = t.bush_surface.iter().copied().fold(f64::MIN, f64::max);
-            out_lands.push(LandThermal {
-                temperature_c: t.t.iter().map(|&x| to_c(x)).collect(),
-                bush_surface_c: t.bush_surface.iter().map(|&x| to_c(x)).collect(),
-                viscosity_ratio: ratio.clone(),
-                inlet_temperature_c: to_c(t_in[k]),
-                trailing_temperature_c: to_c(if q_tr > 0.0 { h_tr / q_tr } else { t_in[k] }),
-                tmax_c: to_c(tmax),
-                tpad_max_c: to_c(tpad),
-                inflow_m3_per_s: l.q_in * flow_unit,
-                carried_m3_per_s: carried * flow_unit,
-                supply_m3_per_s: supply * flow_unit,
-                trailing_m3_per_s: q_tr * flow_unit,
-                balance: t,
-            });
-        }
-        point.friction = friction;
-        point.flow_in = flow_in;
-        point.flow_side = flow_side;
-        let max = |f: fn(&LandThermal) -> f64| out_lands.iter().map(f).fold(f64::MIN, f64::max);
-        ThermalJournalSolution {
-            point,
-            frozen,
-            mu_ref_pa_s: self.mu_ref,
-            delta_t0_k: self.dt0,
-            tmax_c: max(|l| l.tmax_c),
-            tpad_max_c: max(|l| l.tpad_max_c),
-            tout_c: to_c(heat_out / flow_out),
-            effective_viscosity_pa_s: self.mu_ref * mu_area / full_area,
-            friction_power_w: diss * heat_unit,
-            flow_required_m3_per_s: supply_total * flow_unit,
-            shaft_heat_w: shaft * heat_unit,
-            bush_heat_w: bush * heat_unit,
-            cavity_shear_w: cavity * heat_unit,
-            lands: out_lands,
-            picard_iterations: 0,
-            reynolds_factorizations: 0,
-            energy_sweeps: 0,
-            energy_factorizations: 0,
-            frozen_nodes: 0,
-            frozen_pressure: 0.0,
-            picard_residual: 0.0,
-            shaft_temperature_c: None,
-        }
     }
 }
