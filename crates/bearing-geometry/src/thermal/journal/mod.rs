@@ -15,6 +15,12 @@
 //! 4. Aitken's dynamic relaxation (Irons-Tuck) of all the lands' temperatures together;
 //! 5. stop when the temperature changes by less than `tol` times its largest rise.
 //!
+//! If the Reynolds cavitation set still changes after [`TOGGLE_AFTER`] iterations (a
+//! reformation node switching between full film and rupture), the energy equation's set is
+//! frozen (the union of the sets from then on) and checked at convergence: the nodes it has
+//! cavitated but the solve full film hold at most [`FROZEN_PRESSURE_TOL`] of the largest
+//! pressure, or the point is not converged (docs/thermal.md).
+//!
 //! Mixing at the groove ahead of land `k`: the oil leaving land `k - 1` through its trailing
 //! edge (flow `Q_tr`, mixed temperature `T_tr`) is carried over with the fraction
 //! `lambda` (capped at the land's inflow); the supply at `T_supply` makes up the rest of the
@@ -26,15 +32,26 @@
 //! equilibrium: **temperature (viscosity) frozen**, the usual THD convention. The friction
 //! and the flows are those of the variable-viscosity film.
 
+mod finish;
+mod frozen_set;
+mod mixing;
+mod setup;
+
+pub use mixing::mix_around;
+
 use super::land::{PicardOptions, ThermalWalls};
 use super::lubricant::Lubricant;
 use crate::error::GeometryError;
 use crate::groups::sommerfeld_of_load;
 use crate::journal::{Model, PointSolution, WarmStart};
 use crate::newton::NewtonOptions;
-use reynolds_core::grid::{Field, Grid};
-use reynolds_core::thermal::{film_flows, Bush, EnergySolver, FilmFlows, Temperature, Walls};
+use finish::Converged;
+use frozen_set::{freeze, frozen_consistency};
+use mixing::trailing;
+use reynolds_core::grid::Field;
+use reynolds_core::thermal::{film_flows_with_set, EnergySolver, FilmFlows, Temperature, Walls};
 use reynolds_core::StaticSolution;
+use setup::{check_operating, check_walls, dimensionless_walls};
 
 /// The operating point of a thermal journal bearing (SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -106,32 +123,44 @@ pub struct ThermalJournalSolution {
     pub tout_c: f64,
     /// Mean viscosity over the full-film (load-carrying) nodes, area-weighted.
     pub effective_viscosity_pa_s: f64,
-    /// Viscous dissipation of the films (W): the friction power.
+    /// Viscous dissipation of the films (W), the energy equation's source: the shaft's
+    /// friction power (the full-width shear of `point.friction`) less `cavity_shear_w`.
     pub friction_power_w: f64,
     /// Fresh supply the lands take (m^3/s).
     pub flow_required_m3_per_s: f64,
     /// Heat conducted into the shaft and into the bush (W).
     pub shaft_heat_w: f64,
     pub bush_heat_w: f64,
+    /// The Couette shear power of the cavitated regions that the striated films do not
+    /// dissipate (W): the shaft friction power (full-width shear, the project's friction
+    /// convention) minus `friction_power_w`.
+    pub cavity_shear_w: f64,
     pub picard_iterations: usize,
     /// Numeric Cholesky factorizations (fine grid), energy column sweeps, and energy solves
     /// that fell back to the sparse LU.
     pub reynolds_factorizations: usize,
     pub energy_sweeps: usize,
     pub energy_factorizations: usize,
-    /// Times the relaxation was halved, from the first change of the cavitation set after
-    /// [`TOGGLE_AFTER`] iterations on (0: a plain Aitken-accelerated convergence).
-    pub relaxation_halvings: usize,
-    /// The last Picard residual `max |T_new - T| / max |T - T_supply|`: below the tolerance
-    /// for a plain convergence; with halvings, the jump of the field between the two
-    /// cavitation sets it switches between (the iterate converged by its step).
+    /// Nodes the energy equation treats as striated film (cavitated) while the converged
+    /// Reynolds solve has them full film: the energy equation's cavitation set is frozen
+    /// (the union of the sets seen from then on) once the set still changes after
+    /// [`TOGGLE_AFTER`] iterations (0: no frozen set, or a frozen set equal to the solve's).
+    pub frozen_nodes: usize,
+    /// The largest pressure at those nodes relative to the land's largest pressure (0 with
+    /// none): the consistency of the frozen set, below [`FROZEN_PRESSURE_TOL`].
+    pub frozen_pressure: f64,
+    /// The last Picard residual `max |T_new - T| / max |T - T_supply|` (below the tolerance).
     pub picard_residual: f64,
     /// The shaft's temperature (given, or balanced); `None`: adiabatic shaft.
     pub shaft_temperature_c: Option<f64>,
 }
 
-/// Iterations after which a change of the cavitation set damps the relaxation.
+/// Iterations after which a change of the cavitation set freezes the energy equation's set.
 pub const TOGGLE_AFTER: usize = 10;
+
+/// Largest pressure, relative to the land's largest, at a node of the frozen set that the
+/// Reynolds solve has full film: above it the point is refused as not converged.
+pub const FROZEN_PRESSURE_TOL: f64 = 1e-5;
 
 /// One land's energy at the current flows: the field's response to its inlet temperature.
 struct LandEnergy {
@@ -157,130 +186,6 @@ struct EnergyStep {
     shaft: Option<f64>,
     sweeps: usize,
     lu: usize,
-}
-
-/// Heat carried through the trailing edge (last column) by `t`.
-fn trailing(g: &Grid, flows: &FilmFlows, t: &[f64]) -> (f64, f64) {
-    let nt = g.nt();
-    (0..g.nz())
-        .map(|j| g.idx(nt - 1, j))
-        .filter(|&m| flows.external[m] > 0.0)
-        .fold((0.0, 0.0), |(q, h), m| {
-            (q + flows.external[m], h + flows.external[m] * t[m])
-        })
-}
-
-/// The inlet temperatures of the lands (dimensionless, supply at 0) with land `k` fed by
-/// the carry-over of land `k - 1` (cyclic): `t_k = c_k (a_{k-1} + b_{k-1} t_{k-1})`, `a + b t`
-/// the trailing-edge temperature of a land at inlet temperature `t`, `c_k` the carried
-/// share of land `k`'s inflow. Solved around the cycle (affine in `t_0`).
-pub fn mix_around(c: &[f64], a: &[f64], b: &[f64]) -> Result<Vec<f64>, GeometryError> {
-    let n = c.len();
-    let (mut u, mut v) = (vec![0.0; n], vec![0.0; n]);
-    v[0] = 1.0;
-    for k in 1..n {
-        u[k] = c[k] * (a[k - 1] + b[k - 1] * u[k - 1]);
-        v[k] = c[k] * b[k - 1] * v[k - 1];
-    }
-    let den = 1.0 - c[0] * b[n - 1] * v[n - 1];
-    if !(den > 1e-12) {
-        return Err(GeometryError::Invalid(format!(
-            "carry-over feeds back all the heat (loop gain {})",
-            1.0 - den
-        )));
-    }
-    let t0 = c[0] * (a[n - 1] + b[n - 1] * u[n - 1]) / den;
-    Ok((0..n).map(|k| u[k] + v[k] * t0).collect())
-}
-
-/// Friction integral with the viscosity ratio: `sum (m/h + (h/2) dp/dtheta) dA`, the
-/// formula of `reynolds_core::integrate::friction` (equal to it bit for bit at `m = 1`).
-fn viscous_friction(grid: &Grid, h: &Field, p: &[f64], ratio: Option<&[f64]>) -> f64 {
-    let nt = grid.nt();
-    let mut s = 0.0;
-    for j in 0..grid.nz() {
-        for i in 0..nt {
-            let m = grid.idx(i, j);
-            let hp = h.node[m];
-            let pe = if i + 1 < nt {
-                0.5 * (p[m] + p[grid.idx(i + 1, j)])
-            } else {
-                p[m]
-            };
-            let pw = if i > 0 {
-                0.5 * (p[m] + p[grid.idx(i - 1, j)])
-            } else {
-                p[m]
-            };
-            let mu = ratio.map_or(1.0, |r| r[m]);
-            s += mu * grid.area(i, j) / hp + 0.5 * hp * (pe - pw) * grid.dz(j);
-        }
-    }
-    s
-}
-
-/// The walls in the energy equation's units.
-fn dimensionless_walls(
-    lub: &Lubricant,
-    op: &JournalOperating,
-    walls: &ThermalWalls,
-    dt0: f64,
-) -> Walls {
-    let (rho, cp, k) = (
-        lub.density_kg_m3,
-        lub.specific_heat_j_per_kg_k,
-        lub.conductivity_w_per_m_k,
-    );
-    let (c, om, ts) = (op.clearance_m, op.speed_rad_s, op.supply_temperature_c);
-    let bar = |t_c: f64| (t_c - ts) / dt0;
-    Walls {
-        kappa: k / (rho * cp * om * c * c),
-        shaft: walls.shaft_temperature_c.map(bar),
-        bush: walls.bush.map(|b| Bush {
-            resistance: rho
-                * cp
-                * om
-                * c
-                * (b.thickness_m / b.conductivity_w_per_m_k + 1.0 / b.outer_htc_w_per_m2_k),
-            ambient: bar(b.ambient_c),
-        }),
-    }
-}
-
-fn check_walls(w: &ThermalWalls) -> Result<(), GeometryError> {
-    if w.shaft_balanced && w.shaft_temperature_c.is_some() {
-        return Err(GeometryError::Invalid(
-            "give the shaft a temperature or balance it, not both".into(),
-        ));
-    }
-    Ok(())
-}
-
-fn check_operating(op: &JournalOperating) -> Result<(), GeometryError> {
-    for (v, what) in [
-        (op.radius_m, "radius"),
-        (op.clearance_m, "clearance"),
-        (op.speed_rad_s, "speed"),
-        (op.load_n, "load"),
-    ] {
-        if !(v > 0.0) || !v.is_finite() {
-            return Err(GeometryError::Invalid(format!(
-                "{what} must be positive, got {v}"
-            )));
-        }
-    }
-    if !(0.0..1.0).contains(&op.carry_over) {
-        return Err(GeometryError::Invalid(format!(
-            "carry-over must lie in [0, 1), got {}",
-            op.carry_over
-        )));
-    }
-    if !op.supply_temperature_c.is_finite() {
-        return Err(GeometryError::Invalid(
-            "supply temperature must be finite".into(),
-        ));
-    }
-    Ok(())
 }
 
 impl ThermalJournal {
@@ -332,14 +237,16 @@ impl ThermalJournal {
         &self,
         frozen: &Model,
         films: &[StaticSolution],
+        sets: &[Vec<bool>],
         walls: &Walls,
     ) -> Result<Vec<LandEnergy>, GeometryError> {
         frozen
             .domain_solvers()
             .zip(films)
             .zip(&self.energy)
-            .map(|(((_, solver), sol), energy)| {
-                let flows = film_flows(solver, sol)?;
+            .zip(sets)
+            .map(|((((_, solver), sol), energy), set)| {
+                let flows = film_flows_with_set(solver, sol, set)?;
                 let film = sol.film().clone();
                 let t0 = energy.solve(&flows, &film, walls, 0.0)?;
                 let t1 = energy.solve(&flows, &film, walls, 1.0)?;
@@ -403,10 +310,11 @@ impl ThermalJournal {
         &self,
         frozen: &Model,
         films: &[StaticSolution],
+        sets: &[Vec<bool>],
         wall: &Walls,
         carry_over: f64,
     ) -> Result<EnergyStep, GeometryError> {
-        let lands = self.land_energy(frozen, films, wall)?;
+        let lands = self.land_energy(frozen, films, sets, wall)?;
         let (t_in, shares) = self.mixing(&lands, carry_over)?;
         let (mut sweeps, mut lu) = (0, 0);
         let mut fields = Vec::with_capacity(lands.len());
@@ -434,6 +342,7 @@ impl ThermalJournal {
         &self,
         frozen: &Model,
         films: &[StaticSolution],
+        sets: &[Vec<bool>],
         wall: &Walls,
         carry_over: f64,
     ) -> Result<EnergyStep, GeometryError> {
@@ -442,7 +351,7 @@ impl ThermalJournal {
                 shaft: Some(s),
                 ..*wall
             };
-            self.energy_step(frozen, films, &w, carry_over)
+            self.energy_step(frozen, films, sets, &w, carry_over)
         };
         let heat = |st: &EnergyStep| st.fields.iter().map(|f| f.shaft_heat).sum::<f64>();
         let (s0, s1) = (at(0.0)?, at(1.0)?);
@@ -490,7 +399,7 @@ impl ThermalJournal {
         let (mut omega, mut prev_res) = (picard.relaxation, None::<Vec<f64>>);
         let (mut nsweep, mut nlu) = (0, 0);
         let mut last_change = f64::NAN;
-        let (mut prev_set, mut damped) = (None::<Vec<bool>>, 0);
+        let (mut prev_set, mut frozen_set) = (None::<Vec<Vec<bool>>>, None::<Vec<Vec<bool>>>);
         let mut warm: Option<WarmStart> = None;
         for it in 1..=picard.max_iterations {
             let ratios: Vec<Vec<f64>> = temps
@@ -507,10 +416,19 @@ impl ThermalJournal {
             let films = frozen.film_solutions(q.0, q.1, warm.as_ref())?;
             warm = Some(films.iter().map(|f| f.active_set().to_vec()).collect());
             nfac += sol.factorizations + films.iter().map(|f| f.factorizations).sum::<usize>();
+            // A cavitation set that still changes late in the iteration (a node at a
+            // reformation switching between full film and rupture as the viscosity moves:
+            // reformed, it draws fresh oil, so its temperature jumps and the discrete problem
+            // has no fixed point on either side) freezes the energy equation's set: the
+            // union of the sets seen from then on. Checked at convergence.
+            let set: Vec<Vec<bool>> = films.iter().map(|f| f.cavitated.clone()).collect();
+            frozen_set = freeze(frozen_set, prev_set.as_ref(), &set, it > TOGGLE_AFTER);
+            prev_set = Some(set);
+            let sets = frozen_set.as_ref().or(prev_set.as_ref()).expect("set");
             let step = if walls.shaft_balanced {
-                self.balanced_step(&frozen, &films, &wall, op.carry_over)?
+                self.balanced_step(&frozen, &films, sets, &wall, op.carry_over)?
             } else {
-                self.energy_step(&frozen, &films, &wall, op.carry_over)?
+                self.energy_step(&frozen, &films, sets, &wall, op.carry_over)?
             };
             nsweep += step.sweeps;
             nlu += step.lu;
@@ -528,22 +446,18 @@ impl ThermalJournal {
             let change = res.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             let rise = new.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             last_change = change / rise.max(f64::MIN_POSITIVE);
-            // A cavitation set that keeps changing late in the iteration (nodes that toggle
-            // between full film and rupture as the viscosity moves: a discrete switch with no
-            // fixed point on either side) turns Aitken off and from then on halves the
-            // relaxation at every iteration: the temperature converges to the switching state.
-            let set: Vec<bool> = films
-                .iter()
-                .flat_map(|f| f.cavitated.iter().copied())
-                .collect();
-            if damped > 0 || (it > TOGGLE_AFTER && prev_set.as_ref().is_some_and(|p| *p != set)) {
-                damped += 1;
-                omega = 0.5 * omega.min(picard.relaxation);
-            }
-            prev_set = Some(set);
-            // Damped, the iterate converges by its step; the residual stays (reported).
-            let step = if damped > 0 { omega * change } else { change };
-            if step <= picard.tol * rise.max(f64::MIN_POSITIVE) {
+            if change <= picard.tol * rise.max(f64::MIN_POSITIVE) {
+                let (nodes, pressure) = frozen_consistency(&films, frozen_set.as_deref());
+                if pressure > FROZEN_PRESSURE_TOL {
+                    return Err(GeometryError::NotConverged {
+                        target: format!(
+                            "thermal journal bearing, {} N at {} rad/s: the frozen cavitation set holds a pressure {pressure:.2e} of the largest at {nodes} nodes",
+                            op.load_n, op.speed_rad_s
+                        ),
+                        residual: last_change,
+                        iterations: it,
+                    });
+                }
                 let ctx = Converged {
                     op,
                     mu_ref,
@@ -566,12 +480,13 @@ impl ThermalJournal {
                 out.reynolds_factorizations = nfac;
                 out.energy_sweeps = nsweep;
                 out.energy_factorizations = nlu;
-                out.relaxation_halvings = damped;
+                out.frozen_nodes = nodes;
+                out.frozen_pressure = pressure;
                 out.picard_residual = last_change;
                 out.shaft_temperature_c = shaft_bar.map(|sb| ts + dt0 * sb);
                 return Ok(out);
             }
-            if picard.aitken && damped == 0 {
+            if picard.aitken {
                 if let Some(prev) = &prev_res {
                     let (mut num, mut den) = (0.0, 0.0);
                     for (r1, r0) in res.iter().zip(prev) {
@@ -600,115 +515,5 @@ impl ThermalJournal {
             residual: last_change,
             iterations: picard.max_iterations,
         })
-    }
-}
-
-/// The scales of a converged point.
-struct Converged<'a> {
-    op: &'a JournalOperating,
-    mu_ref: f64,
-    dt0: f64,
-    area: f64,
-    len: f64,
-}
-
-impl Converged<'_> {
-    #[allow(clippy::too_many_arguments)]
-    fn finish(
-        &self,
-        mut point: PointSolution,
-        frozen: Model,
-        films: &[StaticSolution],
-        lands: &[LandEnergy],
-        fields: Vec<Temperature>,
-        t_in: &[f64],
-        shares: &[f64],
-        ratios: Vec<Vec<f64>>,
-        feeder: &[usize],
-    ) -> ThermalJournalSolution {
-        let (r, c, om) = (self.op.radius_m, self.op.clearance_m, self.op.speed_rad_s);
-        let ts = self.op.supply_temperature_c;
-        let to_c = |tb: f64| ts + self.dt0 * tb;
-        let flow_unit = om * r * c * self.len / 2.0;
-        let heat_unit = self.mu_ref * om * om * r * r / c * self.area;
-        let n = lands.len();
-        let (mut friction, mut flow_in, mut flow_side) = (0.0, 0.0, 0.0);
-        let (mut mu_area, mut full_area) = (0.0, 0.0);
-        let (mut heat_out, mut flow_out) = (0.0, 0.0);
-        let (mut diss, mut shaft, mut bush, mut supply_total) = (0.0, 0.0, 0.0, 0.0);
-        let mut out_lands = Vec::with_capacity(n);
-        for (k, ((l, t), sol)) in lands.iter().zip(fields).zip(films).enumerate() {
-            let g = sol.grid();
-            let ratio = &ratios[k];
-            friction += viscous_friction(g, sol.film(), &sol.p, Some(ratio));
-            let nft = g.n_theta_faces();
-            let lead: f64 = (0..g.nz()).map(|j| l.flows.face_t[j * nft]).sum();
-            let (q_tr, h_tr) = trailing(g, &l.flows, &t.t);
-            flow_in += lead;
-            flow_side += t.outflow - q_tr;
-            for (m, &cav) in sol.cavitated.iter().enumerate() {
-                if !cav {
-                    let a = g.area(m % g.nt(), m / g.nt());
-                    mu_area += ratio[m] * a;
-                    full_area += a;
-                }
-            }
-            let prev = feeder[k];
-            let carried = shares[k] * l.q_in;
-            let supply = l.q_in - carried;
-            let prev_tr = if lands[prev].q_tr > 0.0 {
-                (lands[prev].heat_tr0 + lands[prev].heat_tr1 * t_in[prev]) / lands[prev].q_tr
-            } else {
-                0.0
-            };
-            heat_out += t.convected_out - carried * prev_tr;
-            flow_out += t.outflow - carried;
-            diss += t.dissipation;
-            shaft += t.shaft_heat;
-            bush += t.bush_heat;
-            supply_total += supply;
-            let tmax = t.t.iter().copied().fold(f64::MIN, f64::max);
-            let tpad = t.bush_surface.iter().copied().fold(f64::MIN, f64::max);
-            out_lands.push(LandThermal {
-                temperature_c: t.t.iter().map(|&x| to_c(x)).collect(),
-                bush_surface_c: t.bush_surface.iter().map(|&x| to_c(x)).collect(),
-                viscosity_ratio: ratio.clone(),
-                inlet_temperature_c: to_c(t_in[k]),
-                trailing_temperature_c: to_c(if q_tr > 0.0 { h_tr / q_tr } else { t_in[k] }),
-                tmax_c: to_c(tmax),
-                tpad_max_c: to_c(tpad),
-                inflow_m3_per_s: l.q_in * flow_unit,
-                carried_m3_per_s: carried * flow_unit,
-                supply_m3_per_s: supply * flow_unit,
-                trailing_m3_per_s: q_tr * flow_unit,
-                balance: t,
-            });
-        }
-        point.friction = friction;
-        point.flow_in = flow_in;
-        point.flow_side = flow_side;
-        let max = |f: fn(&LandThermal) -> f64| out_lands.iter().map(f).fold(f64::MIN, f64::max);
-        ThermalJournalSolution {
-            point,
-            frozen,
-            mu_ref_pa_s: self.mu_ref,
-            delta_t0_k: self.dt0,
-            tmax_c: max(|l| l.tmax_c),
-            tpad_max_c: max(|l| l.tpad_max_c),
-            tout_c: to_c(heat_out / flow_out),
-            effective_viscosity_pa_s: self.mu_ref * mu_area / full_area,
-            friction_power_w: diss * heat_unit,
-            flow_required_m3_per_s: supply_total * flow_unit,
-            shaft_heat_w: shaft * heat_unit,
-            bush_heat_w: bush * heat_unit,
-            lands: out_lands,
-            picard_iterations: 0,
-            reynolds_factorizations: 0,
-            energy_sweeps: 0,
-            energy_factorizations: 0,
-            relaxation_halvings: 0,
-            picard_residual: 0.0,
-            shaft_temperature_c: None,
-        }
     }
 }
