@@ -385,3 +385,35 @@ name = "mr"
         .iter()
         .any(|q| q.name == "cavity_start_deg_1"));
 }
+
+/// A tilting-pad bearing: the JFO rows' per-pad values (`Family::model_extras`) are NaN on
+/// the Swift-Stieber rows, and each model's rows equal the model alone.
+#[test]
+fn tilting_pads_list_both_models() {
+    let text = |cavitation: &str| {
+        format!(
+            r#"[bearing]
+type = "tilting-pad"
+length-to-diameter = 0.5
+pads = {{ count = 5, arc-deg = 60.0, offset = 0.5, preload = 0.25, load = "between-pads" }}
+[sweep]
+sommerfeld = [2.0, 0.5]
+frequency-ratio = [0.5, 1.0]
+[solver]
+cavitation = {cavitation}
+grid = {{ circumferential = 20, axial = 10 }}
+tolerance = 1e-7
+max-iterations = 100
+[output]
+name = "tp"
+"#
+        )
+    };
+    let mixed = sweep(&text(r#"["reynolds", "jfo"]"#));
+    assert_rows_equal(&mixed, &sweep(&text(r#""reynolds""#)), 0);
+    assert_rows_equal(&mixed, &sweep(&text(r#""jfo""#)), 1);
+    assert!(mixed
+        .quantities
+        .iter()
+        .any(|q| q.name == "film_fraction_out_5"));
+}

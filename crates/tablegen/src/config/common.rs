@@ -671,7 +671,7 @@ pub fn check_cavitation(
             } else {
                 format!("bearing.type = \"{kind}\"")
             };
-            format!("is not implemented yet for {what} (it is for fixed-geometry journal bearings with grooves or a partial arc, passive tilting-pad and passive multirecess bearings); use \"reynolds\"")
+            format!("is not implemented yet for {what} (it is for fixed-geometry journal bearings with grooves or a partial arc, tilting-pad bearings, passive or with active orifices or chambers, and passive multirecess bearings); use \"reynolds\"")
         } else {
             why
         };

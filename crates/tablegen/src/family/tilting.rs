@@ -138,6 +138,15 @@ impl Family for TiltingPad {
         Ok(())
     }
 
+    fn model_extras(&self, model: CavitationModel) -> Vec<Extra> {
+        if model != CavitationModel::Jfo {
+            return Vec::new();
+        }
+        (1..=self.bearing.pads.len())
+            .flat_map(|n| pad_jfo_extras(n, [f64::NAN; 4]))
+            .collect()
+    }
+
     fn equilibrium_axes(&self) -> Vec<Axis> {
         let mut axes = Vec::new();
         if !self.chamber_pressure_pa.is_empty() {
@@ -429,6 +438,41 @@ fn jfo_row(
     Ok((row, factorizations))
 }
 
+/// The JFO-only values of pad `n` (numbered from 1): cavity start and end angles, trailing
+/// outflow, film fraction carried out (see [`jfo_extras`]).
+fn pad_jfo_extras(n: usize, v: [f64; 4]) -> [Extra; 4] {
+    [
+        Extra::new(
+            format!("cavity_start_deg_{n}"),
+            "deg",
+            format!("JFO: angle of the first cavitated node of pad {n} on the row nearest the mid-plane (the trailing edge's angle without a cavity there)"),
+            v[0],
+        )
+        .odd_if(true),
+        Extra::new(
+            format!("cavity_end_deg_{n}"),
+            "deg",
+            format!("JFO: angle of the first full-film node after the cavity of pad {n} on the row nearest the mid-plane (reformation), or of its trailing edge"),
+            v[1],
+        )
+        .odd_if(true),
+        Extra::new(
+            format!("flow_out_{n}"),
+            "1",
+            format!(
+                "JFO: flow leaving pad {n} through its trailing edge (liquid share), Q / (R C N L)"
+            ),
+            v[2],
+        ),
+        Extra::new(
+            format!("film_fraction_out_{n}"),
+            "1",
+            format!("JFO: flow leaving pad {n} through its trailing edge over the Couette flow of a full film there (mean film fraction carried out)"),
+            v[3],
+        ),
+    ]
+}
+
 /// Each pad's cavity on the mid-plane row and the oil it carries out (HDF5 only), pad `k`
 /// numbered from 1 in the bearing's order, as for the lands of the journal family
 /// (docs/jfo.md, "Tables"):
@@ -458,38 +502,14 @@ pub fn jfo_extras(bearing: &TiltingPadBearing, films: &[PadFilm]) -> Vec<Extra> 
         let shift = 360.0 * (pad.start.to_degrees() / 360.0).floor();
         let deg = |i: usize| grid.theta()[i].to_degrees() - shift;
         let out = s.trailing_outflow();
-        let n = k + 1;
-        extras.push(
-            Extra::new(
-                format!("cavity_start_deg_{n}"),
-                "deg",
-                format!("JFO: angle of the first cavitated node of pad {n} on the row nearest the mid-plane (the trailing edge's angle without a cavity there)"),
+        extras.extend(pad_jfo_extras(
+            k + 1,
+            [
                 deg(first),
-            )
-            .odd_if(true),
-        );
-        extras.push(
-            Extra::new(
-                format!("cavity_end_deg_{n}"),
-                "deg",
-                format!("JFO: angle of the first full-film node after the cavity of pad {n} on the row nearest the mid-plane (reformation), or of its trailing edge"),
                 deg(after),
-            )
-            .odd_if(true),
-        );
-        extras.push(Extra::new(
-            format!("flow_out_{n}"),
-            "1",
-            format!(
-                "JFO: flow leaving pad {n} through its trailing edge (liquid share), Q / (R C N L)"
-            ),
-            groups::inlet_flow_group(out),
-        ));
-        extras.push(Extra::new(
-            format!("film_fraction_out_{n}"),
-            "1",
-            format!("JFO: flow leaving pad {n} through its trailing edge over the Couette flow of a full film there (mean film fraction carried out)"),
-            out / couette_out(grid, s.film(), false),
+                groups::inlet_flow_group(out),
+                out / couette_out(grid, s.film(), false),
+            ],
         ));
     }
     extras
