@@ -1,10 +1,8 @@
 //! The recess closure on the linear port responses of a land solve, as free functions of
 //! the model: `g_k (P_k - r_k(P)) = Q_R(P_s - r_k(P))` with `r(P) = r0 + J (P - P0)`, exact
 //! for a capillary (linear) and by dense Newton in the signed square roots of the drops for
-//! an orifice. The same algebra as the closure of [`super::equilibrium`] (whose functions
-//! are private to that file, which another change owns): the mass-conserving model
-//! ([`super::mass_conserving`]) closes its recesses with these. A later tidy can make
-//! `equilibrium.rs` call them too.
+//! an orifice. Both the Reynolds equilibrium ([`super::equilibrium`]) and the
+//! mass-conserving model ([`super::mass_conserving`]) close their recesses with these.
 
 use super::model::MultirecessModel;
 use super::restrictor::Law;
@@ -13,7 +11,7 @@ use nalgebra::{DMatrix, DVector};
 
 /// The restrictor drop the device conductance is the tangent at: the centred drop
 /// `(1 - beta) P_s`, or a back-flow drop of one pressure unit with the supply (nearly) off.
-fn reference_drop(m: &MultirecessModel) -> f64 {
+pub(crate) fn reference_drop(m: &MultirecessModel) -> f64 {
     let centred = (1.0 - m.centred_ratio) * m.supply;
     if centred >= 1e-3 {
         centred

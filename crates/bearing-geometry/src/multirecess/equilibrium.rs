@@ -31,6 +31,7 @@
 //! pressures differ by `L P / max P` (the Couette parts cancel). Nodes where `L phi` is
 //! smaller than the Couette pressure (relative pressure below ~1e-12) are dropped by Gumbel.
 
+use super::closure;
 use super::model::MultirecessModel;
 use super::restrictor::Law;
 use crate::error::GeometryError;
@@ -170,32 +171,9 @@ impl MultirecessModel {
             Law::Linear { g } => g,
             Law::Sqrt { .. } => self
                 .law
-                .conductance(self.reference_drop(), self.pressure_scale()),
+                .conductance(closure::reference_drop(self), self.pressure_scale()),
         };
         vec![g; self.recess.len()]
-    }
-
-    /// The restrictor drop the device is the tangent at: the centred drop `(1 - beta) P_s`;
-    /// with the supply off, or a supply below 1e-3 of the solver's pressure unit (the scale
-    /// of the hydrodynamic recess pressures of a running journal), a back-flow drop of one
-    /// pressure unit.
-    fn reference_drop(&self) -> f64 {
-        let centred = (1.0 - self.centred_ratio) * self.supply;
-        if centred >= 1e-3 {
-            centred
-        } else {
-            -1.0
-        }
-    }
-
-    /// Starting port pressure: the device's tangent line through the restrictor's flow at the
-    /// reference drop `d`, `P_s - d + Q_R(d) / g` (`P_s` for capillaries).
-    fn first_port_pressure(&self, g: f64) -> f64 {
-        let drop = self.reference_drop();
-        match self.law {
-            Law::Linear { .. } => self.supply,
-            Law::Sqrt { .. } => self.supply - drop + self.law.flow(drop) / g,
-        }
     }
 
     pub(crate) fn land_solve(
@@ -274,143 +252,9 @@ impl MultirecessModel {
                 .ok_or_else(|| singular("J"))?;
         Ok(p.iter().map(|pk| pk - 1.0).sum::<f64>() / n as f64)
     }
-
-    /// The port pressures that balance every recess with `r(P) = r0 + J (P - P0)`: dense
-    /// Newton in `P` for a capillary (linear: one step), in the signed square roots of the
-    /// drops for an orifice ([`MultirecessModel::close_orifice`]).
-    fn close(
-        &self,
-        r0: &[f64],
-        p0: &[f64],
-        j: &DMatrix<f64>,
-        g: &[f64],
-    ) -> Result<Vec<f64>, GeometryError> {
-        if let Law::Sqrt { k } = self.law {
-            return self.close_orifice(k, r0, p0, j, g);
-        }
-        let n = g.len();
-        let mut p = DVector::from_column_slice(p0);
-        let p0v = DVector::from_column_slice(p0);
-        let r0v = DVector::from_column_slice(r0);
-        let scale = self.supply.abs().max(p0v.amax()).max(1e-300);
-        for _ in 0..60 {
-            let r = &r0v + j * (&p - &p0v);
-            let mut res = DVector::zeros(n);
-            let mut jac = DMatrix::zeros(n, n);
-            for k in 0..n {
-                let dp = self.supply - r[k];
-                res[k] = g[k] * (p[k] - r[k]) - self.law.flow(dp);
-                let c = self.law.conductance(dp, self.pressure_scale());
-                for c2 in 0..n {
-                    let id = if k == c2 { 1.0 } else { 0.0 };
-                    jac[(k, c2)] = g[k] * (id - j[(k, c2)]) + c * j[(k, c2)];
-                }
-            }
-            let step = jac.lu().solve(&res).ok_or_else(|| singular("closure"))?;
-            p -= &step;
-            if step.amax() <= 1e-15 * scale {
-                return Ok(p.iter().copied().collect());
-            }
-        }
-        Err(GeometryError::NotConverged {
-            target: "recess closure".into(),
-            residual: f64::NAN,
-            iterations: 60,
-        })
-    }
 }
 
-impl MultirecessModel {
-    /// The orifice closure in the unknowns `u_k = sign(d_k) sqrt(|d_k|)`, `d_k = P_s - r_k`
-    /// the restrictor drops. In the drop the orifice's flow `k sign(d) sqrt(|d|)` has an
-    /// infinite derivative at `d = 0`, where a recess passes from inflow to back flow (its
-    /// pressure at the supply pressure: the loaded recess of an eccentric running journal,
-    /// or a recess at ambient with the supply off): a Newton iteration in the port pressures
-    /// oscillates across it and fails (observed at eps 0.75 and 0.94 in tables). In `u` the
-    /// flow is `k u`, linear, and the recess pressure `P_s - u |u|` is C1; the device
-    /// balance `g (P - r) = k u` gives the ports explicitly, `P(u) = P_s - u |u| + k u / g`,
-    /// and the residual is the land's affine recess pressure at those ports less `r(u)`:
-    ///
-    /// ```text
-    /// F(u) = r0 + J (P(u) - P0) - (P_s - u |u|),
-    /// dF/du = J diag(k / g - 2 |u|) + diag(2 |u|)
-    /// ```
-    ///
-    /// (for one recess `(1 - J) 2 |u| + J k / g > 0` with `0 < J < 1`: no singular point at
-    /// `u = 0`). Newton with step halving on `|F|`.
-    fn close_orifice(
-        &self,
-        k: f64,
-        r0: &[f64],
-        p0: &[f64],
-        j: &DMatrix<f64>,
-        g: &[f64],
-    ) -> Result<Vec<f64>, GeometryError> {
-        let n = g.len();
-        let ps = self.supply;
-        let p0v = DVector::from_column_slice(p0);
-        let r0v = DVector::from_column_slice(r0);
-        let ports = |u: &DVector<f64>| {
-            DVector::from_iterator(n, (0..n).map(|i| ps - u[i] * u[i].abs() + k * u[i] / g[i]))
-        };
-        let residual = |u: &DVector<f64>| {
-            let r = &r0v + j * (ports(u) - &p0v);
-            DVector::from_iterator(n, (0..n).map(|i| r[i] - (ps - u[i] * u[i].abs())))
-        };
-        let scale = ps.abs().max(p0v.amax()).max(r0v.amax()).max(1e-300);
-        // Start at the drops of the land solve's own recess pressures.
-        let mut u = DVector::from_iterator(n, r0.iter().map(|r| signed_sqrt(ps - r)));
-        let mut f = residual(&u);
-        const MAX_ITERATIONS: usize = 100;
-        for _ in 0..MAX_ITERATIONS {
-            let norm = f.amax();
-            if norm <= 1e-14 * scale {
-                return Ok(ports(&u).iter().copied().collect());
-            }
-            let mut jac = DMatrix::zeros(n, n);
-            for c in 0..n {
-                let dp_du = k / g[c] - 2.0 * u[c].abs();
-                for r in 0..n {
-                    jac[(r, c)] = j[(r, c)] * dp_du;
-                }
-                jac[(c, c)] += 2.0 * u[c].abs();
-            }
-            let step = jac
-                .lu()
-                .solve(&f)
-                .ok_or_else(|| singular("orifice closure"))?;
-            let mut t = 1.0;
-            let mut accepted = false;
-            for _ in 0..40 {
-                let trial = &u - &step * t;
-                let ft = residual(&trial);
-                if ft.amax() < norm {
-                    (u, f) = (trial, ft);
-                    accepted = true;
-                    break;
-                }
-                t *= 0.5;
-            }
-            if !accepted {
-                // No decrease along the Newton direction: the round-off floor of the
-                // residual (the deep-film operator's, ~1e-10 relative) has been reached.
-                if norm <= 1e-10 * scale {
-                    return Ok(ports(&u).iter().copied().collect());
-                }
-                return Err(GeometryError::NotConverged {
-                    target: "orifice recess closure".into(),
-                    residual: norm / scale,
-                    iterations: MAX_ITERATIONS,
-                });
-            }
-        }
-        Err(GeometryError::NotConverged {
-            target: "orifice recess closure".into(),
-            residual: f.amax() / scale,
-            iterations: MAX_ITERATIONS,
-        })
-    }
-}
+impl MultirecessModel {}
 
 /// Where a closure starts: a cavitation set and port pressures (solver units) of a nearby
 /// state.
@@ -430,10 +274,6 @@ fn predicted(ports: &[f64], dports: &[[f64; 2]], dx: f64, dy: f64) -> Vec<f64> {
         .zip(dports)
         .map(|(p, d)| p + d[0] * dx + d[1] * dy)
         .collect()
-}
-
-fn signed_sqrt(d: f64) -> f64 {
-    d.signum() * d.abs().sqrt()
 }
 
 fn singular(what: &str) -> GeometryError {
@@ -512,7 +352,7 @@ impl MultirecessModel {
         let warm = start.warm;
         let mut p = match start.ports {
             Some(p) if p.len() == g.len() => p.to_vec(),
-            _ => vec![self.first_port_pressure(g[0]); g.len()],
+            _ => vec![closure::first_port_pressure(self, g[0]); g.len()],
         };
         let mut tally = Tally::default();
         let cold_start = warm.is_none();
@@ -545,7 +385,7 @@ impl MultirecessModel {
             let (cav, w) = (self.cavitation, warm.as_deref());
             let ls = self.land_solve_with(x, y, &g, &p, cav, w, &opts, prev.as_ref())?;
             tally.add(&ls);
-            let next = self.close(&ls.r, &p, &ls.j, &g)?;
+            let next = closure::close(self, &ls.r, &p, &ls.j, &g)?;
             let moved = next
                 .iter()
                 .zip(&p)
@@ -614,7 +454,7 @@ impl MultirecessModel {
         let n = g.len();
         let base = vec![REST_SCALE * self.supply; n];
         let a = self.land_solve(x, y, &g, &base, Cavitation::Gumbel, None)?;
-        let p = self.close(&vec![0.0; n], &vec![0.0; n], &a.j, &g)?;
+        let p = closure::close(self, &vec![0.0; n], &vec![0.0; n], &a.j, &g)?;
         let pmax = p.iter().copied().fold(f64::MIN_POSITIVE, f64::max);
         let s = REST_SCALE * self.supply / pmax;
         let shifted: Vec<f64> = base.iter().zip(&p).map(|(b, pk)| b + s * pk).collect();
