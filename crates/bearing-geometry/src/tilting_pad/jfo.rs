@@ -209,6 +209,25 @@ pub fn trailing_outflow(s: &JfoSolution) -> f64 {
 /// balanced rows carry their leading edge's Couette flow through the cavity unchanged
 /// (`theta h` constant), so only the end rows (full film at ambient pressure) differ between
 /// what enters and what leaves: `sum (h_lead - h_trail) dz / 2` over them.
+/// The film's rate of change `sum_k rate_k dh/dq_k` at nodes and faces, from a pad's film
+/// derivatives with respect to the coordinates it depends on.
+pub(super) fn film_rate(der: &PadDerivatives, rate: &[f64]) -> Field {
+    let combine = |get: fn(&Field) -> &Vec<f64>| -> Vec<f64> {
+        let mut v = vec![0.0; get(&der.fields[0]).len()];
+        for (f, &k) in der.fields.iter().zip(&der.dofs) {
+            for (a, b) in v.iter_mut().zip(get(f)) {
+                *a += rate[k] * b;
+            }
+        }
+        v
+    };
+    Field {
+        node: combine(|f| &f.node),
+        face_t: combine(|f| &f.face_t),
+        face_z: combine(|f| &f.face_z),
+    }
+}
+
 pub(super) fn diverging_side_flow(grid: &Grid, h: &Field) -> f64 {
     let (nz, nft) = (grid.nz(), grid.n_theta_faces());
     let mut rows = vec![nz - 1];
@@ -362,20 +381,7 @@ impl TiltingPadModel {
             let grid = jfo[i].grid();
             let h = pad.film(grid, u[0], u[1], tilts[i], radial[i]);
             let der = self.dofs.pad_derivatives(i, pad, grid);
-            let combine = |get: fn(&Field) -> &Vec<f64>| -> Vec<f64> {
-                let mut v = vec![0.0; get(&der.fields[0]).len()];
-                for (f, &k) in der.fields.iter().zip(&der.dofs) {
-                    for (a, b) in v.iter_mut().zip(get(f)) {
-                        *a += rate[k] * b;
-                    }
-                }
-                v
-            };
-            let hdot = Field {
-                node: combine(|f| &f.node),
-                face_t: combine(|f| &f.face_t),
-                face_z: combine(|f| &f.face_z),
-            };
+            let hdot = film_rate(&der, rate);
             let s = jfo[i].solve(
                 &h,
                 Some(&hdot),

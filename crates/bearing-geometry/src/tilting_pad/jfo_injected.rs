@@ -19,6 +19,7 @@
 //! pad they are its harmonic ones exactly (docs/jfo-tilting-pad.md).
 
 use super::coefficients::PadBlock;
+use super::jfo::film_rate;
 use super::kinematics::PadDerivatives;
 use super::model::TiltingPadModel;
 use super::ports::{PadInjection, PadPort};
@@ -310,20 +311,7 @@ impl TiltingPadModel {
             let grid = jfo[i].grid();
             let h = pad.film(grid, u[0], u[1], tilts[i], radial[i]);
             let der = self.dofs.pad_derivatives(i, pad, grid);
-            let combine = |get: fn(&Field) -> &Vec<f64>| -> Vec<f64> {
-                let mut v = vec![0.0; get(&der.fields[0]).len()];
-                for (f, &k) in der.fields.iter().zip(&der.dofs) {
-                    for (a, b) in v.iter_mut().zip(get(f)) {
-                        *a += rate[k] * b;
-                    }
-                }
-                v
-            };
-            let hdot = Field {
-                node: combine(|f| &f.node),
-                face_t: combine(|f| &f.face_t),
-                face_z: combine(|f| &f.face_z),
-            };
+            let hdot = film_rate(&der, rate);
             let p: Vec<f64> = match (self.pad_injection(i), &self.injection[i]) {
                 (Some(mut inj), Some(pi)) => {
                     if let Some(hp) = held {
